@@ -1,0 +1,151 @@
+"""A batch of swimmers advanced together at the control rate: the state arrays, the initial states,
+and the per-step quantities the environments turn into observations, rewards and ``info``.
+
+Both the single environment (N = 1) and the vector environments use this class, so they share every
+line of physics, reward and reset logic.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+import numpy as np
+
+from . import integrate as kernel
+from .params import SwimmerParams
+
+START_STATES = ("rest", "inflated")
+DEFAULT_RESET_NOISE = 1e-3
+
+
+class StepQuantities:
+    """Means over the control step just taken, as views of one (N, N_MEANS) array (shape (N,) each)."""
+
+    __slots__ = ("hull_contact", "means", "status")
+
+    def __init__(self, means: np.ndarray, hull_contact: np.ndarray, status: np.ndarray) -> None:
+        self.means = means
+        self.hull_contact = hull_contact  # bool: on or hit the hull during the step
+        self.status = status  # int: integrate.STATUS_*
+
+    mean_speed = property(lambda self: self.means[:, kernel.M_SPEED], doc="displacement / elapsed time")
+    power_in = property(lambda self: self.means[:, kernel.M_POWER_IN], doc="mean psi bdot")
+    power_in_positive = property(lambda self: self.means[:, kernel.M_POSITIVE_POWER_IN], doc="mean (psi bdot)^+")
+    power_tow = property(lambda self: self.means[:, kernel.M_POWER_TOW], doc="mean P_tow")
+    thrust_jet = property(lambda self: self.means[:, kernel.M_THRUST_JET], doc="mean jet thrust tau")
+    force_added_mass = property(lambda self: self.means[:, kernel.M_FORCE_ADDED_MASS], doc="mean -2 pi b^2 bdot u")
+    force_drag = property(lambda self: self.means[:, kernel.M_FORCE_DRAG], doc="mean drag")
+    elapsed = property(lambda self: self.means[:, kernel.M_ELAPSED], doc="time actually advanced")
+
+
+def _as_param_list(params: SwimmerParams | Sequence[SwimmerParams], n: int) -> list[SwimmerParams]:
+    if isinstance(params, SwimmerParams):
+        return [params] * n
+    params = list(params)
+    if len(params) != n:
+        raise ValueError(f"got {len(params)} SwimmerParams for {n} swimmers; pass one, or one per swimmer")
+    for p in params:
+        if not isinstance(p, SwimmerParams):
+            raise TypeError(f"params must be SwimmerParams, got {type(p).__name__}")
+    return params
+
+
+class SwimmerBatch:
+    """N swimmers, each with its own state and (optionally) its own parameters."""
+
+    def __init__(
+        self,
+        params: SwimmerParams | Sequence[SwimmerParams],
+        num_swimmers: int,
+        control_interval: float,
+        substeps: int,
+    ) -> None:
+        if not (isinstance(num_swimmers, (int, np.integer)) and num_swimmers >= 1):
+            raise ValueError(f"num_swimmers must be an integer >= 1, got {num_swimmers!r}")
+        if not (np.isfinite(control_interval) and control_interval > 0):
+            raise ValueError(f"control_interval must be finite and > 0, got {control_interval!r}")
+        if not (isinstance(substeps, (int, np.integer)) and substeps >= 1):
+            raise ValueError(f"substeps must be an integer >= 1, got {substeps!r}")
+        n = int(num_swimmers)
+        self.num_swimmers = n
+        self.params = _as_param_list(params, n)
+        self.control_interval = float(control_interval)
+        self.substeps = int(substeps)
+        self.params_table = np.stack([kernel.params_row(p) for p in self.params])
+        self.psi_max = np.array([p.psi_max for p in self.params])
+        self.b0 = self.params_table[:, kernel.P_B0].copy()
+        self.hull = self.params_table[:, kernel.P_HULL] != 0.0
+        self.state = np.zeros((n, 4))
+        self.state[:, kernel.B] = self.b0
+        self.contact = np.zeros(n, dtype=bool)
+        self.time = np.zeros(n)
+        self.status = np.zeros(n, dtype=np.int64)
+        self.excitation = np.zeros((n, 4))
+        self._means = np.zeros((n, kernel.N_MEANS))
+        self._touched = np.zeros(n, dtype=bool)
+        low_b = np.where(self.hull, self.b0, self.params_table[:, kernel.P_MIN_MINOR_AXIS])
+        self.observation_low = np.stack(
+            [-self.params_table[:, kernel.P_MAX_SPEED], low_b, -self.params_table[:, kernel.P_MAX_DEFORMATION_RATE]],
+            axis=1,
+        ).astype(np.float32)
+        self.observation_high = np.stack(
+            [
+                self.params_table[:, kernel.P_MAX_SPEED],
+                self.params_table[:, kernel.P_MAX_MINOR_AXIS],
+                self.params_table[:, kernel.P_MAX_DEFORMATION_RATE],
+            ],
+            axis=1,
+        ).astype(np.float32)
+
+    # --- reset ------------------------------------------------------------------------------
+    def reset(
+        self,
+        indices: np.ndarray | slice,
+        rng: np.random.Generator,
+        start: str = "rest",
+        noise: float = DEFAULT_RESET_NOISE,
+    ) -> None:
+        """Put the swimmers ``indices`` at the start state with seeded noise.
+
+        rest: b = b0, u = bdot = 0; inflated: b = b0 sqrt(3.5) (3.5 times the resting mass). Noise:
+        b += noise * U(0, 1) (never below b0, so a hull start is valid), u and bdot += noise * U(-1, 1).
+        """
+        if start not in START_STATES:
+            raise ValueError(f"start must be one of {START_STATES}, got {start!r}")
+        if not (isinstance(noise, (int, float, np.floating)) and np.isfinite(noise) and 0 <= noise <= 0.01):
+            raise ValueError(f"noise must be a number in [0, 0.01], got {noise!r}")
+        idx = np.arange(self.num_swimmers)[indices]
+        k = idx.size
+        b_start = self.b0[idx] * (np.sqrt(3.5) if start == "inflated" else 1.0)
+        draws = rng.uniform(size=(k, 3))
+        self.state[idx, kernel.X] = 0.0
+        self.state[idx, kernel.U] = noise * (2.0 * draws[:, 0] - 1.0)
+        self.state[idx, kernel.B] = b_start + noise * draws[:, 1]
+        self.state[idx, kernel.BDOT] = noise * (2.0 * draws[:, 2] - 1.0)
+        self.contact[idx] = False
+        self.time[idx] = 0.0
+        self.status[idx] = kernel.STATUS_VALID
+
+    # --- step -------------------------------------------------------------------------------
+    def step(self, actions: np.ndarray) -> StepQuantities:
+        """Hold psi = action * psi_max (actions already clipped to [-1, 1]) over one control step.
+
+        The returned arrays are overwritten by the next step; copy what you keep."""
+        self.excitation[:, kernel.E_OFFSET] = actions * self.psi_max
+        kernel.advance(
+            self.state,
+            self.contact,
+            self.time,
+            self.params_table,
+            self.excitation,
+            self.control_interval,
+            self.substeps,
+            self._means,
+            self._touched,
+            self.status,
+        )
+        return StepQuantities(self._means, self._touched, self.status)
+
+    def observations(self) -> np.ndarray:
+        """(N, 3) float32 [u, b, bdot]. The integrator never returns a state outside the valid range,
+        which is the observation box, so no clipping is needed (a test checks it)."""
+        return self.state[:, 1:4].astype(np.float32)

@@ -1,0 +1,280 @@
+"""SizeChangingSwimmer-v0: the Gymnasium environment, a thin shell over ``SwimmerBatch`` (N = 1)."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from . import integrate as kernel
+from .batch import DEFAULT_RESET_NOISE, START_STATES, StepQuantities, SwimmerBatch
+from .params import PARAM_NAMES, SwimmerParams
+
+REWARDS = ("speed", "efficiency")
+# Weight of the mean positive input power in the efficiency reward. Chosen so that both terms are
+# equal for the resonant gait: it is 1 / COT of psi = psi_max cos(omega_n t) in steady state
+# (COT = mean (psi bdot)^+ / mean u = 5.37e-3 with the defaults, from `benchmarks/reward_weight.py`), so
+# the cosine at omega_n scores 0 and a gait earns reward only by moving at a lower cost of transport.
+DEFAULT_ENERGY_COST_WEIGHT = 186.0
+DEFAULT_STEPS_PER_PERIOD = 16
+DEFAULT_SUBSTEPS = 8
+DEFAULT_MAX_EPISODE_STEPS = 32 * DEFAULT_STEPS_PER_PERIOD  # 32 natural periods
+RESET_OPTIONS = ("start", "noise")
+
+
+def resolve_params(params: SwimmerParams | None, overrides: dict[str, Any]) -> SwimmerParams:
+    """``params`` or the defaults, with keyword overrides named as the SwimmerParams fields."""
+    unknown = sorted(set(overrides) - set(PARAM_NAMES))
+    if unknown:
+        raise TypeError(
+            f"unknown SizeChangingSwimmer argument(s) {unknown}; model parameters are {list(PARAM_NAMES)}"
+        )
+    if params is not None:
+        if not isinstance(params, SwimmerParams):
+            raise TypeError(f"params must be a SwimmerParams, got {type(params).__name__}")
+        if overrides:
+            raise ValueError(f"pass either params=SwimmerParams(...) or parameter keywords, not both ({sorted(overrides)})")
+        return params
+    return SwimmerParams(**overrides)
+
+
+def check_reward_settings(reward: str, energy_cost_weight: float) -> None:
+    if reward not in REWARDS:
+        raise ValueError(f"reward must be one of {REWARDS}, got {reward!r}")
+    if not (isinstance(energy_cost_weight, (int, float)) and math.isfinite(energy_cost_weight) and energy_cost_weight >= 0):
+        raise ValueError(f"energy_cost_weight must be a finite number >= 0, got {energy_cost_weight!r}")
+
+
+def control_interval(params: SwimmerParams, steps_per_period: int) -> float:
+    if not (isinstance(steps_per_period, (int, np.integer)) and not isinstance(steps_per_period, bool) and steps_per_period >= 2):
+        raise ValueError(f"steps_per_period must be an integer >= 2, got {steps_per_period!r}")
+    return params.natural_period / int(steps_per_period)
+
+
+def check_actions(actions: Any, shape: tuple[int, ...]) -> np.ndarray:
+    """Validate and clip actions: right shape, finite; values outside [-1, 1] are clipped."""
+    if type(actions) is np.ndarray and actions.shape == shape == (1,):  # the common single-env case, fast
+        value = float(actions[0])
+        if math.isfinite(value):
+            return np.array([min(1.0, max(-1.0, value))])
+    try:
+        array = np.asarray(actions, dtype=np.float64)
+    except (TypeError, ValueError) as error:
+        raise ValueError(f"action must be a numeric array of shape {shape}, got {actions!r}") from error
+    if array.shape != shape:
+        raise ValueError(f"action must have shape {shape} (psi / psi_max in [-1, 1]), got shape {array.shape}")
+    if not np.all(np.isfinite(array)):
+        raise ValueError(f"action must be finite (psi / psi_max in [-1, 1]), got {actions!r}")
+    return np.clip(array, -1.0, 1.0)
+
+
+def rewards(quantities: StepQuantities, reward: str, energy_cost_weight: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(reward, reward_forward, reward_energy): forward is the mean speed over the step, energy the
+    weighted mean positive input power (reported for both rewards, subtracted only for 'efficiency')."""
+    forward = quantities.mean_speed
+    energy = energy_cost_weight * quantities.power_in_positive
+    total = forward - energy if reward == "efficiency" else forward
+    return total, forward, energy
+
+
+def step_info(batch: SwimmerBatch, quantities: StepQuantities, forward: np.ndarray, energy: np.ndarray, psi: np.ndarray, i: int) -> dict[str, Any]:
+    """The documented ``info`` of swimmer i after a step (means over the step, end values of t and x)."""
+    means = quantities.means[i].tolist()
+    info: dict[str, Any] = {
+        "t": float(batch.time[i]),
+        "x": float(batch.state[i, kernel.X]),
+        "psi": float(psi[i]),
+        "power_in": means[kernel.M_POWER_IN],
+        "power_in_positive": means[kernel.M_POSITIVE_POWER_IN],
+        "power_tow": means[kernel.M_POWER_TOW],
+        "thrust_jet": means[kernel.M_THRUST_JET],
+        "force_added_mass": means[kernel.M_FORCE_ADDED_MASS],
+        "force_drag": means[kernel.M_FORCE_DRAG],
+        "hull_contact": bool(quantities.hull_contact[i]),
+        "reward_forward": float(forward[i]),
+        "reward_energy": float(energy[i]),
+    }
+    status = int(quantities.status[i])
+    if status != kernel.STATUS_VALID:
+        info["termination_reason"] = kernel.STATUS_NAMES[status]
+    return info
+
+
+class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
+    r"""
+    ## Description
+
+    A soft, size-changing, jet-propelled swimmer (think squid or octopus): an elastic ellipsoidal shell of
+    fixed major semi-axis L and variable minor semi-axis B, filled with water. Shrinking jets water out of
+    a nozzle of area A_e and pushes the body forward (jet thrust plus the force of its shrinking added
+    mass); growing refills it through an opening at the centre of mass, without thrust. The model is the
+    analytic two-degree-of-freedom model of Weymouth & Giorgio-Serchi, "Analytic modeling of a
+    size-changing swimmer": translation speed u and minor semi-axis b, coupled through the jet thrust and
+    the added-mass variation, with the deformation driven by an excitation force psi (the action).
+    A rigid hull at the resting size b0 (on by default) stops deflation, as in the experimental vehicle.
+
+    All quantities are nondimensional: lengths in L, masses in rho L^3, time in 1/omega_n (the natural
+    frequency of the deformation mode in water, 1 by default, so a natural period is 2 pi). For the
+    paper's vehicle (L = 0.18 m) one time unit is 1/1.57125 s and u = 1 is 1.57125 body lengths per second.
+
+    ## Action Space
+
+    The action is a `ndarray` with shape `(1,)`: the excitation as a fraction of its bound, held constant
+    over the control step (zero-order hold). Values outside [-1, 1] are clipped; a non-finite or wrongly
+    shaped action raises `ValueError`.
+
+    | Num | Action                         | Min  | Max |
+    |-----|--------------------------------|------|-----|
+    | 0   | psi / psi_max (psi > 0 inflates)| -1.0 | 1.0 |
+
+    ## Observation Space
+
+    The observation is a `ndarray` with shape `(3,)`, dtype `float32`:
+
+    | Num | Observation                        | Min                         | Max              |
+    |-----|------------------------------------|-----------------------------|------------------|
+    | 0   | u, forward speed U / (L omega_n)   | -u_max                      | u_max            |
+    | 1   | b, minor semi-axis B / L           | b0 (hull on) or b_min (off) | 1                |
+    | 2   | bdot, rate of b                    | -bdot_max                   | bdot_max         |
+
+    b_min = sqrt(a_e / pi) (below it the cross-section is smaller than the nozzle); b = 1 is a sphere,
+    where the slender-body model ends; bdot_max = 2 omega_n (1 - b_min); u_max is twice the speed at
+    which drag balances the largest jet thrust at bdot_max (467 with the defaults). An episode that
+    would leave this box ends as terminated instead.
+
+    ## Rewards
+
+    * `reward="speed"` (default): the mean forward speed over the control step, displacement / dt.
+    * `reward="efficiency"`: the same minus `energy_cost_weight` times the mean positive input power
+      (psi bdot)^+ over the step. The default weight 186 = 1 / COT of the resonant cosine gait, so that
+      gait scores 0 and positive reward means a lower cost of transport than it.
+
+    Both terms are in `info` (`reward_forward`, `reward_energy`) whichever reward is used.
+
+    ## Starting State
+
+    `options={"start": "rest"}` (default): b = b0, u = bdot = 0; `"inflated"`: b = b0 sqrt(3.5), the
+    paper's 3.5 times the resting internal mass. Seeded noise is added: b += noise U(0, 1),
+    u and bdot += noise U(-1, 1), with `options={"noise": ...}` (default 1e-3, at most 0.01).
+
+    ## Episode End
+
+    * Truncation: after 512 steps (32 natural periods at the default 16 steps per period), set by
+      `max_episode_steps` in the registration (pass `max_episode_steps=` to `gymnasium.make`; change it
+      with `steps_per_period` to keep 32 periods).
+    * Termination: the state would leave the model's valid range (only reachable with the hull off, or
+      with extreme parameters): b <= b_min, b >= 1, |bdot| > bdot_max or |u| > u_max. The last valid
+      state is returned and `info["termination_reason"]` says which bound.
+
+    ## Arguments
+
+    | Argument             | Default          | Meaning                                                        |
+    |----------------------|------------------|----------------------------------------------------------------|
+    | `reward`             | `"speed"`        | `"speed"` or `"efficiency"`                                   |
+    | `energy_cost_weight` | 186.0            | weight of the mean positive input power (efficiency reward)    |
+    | `steps_per_period`   | 16               | control steps per natural period; dt = 2 pi / omega_n / this   |
+    | `substeps`           | 8                | RK4 sub-steps per control step                                 |
+    | `params`             | `None`           | a `SwimmerParams`; or pass its fields as keywords:             |
+    | `b0`                 | 0.2              | resting minor semi-axis B0 / L                                 |
+    | `exit_area`          | 0.05             | nozzle area A_e / L^2, < pi b0^2                               |
+    | `drag_coefficient`   | 0.05             | C_D                                                            |
+    | `friction_factor`    | 0.25             | C_F (Darcy friction factor of the internal flow)              |
+    | `stiffness`          | m_b (16.13)      | k_s; the default makes omega_n = 1                             |
+    | `psi_max`            | 0.025 k_s        | excitation bound (the paper's amplitude)                      |
+    | `hull`               | `True`           | rigid hull at b = b0                                           |
+    | `body_length`        | 0.18             | L in metres (reporting only)                                  |
+    | `natural_frequency_rad_s` | 1.57125     | the time unit in rad/s (reporting only)                       |
+    | `render_mode`        | `None`           | `"rgb_array"`                                                  |
+
+    ## Version History
+
+    * v0: initial version.
+    """
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": DEFAULT_STEPS_PER_PERIOD}
+
+    def __init__(
+        self,
+        render_mode: str | None = None,
+        reward: str = "speed",
+        energy_cost_weight: float = DEFAULT_ENERGY_COST_WEIGHT,
+        steps_per_period: int = DEFAULT_STEPS_PER_PERIOD,
+        substeps: int = DEFAULT_SUBSTEPS,
+        params: SwimmerParams | None = None,
+        **param_overrides: Any,
+    ) -> None:
+        self.params = resolve_params(params, param_overrides)
+        check_reward_settings(reward, energy_cost_weight)
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode must be None or one of {self.metadata['render_modes']}, got {render_mode!r}")
+        self.reward = reward
+        self.energy_cost_weight = float(energy_cost_weight)
+        self.steps_per_period = int(steps_per_period)
+        self.dt = control_interval(self.params, steps_per_period)
+        self.render_mode = render_mode
+        self._batch = SwimmerBatch(self.params, 1, self.dt, substeps)
+        self.substeps = self._batch.substeps
+        self.observation_space = spaces.Box(self._batch.observation_low[0], self._batch.observation_high[0], dtype=np.float32)
+        self.action_space = spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float32)
+        self._last_psi = 0.0
+        self._last_info: dict[str, Any] = {}
+        self._renderer = None
+
+    @property
+    def state(self) -> np.ndarray:
+        """[x, u, b, bdot] in float64 (a copy)."""
+        return self._batch.state[0].copy()
+
+    @property
+    def time(self) -> float:
+        return float(self._batch.time[0])
+
+    @property
+    def on_hull(self) -> bool:
+        return bool(self._batch.contact[0])
+
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[np.ndarray, dict[str, Any]]:
+        super().reset(seed=seed)
+        options = dict(options or {})
+        unknown = sorted(set(options) - set(RESET_OPTIONS))
+        if unknown:
+            raise ValueError(f"unknown reset option(s) {unknown}; allowed: {list(RESET_OPTIONS)}")
+        start = options.get("start", "rest")
+        if start not in START_STATES:
+            raise ValueError(f"options['start'] must be one of {START_STATES}, got {start!r}")
+        self._batch.reset(slice(None), self.np_random, start=start, noise=options.get("noise", DEFAULT_RESET_NOISE))
+        self._last_psi = 0.0
+        self._last_info = {"t": 0.0, "x": 0.0, "psi": 0.0, "hull_contact": False}
+        return self._batch.observations()[0], dict(self._last_info)
+
+    def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
+        actions = check_actions(action, (1,))
+        quantities = self._batch.step(actions)
+        total, forward, energy = rewards(quantities, self.reward, self.energy_cost_weight)
+        psi = actions * self._batch.psi_max
+        info = step_info(self._batch, quantities, forward, energy, psi, 0)
+        terminated = int(quantities.status[0]) != kernel.STATUS_VALID
+        self._last_psi = float(psi[0])
+        self._last_info = info
+        return self._batch.observations()[0], float(total[0]), terminated, False, info
+
+    def render(self) -> np.ndarray | None:
+        if self.render_mode is None:
+            gym.logger.warn(
+                "You are calling render method without specifying any render mode. "
+                'Set render_mode="rgb_array" at initialisation, e.g. gymnasium.make("SizeChangingSwimmer-v0", render_mode="rgb_array")'
+            )
+            return None
+        from .render import SwimmerRenderer
+
+        if self._renderer is None:
+            self._renderer = SwimmerRenderer(self.params)
+        return self._renderer.draw(self.state, self.time, self._last_psi, self.on_hull)
+
+    def close(self) -> None:
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None

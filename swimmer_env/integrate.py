@@ -1,0 +1,425 @@
+"""Fixed-step RK4 integrator with located events, over a batch of swimmers.
+
+One call of :func:`advance` moves N swimmers (N = 1 for the environment) by the same duration, in
+``n_substeps`` equal RK4 sub-steps. Inside a sub-step three events are located to round-off on the RK4
+flow (safeguarded Newton on the step fraction), and the sub-step is split there:
+
+* jet switch: bdot changes sign. The jet (tau ~ bdot^2 only while deflating) and the quadratic damping
+  (|bdot| bdot) are not smooth at bdot = 0; integrating across it would drop RK4 to low order, so each
+  smooth piece is integrated with a fixed ``direction`` and the switch is an event.
+* hull contact (hull on): b reaches b0 from above. Perfectly inelastic: bdot -> 0; the membrane stays
+  on the hull while the net push at b0 (which is psi) is inward or zero, and lifts off when it is outward.
+* lift-off under a time-varying excitation: psi(t) turns outward while on the hull.
+
+After each sub-step the state is checked against the model's valid range (b_min < b < b_max,
+|bdot| <= bdot_max, |u| <= u_max, all finite). A swimmer that leaves it is put back to the start of that
+sub-step, gets a non-zero ``status`` and is not advanced again: no state outside the range is returned.
+
+Arrays (N = number of swimmers):
+    state       (N, 4) float64  x, u, b, bdot                                        in/out
+    contact     (N,)   bool     membrane resting on the hull                          in/out
+    time        (N,)   float64  time of each swimmer (the excitation is psi(time))    in/out
+    params      (N, N_PARAMS)   see the P_* columns and :func:`params_row`
+    excitation  (N, 4)          offset, amplitude, frequency, phase of psi(t)
+    means       (N, N_MEANS) out: means over the call (M_* columns: mean speed, powers, forces) and the
+                                time actually advanced (M_ELAPSED, less than duration if status != 0);
+                                all means are 0 where nothing was advanced
+    touched     (N,)   bool     out: on or hit the hull at any time during the call
+    status      (N,)   int64    in/out: 0 valid; STATUS_* otherwise (swimmers with status != 0 are skipped)
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit, prange
+
+from .dynamics import (
+    added_mass_force,
+    deformation_acceleration,
+    drag_force,
+    excitation,
+    jet_thrust,
+    towing_power,
+    translation_inertia,
+)
+from .params import SwimmerParams
+
+# state columns
+X, U, B, BDOT = 0, 1, 2, 3
+# params columns
+(
+    P_B0,
+    P_INVERSE_EXIT_AREA,
+    P_DRAG_COEFFICIENT,
+    P_FRICTION_FACTOR,
+    P_STIFFNESS,
+    P_DEFORMATION_INERTIA,
+    P_HULL,
+    P_MIN_MINOR_AXIS,
+    P_MAX_MINOR_AXIS,
+    P_MAX_DEFORMATION_RATE,
+    P_MAX_SPEED,
+) = range(11)
+N_PARAMS = 11
+# excitation columns
+E_OFFSET, E_AMPLITUDE, E_FREQUENCY, E_PHASE = range(4)
+# integral columns (time integrals over the call)
+(
+    I_WORK_IN,  # int psi bdot dt
+    I_POSITIVE_WORK_IN,  # int (psi bdot)^+ dt
+    I_TOWING_WORK,  # int P_tow dt
+    I_JET_IMPULSE,  # int tau dt
+    I_ADDED_MASS_IMPULSE,  # int -2 pi b^2 bdot u dt
+    I_DRAG_IMPULSE,  # int drag dt
+) = range(6)
+N_INTEGRALS = 6
+# means columns: the mean speed, then the integrals divided by the elapsed time, then the elapsed time
+M_SPEED = 0
+M_POWER_IN, M_POSITIVE_POWER_IN, M_POWER_TOW, M_THRUST_JET, M_FORCE_ADDED_MASS, M_FORCE_DRAG = range(1, 7)
+M_ELAPSED = 7
+N_MEANS = 8
+N_Y = 4 + N_INTEGRALS  # integrated vector: state then integrals
+
+STATUS_VALID = 0
+STATUS_BELOW_MIN_MINOR_AXIS = 1
+STATUS_ABOVE_MAX_MINOR_AXIS = 2
+STATUS_DEFORMATION_RATE_OUT_OF_RANGE = 3
+STATUS_SPEED_OUT_OF_RANGE = 4
+STATUS_NON_FINITE = 5
+STATUS_NAMES = {
+    STATUS_VALID: "valid",
+    STATUS_BELOW_MIN_MINOR_AXIS: "b_below_min: cross-section smaller than the nozzle (b <= sqrt(a_e/pi))",
+    STATUS_ABOVE_MAX_MINOR_AXIS: "b_above_max: body no longer a slender prolate ellipsoid (b >= 1)",
+    STATUS_DEFORMATION_RATE_OUT_OF_RANGE: "bdot_out_of_range: |bdot| above the model's bound",
+    STATUS_SPEED_OUT_OF_RANGE: "speed_out_of_range: |u| above the model's bound",
+    STATUS_NON_FINITE: "non_finite: the state is not finite",
+}
+
+EVENT_NONE, EVENT_SWITCH, EVENT_HULL, EVENT_LIFT_OFF = 0, 1, 2, 3
+MAX_EVENTS_PER_SUBSTEP = 8
+
+
+def params_row(params: SwimmerParams) -> np.ndarray:
+    """The P_* column vector of one parameter set."""
+    row = np.empty(N_PARAMS)
+    row[P_B0] = params.b0
+    row[P_INVERSE_EXIT_AREA] = 1.0 / params.exit_area
+    row[P_DRAG_COEFFICIENT] = params.drag_coefficient
+    row[P_FRICTION_FACTOR] = params.friction_factor
+    row[P_STIFFNESS] = params.stiffness
+    row[P_DEFORMATION_INERTIA] = params.deformation_inertia
+    row[P_HULL] = 1.0 if params.hull else 0.0
+    row[P_MIN_MINOR_AXIS] = params.min_minor_axis
+    row[P_MAX_MINOR_AXIS] = params.max_minor_axis
+    row[P_MAX_DEFORMATION_RATE] = params.max_deformation_rate
+    row[P_MAX_SPEED] = params.max_speed
+    return row
+
+
+@njit(cache=True)
+def _psi(t, e):
+    return excitation(t, e[E_OFFSET], e[E_AMPLITUDE], e[E_FREQUENCY], e[E_PHASE])
+
+
+@njit(cache=True)
+def _rhs(t, y, out, direction, on_hull, p, e):
+    """dy/dt on one smooth piece (fixed direction and contact state)."""
+    u = y[U]
+    b = y[B]
+    bdot = 0.0 if on_hull else y[BDOT]
+    psi = _psi(t, e)
+    jet = jet_thrust(b, bdot, p[P_INVERSE_EXIT_AREA], direction < 0.0)
+    f_added_mass = added_mass_force(b, bdot, u)
+    f_drag = drag_force(b, u, p[P_DRAG_COEFFICIENT])
+    out[X] = u
+    out[U] = (jet + f_added_mass + f_drag) / translation_inertia(b)
+    if on_hull:
+        out[B] = 0.0
+        out[BDOT] = 0.0
+    else:
+        out[B] = bdot
+        out[BDOT] = deformation_acceleration(
+            b,
+            bdot,
+            psi,
+            p[P_B0],
+            p[P_FRICTION_FACTOR],
+            p[P_STIFFNESS],
+            p[P_DEFORMATION_INERTIA],
+            direction,
+        )
+    power_in = psi * bdot
+    out[4 + I_WORK_IN] = power_in
+    # (psi bdot)^+ with the sign of bdot taken from the piece's direction, so it is smooth in a piece
+    out[4 + I_POSITIVE_WORK_IN] = power_in if psi * direction > 0.0 else 0.0
+    out[4 + I_TOWING_WORK] = towing_power(u, p[P_B0], p[P_DRAG_COEFFICIENT])
+    out[4 + I_JET_IMPULSE] = jet
+    out[4 + I_ADDED_MASS_IMPULSE] = f_added_mass
+    out[4 + I_DRAG_IMPULSE] = f_drag
+
+
+@njit(cache=True)
+def _rk4(t, y, h, direction, on_hull, p, e, out, k1, k2, k3, k4, tmp):
+    """One classical RK4 step of size h from (t, y) into out."""
+    n = y.shape[0]
+    _rhs(t, y, k1, direction, on_hull, p, e)
+    for i in range(n):
+        tmp[i] = y[i] + 0.5 * h * k1[i]
+    _rhs(t + 0.5 * h, tmp, k2, direction, on_hull, p, e)
+    for i in range(n):
+        tmp[i] = y[i] + 0.5 * h * k2[i]
+    _rhs(t + 0.5 * h, tmp, k3, direction, on_hull, p, e)
+    for i in range(n):
+        tmp[i] = y[i] + h * k3[i]
+    _rhs(t + h, tmp, k4, direction, on_hull, p, e)
+    for i in range(n):
+        out[i] = y[i] + (h / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+
+
+@njit(cache=True)
+def _direction(t, y, on_hull, p, e):
+    """Sign of bdot on the piece that starts at (t, y); at bdot = 0 the sign of b''."""
+    if on_hull:
+        return 1.0
+    if y[BDOT] < 0.0:
+        return -1.0
+    if y[BDOT] > 0.0:
+        return 1.0
+    acc = _psi(t, e) - p[P_STIFFNESS] * (y[B] - p[P_B0])
+    return -1.0 if acc < 0.0 else 1.0
+
+
+@njit(cache=True)
+def _event_value(kind, t, y, p, e):
+    if kind == EVENT_SWITCH:
+        return y[BDOT]
+    if kind == EVENT_HULL:
+        return y[B] - p[P_B0]
+    return _psi(t, e)  # EVENT_LIFT_OFF
+
+
+@njit(cache=True)
+def _locate(kind, t, y0, h, g0, g1, direction, on_hull, p, e, out, k1, k2, k3, k4, tmp, deriv):
+    """Fraction theta in (0, 1] of the step h where the event function crosses zero on the RK4 flow.
+
+    Safeguarded Newton on g(theta) = event(RK4(y0, theta h)), bracket [0, 1] kept, bisection fallback.
+    Leaves the RK4 state at the returned fraction in ``out``.
+    """
+    lo, hi = 0.0, 1.0
+    glo = g0
+    theta = g0 / (g0 - g1)  # linear interpolation as the start
+    for _ in range(40):
+        _rk4(t, y0, theta * h, direction, on_hull, p, e, out, k1, k2, k3, k4, tmp)
+        g = _event_value(kind, t + theta * h, out, p, e)
+        if g == 0.0:
+            return theta
+        if (g > 0.0) == (glo > 0.0):
+            lo, glo = theta, g
+        else:
+            hi = theta
+        # dg/dtheta = h dg/dt
+        _rhs(t + theta * h, out, deriv, direction, on_hull, p, e)
+        if kind == EVENT_SWITCH:
+            slope = deriv[BDOT] * h
+        elif kind == EVENT_HULL:
+            slope = deriv[B] * h
+        else:
+            dt = 1e-7 * h
+            slope = (_psi(t + theta * h + dt, e) - _psi(t + theta * h - dt, e)) / (2 * dt) * h
+        new_theta = theta - g / slope if slope != 0.0 else -1.0
+        if not (lo < new_theta < hi):
+            new_theta = 0.5 * (lo + hi)
+        if abs(new_theta - theta) < 1e-13 or hi - lo < 1e-13:
+            theta = new_theta
+            break
+        theta = new_theta
+    _rk4(t, y0, theta * h, direction, on_hull, p, e, out, k1, k2, k3, k4, tmp)
+    return theta
+
+
+@njit(cache=True)
+def _check_valid(y, p):
+    b = y[B]
+    for i in range(4):
+        if not np.isfinite(y[i]):
+            return STATUS_NON_FINITE
+    if b <= p[P_MIN_MINOR_AXIS]:
+        return STATUS_BELOW_MIN_MINOR_AXIS
+    if b >= p[P_MAX_MINOR_AXIS]:
+        return STATUS_ABOVE_MAX_MINOR_AXIS
+    if abs(y[BDOT]) > p[P_MAX_DEFORMATION_RATE]:
+        return STATUS_DEFORMATION_RATE_OUT_OF_RANGE
+    if abs(y[U]) > p[P_MAX_SPEED]:
+        return STATUS_SPEED_OUT_OF_RANGE
+    return STATUS_VALID
+
+
+@njit(cache=True)
+def _settle_on_hull(t, y, on_hull, p, e):
+    """Contact state at the start of a piece: land on the hull, stay, or lift off."""
+    if p[P_HULL] == 0.0:
+        return False
+    if on_hull:
+        return _psi(t, e) <= 0.0
+    if y[B] <= p[P_B0] and y[BDOT] <= 0.0:
+        y[B] = p[P_B0]
+        y[BDOT] = 0.0
+        return _psi(t, e) <= 0.0
+    return False
+
+
+@njit(cache=True)
+def _advance_one(y, on_hull, t, duration, n_substeps, p, e, work):
+    """Advance one swimmer; returns (on_hull, t, elapsed, touched, status). y holds state + integrals."""
+    out = work[0]
+    k1 = work[1]
+    k2 = work[2]
+    k3 = work[3]
+    k4 = work[4]
+    tmp = work[5]
+    deriv = work[6]
+    y_start = work[7]
+    full = work[8]
+    candidate = work[9]
+    h = duration / n_substeps
+    t_start = t
+    hull = p[P_HULL] != 0.0
+    touched = on_hull
+    for step in range(n_substeps):
+        for i in range(N_Y):
+            y_start[i] = y[i]
+        t_substep = t
+        contact_substep = on_hull
+        remaining = h
+        t_end = t_start + (step + 1) * h
+        lifted = False
+        for _ in range(MAX_EVENTS_PER_SUBSTEP):
+            if not lifted:  # just after a located lift-off psi may be -1e-17: do not land again
+                on_hull = _settle_on_hull(t, y, on_hull, p, e)
+            lifted = False
+            touched = touched or on_hull
+            direction = _direction(t, y, on_hull, p, e)
+            _rk4(t, y, remaining, direction, on_hull, p, e, full, k1, k2, k3, k4, tmp)
+            kind = EVENT_NONE
+            theta = 1.0
+            if on_hull:
+                g1 = _psi(t + remaining, e)
+                if g1 > 0.0:
+                    kind = EVENT_LIFT_OFF
+                    g0 = _psi(t, e)
+                    theta = _locate(kind, t, y, remaining, g0, g1, direction, on_hull, p, e, out, k1, k2, k3, k4, tmp, deriv)
+            else:
+                if direction * full[BDOT] < 0.0:
+                    kind = EVENT_SWITCH
+                    theta = _locate(
+                        kind, t, y, remaining, y[BDOT], full[BDOT], direction, on_hull, p, e, out, k1, k2, k3, k4, tmp, deriv
+                    )
+                if hull and full[B] < p[P_B0]:
+                    theta_hull = _locate(
+                        EVENT_HULL,
+                        t,
+                        y,
+                        remaining,
+                        y[B] - p[P_B0],
+                        full[B] - p[P_B0],
+                        direction,
+                        on_hull,
+                        p,
+                        e,
+                        candidate,
+                        k1,
+                        k2,
+                        k3,
+                        k4,
+                        tmp,
+                        deriv,
+                    )
+                    if kind == EVENT_NONE or theta_hull < theta:
+                        kind = EVENT_HULL
+                        theta = theta_hull
+                        for i in range(N_Y):
+                            out[i] = candidate[i]
+            if kind == EVENT_NONE:
+                for i in range(N_Y):
+                    y[i] = full[i]
+                t = t_end
+                break
+            for i in range(N_Y):
+                y[i] = out[i]
+            t = t + theta * remaining
+            remaining = t_end - t
+            if kind == EVENT_SWITCH:
+                y[BDOT] = 0.0
+            elif kind == EVENT_HULL:
+                y[B] = p[P_B0]
+                y[BDOT] = 0.0
+                on_hull = _psi(t, e) <= 0.0
+                touched = True
+            else:  # lift-off
+                on_hull = False
+                lifted = True
+            if remaining <= 1e-14 * h:
+                t = t_end
+                break
+        else:
+            # pathological number of events in one sub-step: finish it without event handling
+            for i in range(N_Y):
+                y[i] = full[i]
+            t = t_end
+        status = _check_valid(y, p)
+        if status != STATUS_VALID:
+            for i in range(N_Y):
+                y[i] = y_start[i]
+            return contact_substep, t_substep, t_substep - t_start, touched, status
+    return on_hull, t, t - t_start, touched, STATUS_VALID
+
+
+def _advance_impl(state, contact, time, params, excitation_table, duration, n_substeps, means, touched, status):
+    n = state.shape[0]
+    for k in prange(n):
+        for j in range(N_MEANS):
+            means[k, j] = 0.0
+        if status[k] != STATUS_VALID:
+            touched[k] = False
+            continue
+        work = np.empty((10, N_Y))
+        y = np.zeros(N_Y)
+        for j in range(4):
+            y[j] = state[k, j]
+        on_hull, t, dt, hit, st = _advance_one(
+            y, contact[k], time[k], duration, n_substeps, params[k], excitation_table[k], work
+        )
+        if dt > 0.0:
+            means[k, M_SPEED] = (y[X] - state[k, X]) / dt
+            for j in range(N_INTEGRALS):
+                means[k, 1 + j] = y[4 + j] / dt
+        means[k, M_ELAPSED] = dt
+        for j in range(4):
+            state[k, j] = y[j]
+        contact[k] = on_hull
+        time[k] = t
+        touched[k] = hit
+        status[k] = st
+
+
+_advance_serial = njit(cache=True)(_advance_impl)
+_advance_parallel = njit(cache=True, parallel=True)(_advance_impl)
+
+PARALLEL_THRESHOLD = 256
+
+
+def advance(
+    state: np.ndarray,
+    contact: np.ndarray,
+    time: np.ndarray,
+    params: np.ndarray,
+    excitation_table: np.ndarray,
+    duration: float,
+    n_substeps: int,
+    means: np.ndarray,
+    touched: np.ndarray,
+    status: np.ndarray,
+) -> None:
+    """Advance every swimmer by ``duration`` in place (see the module docstring for the arrays)."""
+    kernel = _advance_parallel if state.shape[0] >= PARALLEL_THRESHOLD else _advance_serial
+    kernel(state, contact, time, params, excitation_table, float(duration), int(n_substeps), means, touched, status)
