@@ -12,7 +12,7 @@ from gymnasium.envs.registration import register, registry
 from .env import DEFAULT_ENERGY_COST_WEIGHT, DEFAULT_MAX_EPISODE_STEPS, SizeChangingSwimmerEnv
 from .params import SwimmerParams
 
-__all__ = ["SizeChangingSwimmerEnv", "SwimmerParams", "DEFAULT_ENERGY_COST_WEIGHT", "ENV_ID"]
+__all__ = ["DEFAULT_ENERGY_COST_WEIGHT", "ENV_ID", "SizeChangingSwimmerEnv", "SwimmerParams"]
 __version__ = "0.1.0"
 
 ENV_ID = "SizeChangingSwimmer-v0"

@@ -8,6 +8,7 @@ line of physics, reward and reset logic.
 from __future__ import annotations
 
 from collections.abc import Sequence
+
 import numpy as np
 
 from . import integrate as kernel

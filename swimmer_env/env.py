@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import Any, ClassVar
 
 import gymnasium as gym
 import numpy as np
@@ -29,14 +29,14 @@ def resolve_params(params: SwimmerParams | None, overrides: dict[str, Any]) -> S
     """``params`` or the defaults, with keyword overrides named as the SwimmerParams fields."""
     unknown = sorted(set(overrides) - set(PARAM_NAMES))
     if unknown:
-        raise TypeError(
-            f"unknown SizeChangingSwimmer argument(s) {unknown}; model parameters are {list(PARAM_NAMES)}"
-        )
+        raise TypeError(f"unknown SizeChangingSwimmer argument(s) {unknown}; model parameters are {list(PARAM_NAMES)}")
     if params is not None:
         if not isinstance(params, SwimmerParams):
             raise TypeError(f"params must be a SwimmerParams, got {type(params).__name__}")
         if overrides:
-            raise ValueError(f"pass either params=SwimmerParams(...) or parameter keywords, not both ({sorted(overrides)})")
+            raise ValueError(
+                f"pass either params=SwimmerParams(...) or parameter keywords, not both ({sorted(overrides)})"
+            )
         return params
     return SwimmerParams(**overrides)
 
@@ -44,12 +44,18 @@ def resolve_params(params: SwimmerParams | None, overrides: dict[str, Any]) -> S
 def check_reward_settings(reward: str, energy_cost_weight: float) -> None:
     if reward not in REWARDS:
         raise ValueError(f"reward must be one of {REWARDS}, got {reward!r}")
-    if not (isinstance(energy_cost_weight, (int, float)) and math.isfinite(energy_cost_weight) and energy_cost_weight >= 0):
+    if not (
+        isinstance(energy_cost_weight, (int, float)) and math.isfinite(energy_cost_weight) and energy_cost_weight >= 0
+    ):
         raise ValueError(f"energy_cost_weight must be a finite number >= 0, got {energy_cost_weight!r}")
 
 
 def control_interval(params: SwimmerParams, steps_per_period: int) -> float:
-    if not (isinstance(steps_per_period, (int, np.integer)) and not isinstance(steps_per_period, bool) and steps_per_period >= 2):
+    if not (
+        isinstance(steps_per_period, (int, np.integer))
+        and not isinstance(steps_per_period, bool)
+        and steps_per_period >= 2
+    ):
         raise ValueError(f"steps_per_period must be an integer >= 2, got {steps_per_period!r}")
     return params.natural_period / int(steps_per_period)
 
@@ -71,7 +77,9 @@ def check_actions(actions: Any, shape: tuple[int, ...]) -> np.ndarray:
     return np.clip(array, -1.0, 1.0)
 
 
-def rewards(quantities: StepQuantities, reward: str, energy_cost_weight: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def rewards(
+    quantities: StepQuantities, reward: str, energy_cost_weight: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(reward, reward_forward, reward_energy): forward is the mean speed over the step, energy the
     weighted mean positive input power (reported for both rewards, subtracted only for 'efficiency')."""
     forward = quantities.mean_speed
@@ -80,7 +88,9 @@ def rewards(quantities: StepQuantities, reward: str, energy_cost_weight: float) 
     return total, forward, energy
 
 
-def step_info(batch: SwimmerBatch, quantities: StepQuantities, forward: np.ndarray, energy: np.ndarray, psi: np.ndarray, i: int) -> dict[str, Any]:
+def step_info(
+    batch: SwimmerBatch, quantities: StepQuantities, forward: np.ndarray, energy: np.ndarray, psi: np.ndarray, i: int
+) -> dict[str, Any]:
     """The documented ``info`` of swimmer i after a step (means over the step, end values of t and x)."""
     means = quantities.means[i].tolist()
     info: dict[str, Any] = {
@@ -194,7 +204,7 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
     * v0: initial version.
     """
 
-    metadata = {"render_modes": ["rgb_array"], "render_fps": DEFAULT_STEPS_PER_PERIOD}
+    metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array"], "render_fps": DEFAULT_STEPS_PER_PERIOD}
 
     def __init__(
         self,
@@ -217,7 +227,9 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
         self.render_mode = render_mode
         self._batch = SwimmerBatch(self.params, 1, self.dt, substeps)
         self.substeps = self._batch.substeps
-        self.observation_space = spaces.Box(self._batch.observation_low[0], self._batch.observation_high[0], dtype=np.float32)
+        self.observation_space = spaces.Box(
+            self._batch.observation_low[0], self._batch.observation_high[0], dtype=np.float32
+        )
         self.action_space = spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float32)
         self._last_psi = 0.0
         self._last_info: dict[str, Any] = {}
@@ -236,7 +248,9 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
     def on_hull(self) -> bool:
         return bool(self._batch.contact[0])
 
-    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[np.ndarray, dict[str, Any]]:
+    def reset(
+        self, *, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[np.ndarray, dict[str, Any]]:
         super().reset(seed=seed)
         options = dict(options or {})
         unknown = sorted(set(options) - set(RESET_OPTIONS))

@@ -307,12 +307,30 @@ def _advance_one(y, on_hull, t, duration, n_substeps, p, e, work):
                 if g1 > 0.0:
                     kind = EVENT_LIFT_OFF
                     g0 = _psi(t, e)
-                    theta = _locate(kind, t, y, remaining, g0, g1, direction, on_hull, p, e, out, k1, k2, k3, k4, tmp, deriv)
+                    theta = _locate(
+                        kind, t, y, remaining, g0, g1, direction, on_hull, p, e, out, k1, k2, k3, k4, tmp, deriv
+                    )
             else:
                 if direction * full[BDOT] < 0.0:
                     kind = EVENT_SWITCH
                     theta = _locate(
-                        kind, t, y, remaining, y[BDOT], full[BDOT], direction, on_hull, p, e, out, k1, k2, k3, k4, tmp, deriv
+                        kind,
+                        t,
+                        y,
+                        remaining,
+                        y[BDOT],
+                        full[BDOT],
+                        direction,
+                        on_hull,
+                        p,
+                        e,
+                        out,
+                        k1,
+                        k2,
+                        k3,
+                        k4,
+                        tmp,
+                        deriv,
                     )
                 if hull and full[B] < p[P_B0]:
                     theta_hull = _locate(

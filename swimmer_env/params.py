@@ -27,9 +27,7 @@ DEFAULT_NATURAL_FREQUENCY_RAD_S = 1.57125
 
 def deformation_inertia_from_exit_location(exit_location: float) -> float:
     """Internal-flow added inertia of the deformation mode, I_f / (rho L^3) (paper eq. 12)."""
-    return (16.0 / 9.0) * math.pi * (
-        2.0 * math.log(2.0 / (1.0 - exit_location)) + exit_location - 34.0 / 15.0
-    )
+    return (16.0 / 9.0) * math.pi * (2.0 * math.log(2.0 / (1.0 - exit_location)) + exit_location - 34.0 / 15.0)
 
 
 def friction_factor_from_reynolds(reynolds: float, exit_location: float) -> float:

@@ -13,9 +13,11 @@ from scipy.integrate import solve_ivp
 from .params import SwimmerParams
 
 
-def reference_rhs(t: float, y: np.ndarray, params: SwimmerParams, psi: Callable[[float], float], on_hull: bool) -> np.ndarray:
+def reference_rhs(
+    t: float, y: np.ndarray, params: SwimmerParams, psi: Callable[[float], float], on_hull: bool
+) -> np.ndarray:
     """d/dt [x, u, b, bdot] of paper eqs. 1, 2, 6, 12, 15 (bdot frozen at 0 on the hull)."""
-    x, u, b, bdot = y
+    _x, u, b, bdot = y
     if on_hull:
         bdot = 0.0
     m_u = 2.0 / 3.0 * math.pi * b**2 * (2.0 + b)
@@ -66,7 +68,7 @@ def reference_solve(
             # the sign of bdot on this piece; at bdot = 0 the sign of the acceleration
             sign = np.sign(y[3]) or np.sign(psi(t0) - params.stiffness * (y[2] - params.b0)) or 1.0
 
-            def switch(t, yy, *_, sign=sign):
+            def switch(t, yy, *_, sign=sign, t0=t0):
                 return yy[3] if abs(t - t0) > 1e-14 else sign * 1e-300
 
             switch.terminal, switch.direction = True, -sign

@@ -16,8 +16,8 @@ class SwimmerRenderer:
         import matplotlib
 
         matplotlib.use("Agg", force=False)
-        from matplotlib.figure import Figure
         from matplotlib.backends.backend_agg import FigureCanvasAgg
+        from matplotlib.figure import Figure
         from matplotlib.patches import Ellipse, Polygon
 
         self.params = params

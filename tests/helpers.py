@@ -1,0 +1,39 @@
+"""Small helpers shared by the tests: run the kernel for one swimmer."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from swimmer_env import integrate as kernel
+from swimmer_env.params import SwimmerParams
+
+
+def kernel_run(
+    params: SwimmerParams,
+    y0,
+    duration: float,
+    substeps: int,
+    excitation=(0.0, 0.0, 0.0, 0.0),
+    on_hull: bool = False,
+    t0: float = 0.0,
+):
+    """Advance one swimmer by ``duration``; returns (state, on_hull, status, means, touched)."""
+    state = np.array([y0], dtype=float)
+    contact = np.array([on_hull])
+    time = np.array([t0])
+    means = np.zeros((1, kernel.N_MEANS))
+    touched = np.zeros(1, dtype=bool)
+    status = np.zeros(1, dtype=np.int64)
+    kernel.advance(
+        state,
+        contact,
+        time,
+        kernel.params_row(params)[None],
+        np.array([excitation], dtype=float),
+        duration,
+        substeps,
+        means,
+        touched,
+        status,
+    )
+    return state[0], bool(contact[0]), int(status[0]), means[0], bool(touched[0])

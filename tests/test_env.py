@@ -1,0 +1,221 @@
+import math
+import subprocess
+import sys
+import warnings
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env as gym_check_env
+
+import swimmer_env
+from swimmer_env import SizeChangingSwimmerEnv, SwimmerParams
+
+INFO_KEYS = {
+    "t",
+    "x",
+    "psi",
+    "power_in",
+    "power_in_positive",
+    "power_tow",
+    "thrust_jet",
+    "force_added_mass",
+    "force_drag",
+    "hull_contact",
+    "reward_forward",
+    "reward_energy",
+}
+
+
+def rollout(env, actions, seed=0, options=None):
+    obs, _ = env.reset(seed=seed, options=options)
+    out = [obs]
+    infos = []
+    rewards = []
+    for a in actions:
+        obs, r, term, trunc, info = env.step(np.array([a], dtype=np.float32))
+        out.append(obs)
+        rewards.append(r)
+        infos.append(info)
+        if term or trunc:
+            break
+    return np.array(out), np.array(rewards), infos
+
+
+def test_gymnasium_checker_passes_without_warnings():
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        env = gym.make("SizeChangingSwimmer-v0", render_mode="rgb_array")
+        gym_check_env(env.unwrapped)
+        env.close()
+
+
+def test_sb3_checker_passes_without_warnings():
+    sb3_checker = pytest.importorskip("stable_baselines3.common.env_checker")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        sb3_checker.check_env(gym.make("SizeChangingSwimmer-v0"), warn=True)
+
+
+def test_make_without_prior_import_and_without_torch():
+    code = (
+        "import sys; sys.modules['torch'] = None; sys.modules['stable_baselines3'] = None\n"
+        "import gymnasium as gym, numpy as np\n"
+        "env = gym.make('swimmer_env:SizeChangingSwimmer-v0')\n"
+        "env.reset(seed=1); obs, r, *_ = env.step(np.array([1.0], dtype=np.float32))\n"
+        "assert np.isfinite(r) and obs.shape == (3,)\n"
+        "print('ok', env.spec.max_episode_steps)\n"
+    )
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.split() == ["ok", "512"]
+
+
+def test_spaces_and_control_interval():
+    env = gym.make("SizeChangingSwimmer-v0")
+    assert env.action_space == gym.spaces.Box(-1.0, 1.0, (1,), np.float32)
+    assert env.observation_space.dtype == np.float32 and env.observation_space.shape == (3,)
+    assert np.all(np.isfinite(env.observation_space.low)) and np.all(np.isfinite(env.observation_space.high))
+    assert env.unwrapped.dt == pytest.approx(2 * math.pi / 16)
+    env32 = gym.make("SizeChangingSwimmer-v0", steps_per_period=32)
+    assert env32.unwrapped.dt == pytest.approx(2 * math.pi / 32)
+
+
+def test_truncates_after_32_periods():
+    env = gym.make("SizeChangingSwimmer-v0")
+    env.reset(seed=0)
+    for k in range(512):
+        _, _, term, trunc, info = env.step(env.action_space.sample())
+        assert not term
+        assert trunc == (k == 511)
+    assert info["t"] == pytest.approx(32 * 2 * math.pi)
+    assert gym.make("SizeChangingSwimmer-v0", max_episode_steps=10).spec.max_episode_steps == 10
+
+
+def test_seeded_reset_reproduces_bit_for_bit():
+    env = gym.make("SizeChangingSwimmer-v0")
+    actions = np.random.default_rng(3).uniform(-1.2, 1.2, 300)
+    a = rollout(env, actions, seed=42)
+    b = rollout(env, actions, seed=42)
+    c = rollout(env, actions, seed=43)
+    np.testing.assert_array_equal(a[0], b[0])
+    np.testing.assert_array_equal(a[1], b[1])
+    assert a[2] == b[2]
+    assert not np.array_equal(a[0][0], c[0][0])
+
+
+def test_reset_starts_and_options():
+    env = gym.make("SizeChangingSwimmer-v0")
+    p = SwimmerParams()
+    obs, _ = env.reset(seed=0)
+    assert abs(obs[1] - p.b0) <= 1e-3 and obs[1] >= np.float32(p.b0) and abs(obs[0]) <= 1e-3
+    obs, _ = env.reset(seed=0, options={"start": "inflated", "noise": 0.0})
+    np.testing.assert_array_equal(obs, np.array([0.0, p.b0 * math.sqrt(3.5), 0.0], np.float32))
+    with pytest.raises(ValueError, match="start"):
+        env.reset(options={"start": "deflated"})
+    with pytest.raises(ValueError, match="unknown reset option"):
+        env.reset(options={"speed": 1.0})
+    with pytest.raises(ValueError, match="noise"):
+        env.reset(options={"noise": float("nan")})
+
+
+@pytest.mark.parametrize(
+    "bad",
+    [
+        np.array([np.nan], np.float32),
+        np.array([np.inf], np.float32),
+        np.zeros(2, np.float32),
+        np.zeros((1, 1)),
+        "a",
+        None,
+    ],
+)
+def test_bad_actions_raise(bad):
+    env = gym.make("SizeChangingSwimmer-v0").unwrapped
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match="action"):
+        env.step(bad)
+
+
+def test_out_of_range_actions_are_clipped():
+    env = gym.make("SizeChangingSwimmer-v0").unwrapped
+    env.reset(seed=0)
+    _, _, _, _, info = env.step(np.array([5.0], np.float32))
+    assert info["psi"] == pytest.approx(env.params.psi_max)
+    _, _, _, _, info = env.step(np.array([-7.0]))
+    assert info["psi"] == pytest.approx(-env.params.psi_max)
+
+
+def test_info_keys_and_reward_terms():
+    speed = gym.make("SizeChangingSwimmer-v0")
+    efficiency = gym.make("SizeChangingSwimmer-v0", reward="efficiency", energy_cost_weight=100.0)
+    actions = np.cos(np.arange(64) * speed.unwrapped.dt)
+    obs_s, r_s, infos_s = rollout(speed, actions)
+    obs_e, r_e, infos_e = rollout(efficiency, actions)
+    np.testing.assert_array_equal(obs_s, obs_e)
+    for info_s, info_e, rs, re in zip(infos_s, infos_e, r_s, r_e, strict=False):
+        assert INFO_KEYS <= set(info_s)
+        assert rs == info_s["reward_forward"]
+        assert re == pytest.approx(info_e["reward_forward"] - info_e["reward_energy"], abs=1e-15)
+        assert info_e["reward_energy"] == pytest.approx(100.0 * info_e["power_in_positive"], rel=1e-12)
+        assert info_s["power_in_positive"] >= max(info_s["power_in"], 0.0) - 1e-15
+    # the mean speed over the steps is the displacement
+    dx = sum(i["reward_forward"] for i in infos_s) * speed.unwrapped.dt
+    assert dx == pytest.approx(infos_s[-1]["x"] - 0.0, abs=2e-3)  # reset noise only moves x by o(1e-3)
+    assert any(i["hull_contact"] for i in infos_s)
+    assert any(i["thrust_jet"] > 0 for i in infos_s)
+
+
+def test_unknown_reward_and_bad_settings():
+    with pytest.raises(ValueError, match="reward must be one of"):
+        gym.make("SizeChangingSwimmer-v0", reward="distance")
+    with pytest.raises(ValueError, match="energy_cost_weight"):
+        gym.make("SizeChangingSwimmer-v0", energy_cost_weight=-1.0)
+    with pytest.raises(ValueError, match="steps_per_period"):
+        gym.make("SizeChangingSwimmer-v0", steps_per_period=1)
+    with pytest.raises(ValueError, match="substeps"):
+        gym.make("SizeChangingSwimmer-v0", substeps=0)
+    with pytest.raises(ValueError, match="render_mode"):
+        SizeChangingSwimmerEnv(render_mode="ansi")
+
+
+def test_model_parameters_as_kwargs_or_params():
+    env = gym.make("SizeChangingSwimmer-v0", exit_area=0.03, drag_coefficient=0.1, hull=False, psi_max=0.2)
+    assert env.unwrapped.params == SwimmerParams(exit_area=0.03, drag_coefficient=0.1, hull=False, psi_max=0.2)
+    custom = SwimmerParams(b0=0.25)
+    assert gym.make("SizeChangingSwimmer-v0", params=custom).unwrapped.params is custom
+    with pytest.raises(ValueError, match=r"SwimmerParams\.exit_area"):
+        gym.make("SizeChangingSwimmer-v0", exit_area=1.0)
+    with pytest.raises(TypeError, match="unknown SizeChangingSwimmer argument"):
+        gym.make("SizeChangingSwimmer-v0", nozzle=0.05)
+    with pytest.raises(ValueError, match="not both"):
+        gym.make("SizeChangingSwimmer-v0", params=custom, b0=0.3)
+
+
+def test_hull_off_inflated_start_terminates_with_reason():
+    env = gym.make("SizeChangingSwimmer-v0", hull=False)
+    obs, _ = env.reset(seed=0, options={"start": "inflated"})
+    for _ in range(512):
+        obs, r, term, _trunc, info = env.step(np.zeros(1, np.float32))
+        assert env.observation_space.contains(obs) and np.isfinite(r)
+        if term:
+            assert "b_below_min" in info["termination_reason"]
+            break
+    else:
+        pytest.fail("expected termination")
+
+
+def test_render_rgb_array():
+    env = gym.make("SizeChangingSwimmer-v0", render_mode="rgb_array")
+    env.reset(seed=0, options={"start": "inflated"})
+    env.step(np.zeros(1, np.float32))
+    frame = env.render()
+    assert frame.dtype == np.uint8 and frame.ndim == 3 and frame.shape[2] == 3
+    assert frame.std() > 0
+    assert SizeChangingSwimmerEnv.metadata["render_modes"] == ["rgb_array"]
+    env.close()
+
+
+def test_package_exports():
+    assert swimmer_env.ENV_ID == "SizeChangingSwimmer-v0"
+    assert gym.spec("SizeChangingSwimmer-v0").entry_point == "swimmer_env.env:SizeChangingSwimmerEnv"
