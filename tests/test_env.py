@@ -219,3 +219,13 @@ def test_render_rgb_array():
 def test_package_exports():
     assert swimmer_env.ENV_ID == "SizeChangingSwimmer-v0"
     assert gym.spec("SizeChangingSwimmer-v0").entry_point == "swimmer_env.env:SizeChangingSwimmerEnv"
+
+
+def test_default_energy_weight_is_what_its_derivation_gives():
+    import importlib.util
+    from pathlib import Path
+
+    spec = importlib.util.spec_from_file_location("reward_weight", Path(__file__).parents[1] / "benchmarks" / "reward_weight.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    assert swimmer_env.DEFAULT_ENERGY_COST_WEIGHT == pytest.approx(module.derived_weight(), rel=0.01)

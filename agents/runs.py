@@ -1,0 +1,109 @@
+"""Run directories: building the training env from a config, and loading a trained run back.
+
+A run directory holds ``model.zip`` (SB3), ``vecnormalize.pkl`` (when the config normalizes),
+``config.yaml`` (the resolved config), ``eval/evaluations.npz`` and ``monitor/*.monitor.csv``.
+SB3 model and VecNormalize files are pickles: load only files you trust.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+import swimmer_env  # noqa: F401
+
+from .config import validate
+
+MODEL_FILE = "model.zip"
+VECNORMALIZE_FILE = "vecnormalize.pkl"
+CONFIG_FILE = "config.yaml"
+
+
+def env_make_kwargs(config: dict[str, Any]) -> dict[str, Any]:
+    """Keywords for gymnasium.make from the config's env.kwargs (max_episode_steps included)."""
+    return dict(config["env"]["kwargs"])
+
+
+def make_vec_env_from_config(config: dict[str, Any], n_envs: int, seed: int, monitor_dir: str | None = None):
+    """The (unnormalized) VecEnv a config asks for, with Monitor/VecMonitor episode statistics."""
+    from stable_baselines3.common.env_util import make_vec_env
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecMonitor
+
+    kwargs = env_make_kwargs(config)
+    if config.get("vec_env", "dummy") == "native":
+        from swimmer_env.vector import SwimmerVecEnv
+
+        max_steps = kwargs.pop("max_episode_steps", None)
+        venv = SwimmerVecEnv(n_envs, max_episode_steps=max_steps, **kwargs)
+        venv.seed(seed)
+        filename = str(Path(monitor_dir) / "vec") if monitor_dir else None
+        return VecMonitor(venv, filename=filename)
+    return make_vec_env(
+        config["env"]["id"],
+        n_envs=n_envs,
+        seed=seed,
+        env_kwargs=kwargs,
+        monitor_dir=monitor_dir,
+        vec_env_cls=DummyVecEnv,
+    )
+
+
+def save_config(config: dict[str, Any], path: Path) -> None:
+    path.write_text(yaml.safe_dump(config, sort_keys=False))
+
+
+@dataclass
+class TrainedRun:
+    """A loaded run: the SB3 model, the frozen observation normalizer (or None) and the config."""
+
+    path: Path
+    model: Any
+    config: dict[str, Any]
+    obs_mean: np.ndarray | None
+    obs_var: np.ndarray | None
+    clip_obs: float
+    epsilon: float
+
+    @property
+    def name(self) -> str:
+        return f"{self.config['algo']}:{self.path.name}"
+
+    def normalize_obs(self, obs: np.ndarray) -> np.ndarray:
+        """The frozen VecNormalize transform the model was trained with (identity without it)."""
+        if self.obs_mean is None:
+            return obs
+        normalized = (obs - self.obs_mean) / np.sqrt(self.obs_var + self.epsilon)
+        return np.clip(normalized, -self.clip_obs, self.clip_obs).astype(np.float32)
+
+    def predict(self, observation, state=None, episode_start=None, deterministic=True):
+        """SB3 ``predict`` on raw observations (normalized here with the frozen statistics)."""
+        return self.model.predict(self.normalize_obs(observation), state=state, episode_start=episode_start, deterministic=deterministic)
+
+
+def load_run(path: str | Path, model_file: str = MODEL_FILE) -> TrainedRun:
+    """Load model, VecNormalize statistics (frozen) and resolved config from a run directory."""
+    import pickle
+
+    from .config import algorithm_class
+
+    path = Path(path)
+    config_path = path / CONFIG_FILE
+    if not config_path.is_file():
+        raise FileNotFoundError(f"{path}: not a run directory (no {CONFIG_FILE})")
+    config = validate(yaml.safe_load(config_path.read_text()), str(config_path))
+    model = algorithm_class(config["algo"]).load(path / model_file, device="cpu")
+    mean = var = None
+    clip_obs, epsilon = 10.0, 1e-8
+    vecnorm_path = path / VECNORMALIZE_FILE
+    if vecnorm_path.is_file():
+        with vecnorm_path.open("rb") as f:
+            vecnorm = pickle.load(f)  # trusted file only (see the README)
+        if vecnorm.norm_obs:
+            mean = np.asarray(vecnorm.obs_rms.mean, dtype=np.float64)
+            var = np.asarray(vecnorm.obs_rms.var, dtype=np.float64)
+        clip_obs, epsilon = float(vecnorm.clip_obs), float(vecnorm.epsilon)
+    return TrainedRun(path, model, config, mean, var, clip_obs, epsilon)

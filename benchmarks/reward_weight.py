@@ -1,0 +1,48 @@
+"""Derive the default energy_cost_weight of the efficiency reward.
+
+The weight is 0.75 / COT of the resonant cosine gait (psi = psi_max cos(omega_n t) through the env at the
+default control rate, steady second half of a 32-period episode): for that gait the energy term is 3/4 of
+the forward term, and for a family of gaits whose cost of transport grows with amplitude the reward
+u (1 - w COT) peaks at COT = 1 / (2 w) = (2/3) COT_cosine, so maximizing it asks for a gait cheaper per
+distance than the cosine while keeping most of its speed.
+
+    python benchmarks/reward_weight.py
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from agents.baselines import CosinePolicy  # noqa: E402
+from agents.metrics import gait_metrics  # noqa: E402
+from agents.rollout import rollout_episodes  # noqa: E402
+from swimmer_env import SwimmerParams  # noqa: E402
+from swimmer_env.env import DEFAULT_ENERGY_COST_WEIGHT, DEFAULT_STEPS_PER_PERIOD, control_interval  # noqa: E402
+
+WEIGHT_FRACTION = 0.75
+
+
+def cosine_cost_of_transport(seeds=(0, 1, 2)) -> float:
+    params = SwimmerParams()
+    dt = control_interval(params, DEFAULT_STEPS_PER_PERIOD)
+    trajs = rollout_episodes(CosinePolicy(dt=dt), seeds)
+    cots = [gait_metrics(t, params, dt, DEFAULT_STEPS_PER_PERIOD).cost_of_transport for t in trajs]
+    return sum(cots) / len(cots)
+
+
+def derived_weight() -> float:
+    return WEIGHT_FRACTION / cosine_cost_of_transport()
+
+
+if __name__ == "__main__":
+    cot = cosine_cost_of_transport()
+    weight = WEIGHT_FRACTION / cot
+    print(
+        json.dumps(
+            {"cosine_cost_of_transport": cot, "derived_weight": weight, "default_weight": DEFAULT_ENERGY_COST_WEIGHT}
+        )
+    )

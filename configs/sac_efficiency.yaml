@@ -1,0 +1,32 @@
+# SAC, efficiency reward: speed minus energy_cost_weight x positive input power (default weight).
+algo: sac
+env:
+  id: SizeChangingSwimmer-v0
+  kwargs:
+    reward: efficiency
+n_envs: 4
+n_timesteps: 60000
+seeds: [0, 1, 2]
+normalize:
+  norm_obs: true
+  norm_reward: true
+  gamma: 0.99
+policy: MlpPolicy
+policy_kwargs:
+  net_arch: [64, 64]
+  activation_fn: relu
+hyperparams:
+  learning_rate: 1.0e-3
+  buffer_size: 100000
+  learning_starts: 2000
+  batch_size: 256
+  tau: 0.01
+  gamma: 0.98
+  train_freq: 1
+  gradient_steps: 1
+  ent_coef: auto
+eval:
+  freq: 10000
+  episodes: 3
+checkpoint_freq: 30000
+vec_env: dummy
