@@ -55,7 +55,15 @@ def _hyperparams(config: dict[str, Any]) -> dict[str, Any]:
     return params
 
 
-def train(config: dict[str, Any], run_dir: Path, seed: int, total_timesteps: int, progress: bool, verbose: int, resume: bool = False) -> int:
+def train(
+    config: dict[str, Any],
+    run_dir: Path,
+    seed: int,
+    total_timesteps: int,
+    progress: bool,
+    verbose: int,
+    resume: bool = False,
+) -> int:
     import torch
     from stable_baselines3.common.callbacks import CallbackList, CheckpointCallback, EvalCallback
     from stable_baselines3.common.vec_env import VecNormalize
@@ -145,7 +153,7 @@ def train(config: dict[str, Any], run_dir: Path, seed: int, total_timesteps: int
             f"wall_clock_s: {time.time() - start:.1f}\ntimesteps: {model.num_timesteps}\n"
         )
     print(f"saved {run_dir / MODEL_FILE} after {model.num_timesteps} steps in {time.time() - start:.0f} s")
-    return 0 if status == 0 else 0
+    return status
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -156,9 +164,9 @@ def main(argv: list[str] | None = None) -> int:
         if args.resume:
             run_dir = Path(args.resume)
             config = load_config(run_dir / "config.yaml", args.set)
-            from stable_baselines3 import PPO  # noqa: F401  (fail early if training extras are missing)
-
             import zipfile
+
+            from stable_baselines3 import PPO  # noqa: F401  (fail early if training extras are missing)
 
             with zipfile.ZipFile(run_dir / "model.zip") as archive:
                 done = int(__import__("json").loads(archive.read("data")).get("num_timesteps", 0))
@@ -166,7 +174,9 @@ def main(argv: list[str] | None = None) -> int:
             if remaining <= 0:
                 print(f"{run_dir}: already trained {done} of {config['n_timesteps']} steps; pass --timesteps to go on")
                 return 0
-            return train(config, run_dir, config["seeds"][0], remaining, not args.no_progress, args.verbose, resume=True)
+            return train(
+                config, run_dir, config["seeds"][0], remaining, not args.no_progress, args.verbose, resume=True
+            )
         config = load_config(args.config, args.set)
     except (ConfigError, FileNotFoundError) as error:
         print(f"error: {error}", file=sys.stderr)

@@ -192,13 +192,20 @@ def validate(raw: Any, source: str) -> dict[str, Any]:
     if env["id"] not in ("SizeChangingSwimmer-v0", "swimmer_env:SizeChangingSwimmer-v0"):
         raise ConfigError(source, "env.id", f"unknown env {env['id']!r}; allowed: SizeChangingSwimmer-v0")
     kwargs = _check_type(source, "env.kwargs", env["kwargs"], dict)
-    allowed_env = set(inspect.signature(SizeChangingSwimmerEnv.__init__).parameters) - {"self", "param_overrides", "params", "render_mode"}
+    allowed_env = set(inspect.signature(SizeChangingSwimmerEnv.__init__).parameters) - {
+        "self",
+        "param_overrides",
+        "params",
+        "render_mode",
+    }
     allowed_env |= set(PARAM_NAMES) | {"max_episode_steps"}
     _check_keys(source, "env.kwargs.", kwargs, allowed_env)
     for name, value in list(kwargs.items()):
         kwargs[name] = _check_type(source, f"env.kwargs.{name}", value, ENV_KWARG_TYPES[name])
     if "reward" in kwargs and kwargs["reward"] not in REWARDS:
-        raise ConfigError(source, "env.kwargs.reward", f"{kwargs['reward']!r} not allowed; allowed: {', '.join(REWARDS)}")
+        raise ConfigError(
+            source, "env.kwargs.reward", f"{kwargs['reward']!r} not allowed; allowed: {', '.join(REWARDS)}"
+        )
     try:  # the env's own validation (parameter ranges etc.), as one line
         SizeChangingSwimmerEnv(**{k: v for k, v in kwargs.items() if k != "max_episode_steps"})
     except (ValueError, TypeError) as error:
@@ -224,7 +231,9 @@ def validate(raw: Any, source: str) -> dict[str, Any]:
         _check_type(source, f"policy_kwargs.{name}", value, POLICY_KWARGS[name])
     if config["policy_kwargs"].get("activation_fn", "tanh") not in ACTIVATIONS:
         raise ConfigError(
-            source, "policy_kwargs.activation_fn", f"{config['policy_kwargs']['activation_fn']!r}; allowed: {', '.join(ACTIVATIONS)}"
+            source,
+            "policy_kwargs.activation_fn",
+            f"{config['policy_kwargs']['activation_fn']!r}; allowed: {', '.join(ACTIVATIONS)}",
         )
     if config["policy"] != "MlpPolicy":
         raise ConfigError(source, "policy", f"{config['policy']!r} not allowed; allowed: MlpPolicy")
@@ -239,7 +248,9 @@ def validate(raw: Any, source: str) -> dict[str, Any]:
             try:
                 parse_schedule(value)(1.0) if value.startswith("lin_") else float("x")
             except ValueError:
-                raise ConfigError(source, f"hyperparams.{name}", f"{value!r}: expected a number or 'lin_<number>'") from None
+                raise ConfigError(
+                    source, f"hyperparams.{name}", f"{value!r}: expected a number or 'lin_<number>'"
+                ) from None
     return config
 
 

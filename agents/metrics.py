@@ -8,6 +8,8 @@ import numpy as np
 
 from swimmer_env.params import SwimmerParams
 
+MIN_SWIMMING_SPEED = 1e-3
+
 
 @dataclass
 class Trajectory:
@@ -80,7 +82,8 @@ def gait_metrics(traj: Trajectory, params: SwimmerParams, dt: float, steps_per_p
         mean_speed=speed,
         mean_speed_body_lengths_per_s=params.speed_to_body_lengths_per_second(speed),
         efficiency_eta=tow / power_in if power_in > 0 else float("nan"),
-        cost_of_transport=positive / speed if speed > 0 else float("nan"),
+        # a swimmer that does not swim (mean u below 1e-3) has no cost of transport
+        cost_of_transport=positive / speed if speed > MIN_SWIMMING_SPEED else float("nan"),
         mean_power_in=power_in,
         mean_positive_power_in=positive,
         distance=float(traj.x[-1]),

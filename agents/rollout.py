@@ -36,14 +36,18 @@ def rollout_episodes(
     envs = [gym.make(env_id, **make_kwargs) for _ in seeds]
     n = len(envs)
     obs = np.stack([env.reset(seed=int(s), options=reset_options)[0] for env, s in zip(envs, seeds, strict=True)])
-    records: list[dict[str, list]] = [{k: [] for k in Trajectory.__dataclass_fields__ if k != "terminated"} for _ in envs]
+    records: list[dict[str, list]] = [
+        {k: [] for k in Trajectory.__dataclass_fields__ if k != "terminated"} for _ in envs
+    ]
     done = np.zeros(n, dtype=bool)
     terminated = np.zeros(n, dtype=bool)
     state = None
     episode_start = np.ones(n, dtype=bool)
     while not done.all():
         policy_obs = obs_transform(obs) if obs_transform is not None else obs
-        actions, state = policy.predict(policy_obs, state=state, episode_start=episode_start, deterministic=deterministic)
+        actions, state = policy.predict(
+            policy_obs, state=state, episode_start=episode_start, deterministic=deterministic
+        )
         episode_start = np.zeros(n, dtype=bool)
         actions = np.asarray(actions, dtype=np.float32).reshape(n, 1)
         for i, env in enumerate(envs):

@@ -81,7 +81,9 @@ class TrainedRun:
 
     def predict(self, observation, state=None, episode_start=None, deterministic=True):
         """SB3 ``predict`` on raw observations (normalized here with the frozen statistics)."""
-        return self.model.predict(self.normalize_obs(observation), state=state, episode_start=episode_start, deterministic=deterministic)
+        return self.model.predict(
+            self.normalize_obs(observation), state=state, episode_start=episode_start, deterministic=deterministic
+        )
 
 
 def load_run(path: str | Path, model_file: str = MODEL_FILE) -> TrainedRun:

@@ -18,7 +18,7 @@ import gymnasium as gym
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-import swimmer_env  # noqa: E402,F401
+import swimmer_env  # noqa: F401
 
 
 def steps_per_second(env_id: str, steps: int, seed: int = 0, **kwargs) -> float:
@@ -57,7 +57,9 @@ def main() -> None:
     result["ratio_swimmer_over_pendulum"] = result["swimmer_steps_per_s"] / result["pendulum_steps_per_s"]
     print(f"SizeChangingSwimmer-v0 (gymnasium.make): {result['swimmer_steps_per_s']:10.0f} steps/s")
     print(f"Pendulum-v1            (gymnasium.make): {result['pendulum_steps_per_s']:10.0f} steps/s")
-    print(f"ratio swimmer / pendulum: {result['ratio_swimmer_over_pendulum']:.2f}   (issue target >= 0.5; batched issue >= 1.0)")
+    print(
+        f"ratio swimmer / pendulum: {result['ratio_swimmer_over_pendulum']:.2f}   (issue target >= 0.5; batched issue >= 1.0)"
+    )
     print(json.dumps(result))
 
 

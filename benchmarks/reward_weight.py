@@ -1,10 +1,11 @@
 """Derive the default energy_cost_weight of the efficiency reward.
 
-The weight is 0.75 / COT of the resonant cosine gait (psi = psi_max cos(omega_n t) through the env at the
-default control rate, steady second half of a 32-period episode): for that gait the energy term is 3/4 of
-the forward term, and for a family of gaits whose cost of transport grows with amplitude the reward
-u (1 - w COT) peaks at COT = 1 / (2 w) = (2/3) COT_cosine, so maximizing it asks for a gait cheaper per
-distance than the cosine while keeping most of its speed.
+The weight is 0.5 / COT of the resonant cosine gait (psi = psi_max cos(omega_n t) through the env at the
+default control rate, steady second half of a 32-period episode): for that gait the energy term is half
+the forward term, and the reward u - w mean (psi bdot)^+ = u (1 - w COT) values a gait by its speed
+discounted by its cost of transport in units of twice the cosine's. (0.75 / COT was tried first: PPO then
+settled on a slow gait at 0.56 of the cosine's speed, close to the benchmark's floor of 0.5; see
+docs/benchmark.md.)
 
     python benchmarks/reward_weight.py
 """
@@ -17,13 +18,13 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from agents.baselines import CosinePolicy  # noqa: E402
-from agents.metrics import gait_metrics  # noqa: E402
-from agents.rollout import rollout_episodes  # noqa: E402
-from swimmer_env import SwimmerParams  # noqa: E402
-from swimmer_env.env import DEFAULT_ENERGY_COST_WEIGHT, DEFAULT_STEPS_PER_PERIOD, control_interval  # noqa: E402
+from agents.baselines import CosinePolicy
+from agents.metrics import gait_metrics
+from agents.rollout import rollout_episodes
+from swimmer_env import SwimmerParams
+from swimmer_env.env import DEFAULT_ENERGY_COST_WEIGHT, DEFAULT_STEPS_PER_PERIOD, control_interval
 
-WEIGHT_FRACTION = 0.75
+WEIGHT_FRACTION = 0.5
 
 
 def cosine_cost_of_transport(seeds=(0, 1, 2)) -> float:

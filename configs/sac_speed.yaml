@@ -5,7 +5,7 @@ env:
   kwargs:
     reward: speed
 n_envs: 4
-n_timesteps: 60000
+n_timesteps: 150000
 seeds: [0, 1, 2]
 normalize:
   norm_obs: true
@@ -21,12 +21,12 @@ hyperparams:
   learning_starts: 2000
   batch_size: 256
   tau: 0.01
-  gamma: 0.98
+  gamma: 0.99
   train_freq: 1
   gradient_steps: 1
   ent_coef: auto
 eval:
-  freq: 10000
+  freq: 25000
   episodes: 3
-checkpoint_freq: 30000
+checkpoint_freq: 50000
 vec_env: dummy

@@ -14,12 +14,12 @@ from .batch import DEFAULT_RESET_NOISE, START_STATES, StepQuantities, SwimmerBat
 from .params import PARAM_NAMES, SwimmerParams
 
 REWARDS = ("speed", "efficiency")
-# Weight of the mean positive input power in the efficiency reward: 0.75 / COT of the resonant gait
+# Weight of the mean positive input power in the efficiency reward: 0.5 / COT of the resonant gait
 # psi = psi_max cos(omega_n t) at the default control rate (COT = mean (psi bdot)^+ / mean u = 1.850e-3
 # in steady state, from `python benchmarks/reward_weight.py`; a test recomputes it). For that gait the
-# energy term is 3/4 of the forward term; for gaits whose COT grows with amplitude u (1 - w COT) peaks
-# at COT = 1 / (2 w), two thirds of the cosine's, so the reward asks for a cheaper gait that keeps speed.
-DEFAULT_ENERGY_COST_WEIGHT = 405.0
+# energy term is half the forward term, so the reward u (1 - w COT) values a gait by its speed, discounted
+# by its cost of transport in units of twice the cosine's.
+DEFAULT_ENERGY_COST_WEIGHT = 270.0
 DEFAULT_STEPS_PER_PERIOD = 16
 DEFAULT_SUBSTEPS = 8
 DEFAULT_MAX_EPISODE_STEPS = 32 * DEFAULT_STEPS_PER_PERIOD  # 32 natural periods
@@ -160,8 +160,8 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
 
     * `reward="speed"` (default): the mean forward speed over the control step, displacement / dt.
     * `reward="efficiency"`: the same minus `energy_cost_weight` times the mean positive input power
-      (psi bdot)^+ over the step. The default weight 405 = 0.75 / COT of the resonant cosine gait
-      (COT = 1.85e-3): for that gait the energy term is 3/4 of the forward term.
+      (psi bdot)^+ over the step. The default weight 270 = 0.5 / COT of the resonant cosine gait
+      (COT = 1.85e-3): for that gait the energy term is half the forward term.
 
     Both terms are in `info` (`reward_forward`, `reward_energy`) whichever reward is used.
 
@@ -185,7 +185,7 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
     | Argument             | Default          | Meaning                                                        |
     |----------------------|------------------|----------------------------------------------------------------|
     | `reward`             | `"speed"`        | `"speed"` or `"efficiency"`                                   |
-    | `energy_cost_weight` | 405.0            | weight of the mean positive input power (efficiency reward)    |
+    | `energy_cost_weight` | 270.0            | weight of the mean positive input power (efficiency reward)    |
     | `steps_per_period`   | 16               | control steps per natural period; dt = 2 pi / omega_n / this   |
     | `substeps`           | 8                | RK4 sub-steps per control step                                 |
     | `params`             | `None`           | a `SwimmerParams`; or pass its fields as keywords:             |

@@ -81,7 +81,9 @@ def simulate(
     step_means = np.zeros((n, kernel.N_MEANS))
     for k in range(n_samples):
         was_valid = status == kernel.STATUS_VALID
-        kernel.advance(state, contact, time, table, excitation, sample_interval, substeps_per_sample, step_means, touched, status)
+        kernel.advance(
+            state, contact, time, table, excitation, sample_interval, substeps_per_sample, step_means, touched, status
+        )
         means[:, k] = step_means
         record[:, k + 1] = state
         on_hull[:, k + 1] = contact

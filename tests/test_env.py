@@ -225,7 +225,9 @@ def test_default_energy_weight_is_what_its_derivation_gives():
     import importlib.util
     from pathlib import Path
 
-    spec = importlib.util.spec_from_file_location("reward_weight", Path(__file__).parents[1] / "benchmarks" / "reward_weight.py")
+    spec = importlib.util.spec_from_file_location(
+        "reward_weight", Path(__file__).parents[1] / "benchmarks" / "reward_weight.py"
+    )
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     assert swimmer_env.DEFAULT_ENERGY_COST_WEIGHT == pytest.approx(module.derived_weight(), rel=0.01)

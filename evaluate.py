@@ -1,0 +1,56 @@
+#!/usr/bin/env python
+"""Evaluation entry point.
+
+python evaluate.py reproduce --out docs/reproduction [--coarse]
+python evaluate.py compare RUN_DIR... [--episodes N] [--out DIR]
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    rep = sub.add_parser("reproduce", help="reproduce the paper's escape manoeuvre and pulsed-swimming sweep")
+    rep.add_argument("--out", required=True, type=Path)
+    rep.add_argument("--coarse", action="store_true", help="4 frequency ratios, 20 periods (a quick check)")
+    rep.add_argument("--no-plots", action="store_true")
+
+    cmp_ = sub.add_parser("compare", help="compare trained runs with the baselines")
+    cmp_.add_argument("runs", nargs="*", type=Path, help="run directories (model.zip, config.yaml, vecnormalize.pkl)")
+    cmp_.add_argument("--episodes", type=int, default=5, help="episodes (seeds) per policy")
+    cmp_.add_argument("--out", type=Path, default=Path("runs/compare"))
+    cmp_.add_argument("--seed", type=int, default=1000, help="first evaluation seed")
+    cmp_.add_argument("--model", default="model.zip", help="model file inside each run directory")
+
+    args = parser.parse_args(sys.argv[1:] if argv is None else argv)
+    if args.command == "reproduce":
+        from evaluation.reproduce import COARSE_RATIOS, DEFAULT_RATIOS, run_reproduction
+
+        ratios, periods = (COARSE_RATIOS, 20) if args.coarse else (DEFAULT_RATIOS, 40)
+        result = run_reproduction(args.out, ratios, periods, plots=not args.no_plots)
+        for row in result["claims"]:
+            print(f"- {row['claim']}: paper {row['paper']} | project {row['project']} | {row['verdict']}")
+        print(f"wrote {args.out}/reproduction.md, reproduction.json and plots")
+        return 0
+    if args.command == "compare":
+        from evaluation.compare import run_compare
+
+        if args.episodes < 1:
+            print("error: --episodes must be >= 1", file=sys.stderr)
+            return 2
+        try:
+            return run_compare(args.runs, args.episodes, args.out, args.seed, args.model)
+        except FileNotFoundError as error:
+            print(f"error: {error}", file=sys.stderr)
+            return 2
+    return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

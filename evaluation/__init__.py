@@ -1,0 +1,1 @@
+"""Analyses behind ``evaluate.py``: the paper reproduction and the policy comparison."""

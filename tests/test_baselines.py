@@ -1,0 +1,89 @@
+import math
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+from agents.baselines import BangBangPolicy, CosinePolicy, ZeroPolicy
+from agents.metrics import gait_metrics
+from agents.rollout import rollout_episodes
+from swimmer_env import SwimmerParams
+
+PSI_MAX = SwimmerParams().psi_max
+DT = 2 * math.pi / 16
+FLOAT32_PSI = 1e-7 * PSI_MAX  # actions are float32 (the action space), psi_max * 2^-24 rounding
+
+
+def test_cosine_matches_formula_at_env_times_across_resets():
+    policy = CosinePolicy(frequency_ratio=1.3, amplitude=0.7)
+    env = gym.make("SizeChangingSwimmer-v0", max_episode_steps=23)
+    obs, _ = env.reset(seed=0)
+    state, start = None, np.array([True])
+    checked = resets = 0
+    t_before = 0.0
+    for _ in range(80):
+        action, state = policy.predict(obs, state=state, episode_start=start)
+        obs, _, term, trunc, info = env.step(action)
+        # psi is held from the start of the step: psi = 0.7 psi_max cos(1.3 t_start)
+        assert info["psi"] == pytest.approx(0.7 * PSI_MAX * math.cos(1.3 * t_before), abs=FLOAT32_PSI)
+        checked += 1
+        t_before = info["t"]
+        start = np.array([term or trunc])
+        if term or trunc:
+            obs, _ = env.reset()
+            t_before = 0.0
+            resets += 1
+    assert checked == 80 and resets == 3
+
+
+def test_cosine_in_a_vectorized_env_with_auto_reset():
+    from stable_baselines3.common.env_util import make_vec_env
+
+    venv = make_vec_env("SizeChangingSwimmer-v0", n_envs=3, seed=0, env_kwargs={"max_episode_steps": 17})
+    policy = CosinePolicy.for_env(venv, frequency_ratio=0.8)
+    obs = venv.reset()
+    state, start = None, np.ones(3, dtype=bool)
+    t_before = np.zeros(3)
+    for _ in range(60):
+        actions, state = policy.predict(obs, state=state, episode_start=start)
+        obs, _, dones, infos = venv.step(actions)
+        for i, info in enumerate(infos):
+            assert info["psi"] == pytest.approx(PSI_MAX * math.cos(0.8 * t_before[i]), abs=FLOAT32_PSI)
+            t_before[i] = 0.0 if dones[i] else info["t"]
+        start = dones
+    assert policy.dt == pytest.approx(DT)
+
+
+def test_bang_bang_sign_logic():
+    policy = BangBangPolicy()
+    obs = np.array([[0.0, 0.21, 0.3], [1.0, 0.22, -1e-9], [2.0, 0.2, 0.0]], np.float32)
+    actions, _ = policy.predict(obs)
+    np.testing.assert_array_equal(actions, np.array([[1.0], [-1.0], [1.0]], np.float32))
+    single, _ = policy.predict(obs[1])
+    assert single.shape == (1,) and single[0] == -1.0
+
+
+def test_zero_policy_and_shapes():
+    actions, state = ZeroPolicy().predict(np.zeros((4, 3), np.float32))
+    assert actions.shape == (4, 1) and not actions.any() and state is None
+    with pytest.raises(ValueError, match="shape"):
+        ZeroPolicy().predict(np.zeros(4))
+
+
+def test_bang_bang_swims_faster_than_cosine_at_natural_frequency():
+    params = SwimmerParams()
+    speeds = {}
+    for name, policy in {"cosine": CosinePolicy(), "bangbang": BangBangPolicy()}.items():
+        traj = rollout_episodes(policy, [0])[0]
+        speeds[name] = gait_metrics(traj, params, DT, 16).mean_speed
+    # measured: 3.04 vs 2.06 (1.48x): bang-bang puts psi_max into every stroke, the cosine only at its peaks
+    assert speeds["bangbang"] > 1.3 * speeds["cosine"]
+
+
+def test_bad_baseline_arguments():
+    with pytest.raises(ValueError, match="frequency_ratio"):
+        CosinePolicy(frequency_ratio=0.0)
+    with pytest.raises(ValueError, match="amplitude"):
+        CosinePolicy(amplitude=1.5)
+    with pytest.raises(ValueError, match="amplitude"):
+        BangBangPolicy(amplitude=float("nan"))
