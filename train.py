@@ -194,4 +194,8 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    try:
+        sys.exit(main())
+    except KeyboardInterrupt:  # before training started (imports, env set-up): nothing to save
+        print("\ninterrupted before training started; nothing saved", file=sys.stderr)
+        sys.exit(130)
