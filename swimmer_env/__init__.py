@@ -21,5 +21,6 @@ if ENV_ID not in registry:
     register(
         id=ENV_ID,
         entry_point="swimmer_env.env:SizeChangingSwimmerEnv",
+        vector_entry_point="swimmer_env.vector:SwimmerVectorEnv",
         max_episode_steps=DEFAULT_MAX_EPISODE_STEPS,
     )

@@ -101,7 +101,7 @@ class SwimmerBatch:
     def reset(
         self,
         indices: np.ndarray | slice,
-        rng: np.random.Generator,
+        rng: np.random.Generator | Sequence[np.random.Generator],
         start: str = "rest",
         noise: float = DEFAULT_RESET_NOISE,
     ) -> None:
@@ -109,6 +109,9 @@ class SwimmerBatch:
 
         rest: b = b0, u = bdot = 0; inflated: b = b0 sqrt(3.5) (3.5 times the resting mass). Noise:
         b += noise * U(0, 1) (never below b0, so a hull start is valid), u and bdot += noise * U(-1, 1).
+        ``rng`` is one generator for all of them, or one per swimmer of the batch (indexed like the
+        batch), each drawing its own three numbers, so a swimmer of a vector env gets exactly the
+        start it would get as a single env with the same seed.
         """
         if start not in START_STATES:
             raise ValueError(f"start must be one of {START_STATES}, got {start!r}")
@@ -117,7 +120,10 @@ class SwimmerBatch:
         idx = np.arange(self.num_swimmers)[indices]
         k = idx.size
         b_start = self.b0[idx] * (np.sqrt(3.5) if start == "inflated" else 1.0)
-        draws = rng.uniform(size=(k, 3))
+        if isinstance(rng, np.random.Generator):
+            draws = rng.uniform(size=(k, 3))
+        else:
+            draws = np.concatenate([rng[i].uniform(size=(1, 3)) for i in idx]) if k else np.zeros((0, 3))
         self.state[idx, kernel.X] = 0.0
         self.state[idx, kernel.U] = noise * (2.0 * draws[:, 0] - 1.0)
         self.state[idx, kernel.B] = b_start + noise * draws[:, 1]

@@ -78,6 +78,23 @@ def check_actions(actions: Any, shape: tuple[int, ...]) -> np.ndarray:
     return np.clip(array, -1.0, 1.0)
 
 
+def parse_reset_options(options: dict[str, Any] | None) -> tuple[str, float]:
+    """(start, noise) from reset options, with a clear error for anything else."""
+    options = dict(options or {})
+    unknown = sorted(set(options) - set(RESET_OPTIONS))
+    if unknown:
+        raise ValueError(f"unknown reset option(s) {unknown}; allowed: {list(RESET_OPTIONS)}")
+    start = options.get("start", "rest")
+    if start not in START_STATES:
+        raise ValueError(f"options['start'] must be one of {START_STATES}, got {start!r}")
+    return start, options.get("noise", DEFAULT_RESET_NOISE)
+
+
+def reset_info() -> dict[str, Any]:
+    """The ``info`` returned by reset."""
+    return {"t": 0.0, "x": 0.0, "psi": 0.0, "hull_contact": False}
+
+
 def rewards(
     quantities: StepQuantities, reward: str, energy_cost_weight: float
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -253,17 +270,11 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[np.ndarray, dict[str, Any]]:
         super().reset(seed=seed)
-        options = dict(options or {})
-        unknown = sorted(set(options) - set(RESET_OPTIONS))
-        if unknown:
-            raise ValueError(f"unknown reset option(s) {unknown}; allowed: {list(RESET_OPTIONS)}")
-        start = options.get("start", "rest")
-        if start not in START_STATES:
-            raise ValueError(f"options['start'] must be one of {START_STATES}, got {start!r}")
-        self._batch.reset(slice(None), self.np_random, start=start, noise=options.get("noise", DEFAULT_RESET_NOISE))
+        start, noise = parse_reset_options(options)
+        self._batch.reset(slice(None), self.np_random, start=start, noise=noise)
         self._last_psi = 0.0
-        self._last_info = {"t": 0.0, "x": 0.0, "psi": 0.0, "hull_contact": False}
-        return self._batch.observations()[0], dict(self._last_info)
+        self._last_info = reset_info()
+        return self._batch.observations()[0], reset_info()
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         actions = check_actions(action, (1,))

@@ -1,0 +1,130 @@
+"""Native vector environments against the single environment, SyncVectorEnv and DummyVecEnv."""
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import data_equivalence
+
+from swimmer_env import SwimmerParams
+from swimmer_env import integrate as kernel
+from swimmer_env.batch import SwimmerBatch
+from swimmer_env.vector import SwimmerVectorEnv
+
+CASES = {
+    "hull on, rest": ({}, None),
+    "hull off, inflated (terminations)": ({"hull": False}, {"start": "inflated"}),
+    "efficiency reward, other nozzle": ({"reward": "efficiency", "exit_area": 0.03}, None),
+}
+
+
+@pytest.mark.parametrize("case", CASES, ids=list(CASES))
+def test_gymnasium_vector_env_equals_sync_vector_env(case):
+    kwargs, options = CASES[case]
+    n = 5
+    native = gym.make_vec(
+        "SizeChangingSwimmer-v0", num_envs=n, vectorization_mode="vector_entry_point", max_episode_steps=25, **kwargs
+    )
+    sync = gym.make_vec("SizeChangingSwimmer-v0", num_envs=n, vectorization_mode="sync", max_episode_steps=25, **kwargs)
+    assert isinstance(native, SwimmerVectorEnv)
+    assert native.observation_space == sync.observation_space and native.action_space == sync.action_space
+    assert native.single_observation_space == sync.single_observation_space
+    assert native.metadata["autoreset_mode"] == sync.metadata["autoreset_mode"] == gym.vector.AutoresetMode.NEXT_STEP
+    assert data_equivalence(native.reset(seed=11, options=options), sync.reset(seed=11, options=options), exact=True)
+    rng = np.random.default_rng(1)
+    ends = 0
+    for _ in range(90):
+        actions = rng.uniform(-1.3, 1.3, size=(n, 1)).astype(np.float32)
+        a, b = native.step(actions), sync.step(actions)
+        assert data_equivalence(a, b, exact=True)
+        ends += int(np.sum(a[2] | a[3]))
+    assert ends >= n  # episodes ended and were auto-reset
+
+
+def test_batch_trajectories_equal_single_envs_to_1e12_with_per_swimmer_params():
+    params = [
+        SwimmerParams(),
+        SwimmerParams(exit_area=0.03, drag_coefficient=0.1),
+        SwimmerParams(hull=False, friction_factor=0.5),
+    ]
+    seeds = [0, 1, 2]
+    dt = 2 * np.pi / 16
+    batch = SwimmerBatch(params, 3, dt, 8)
+    rngs = [np.random.default_rng(np.random.SeedSequence(s)) for s in seeds]
+    batch.reset(slice(None), [gym.utils.seeding.np_random(s)[0] for s in seeds])
+    singles = [gym.make("SizeChangingSwimmer-v0", params=p) for p in params]
+    obs = [env.reset(seed=s)[0] for env, s in zip(singles, seeds, strict=True)]
+    np.testing.assert_array_equal(batch.observations(), np.stack(obs))
+    del rngs
+    actions = np.random.default_rng(5).uniform(-1, 1, size=(200, 3))
+    for a in actions:
+        q = batch.step(a)
+        for i, env in enumerate(singles):
+            if q.status[i] != kernel.STATUS_VALID:
+                continue
+            o, r, term, _, info = env.step(a[i : i + 1])
+            np.testing.assert_allclose(batch.state[i], env.unwrapped.state, rtol=0, atol=1e-12)
+            assert abs(q.mean_speed[i] - info["reward_forward"]) <= 1e-12
+
+
+def test_sb3_vec_env_equals_dummy_vec_env():
+    from stable_baselines3.common.env_util import make_vec_env
+
+    from swimmer_env.vector import SwimmerVecEnv
+
+    n = 4
+    native = SwimmerVecEnv(n, max_episode_steps=30, hull=False)
+    dummy = make_vec_env("SizeChangingSwimmer-v0", n_envs=n, env_kwargs={"max_episode_steps": 30, "hull": False})
+    native.seed(7)
+    dummy.seed(7)
+    native.set_options({"start": "inflated"})
+    dummy.set_options({"start": "inflated"})
+    np.testing.assert_array_equal(native.reset(), dummy.reset())
+    rng = np.random.default_rng(2)
+    dones_seen = 0
+    for _ in range(100):
+        actions = rng.uniform(-1, 1, size=(n, 1)).astype(np.float32)
+        o1, r1, d1, i1 = native.step(actions)
+        o2, r2, d2, i2 = dummy.step(actions)
+        np.testing.assert_array_equal(o1, o2)
+        np.testing.assert_array_equal(r1, r2)
+        np.testing.assert_array_equal(d1, d2)
+        for a, b in zip(i1, i2, strict=True):
+            b = {k: v for k, v in b.items() if k != "episode"}  # Monitor's wall-clock episode record
+            assert data_equivalence(a, b, exact=True), (sorted(a), sorted(b))
+        dones_seen += int(d1.sum())
+    assert dones_seen >= n
+
+
+def test_sb3_vec_env_under_vecnormalize_and_vecmonitor():
+    from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
+
+    from swimmer_env.vector import SwimmerVecEnv
+
+    venv = VecNormalize(VecMonitor(SwimmerVecEnv(3, max_episode_steps=20)))
+    venv.seed(0)
+    venv.reset()
+    episodes = 0
+    for _ in range(45):
+        obs, rewards, dones, infos = venv.step(np.ones((3, 1), np.float32))
+        assert np.all(np.isfinite(obs)) and np.all(np.isfinite(rewards))
+        for done, info in zip(dones, infos, strict=True):
+            if done:
+                assert "episode" in info and info["episode"]["l"] == 20
+                assert "terminal_observation" in info
+                episodes += 1
+    assert episodes == 6
+
+
+def test_minimal_info_mode_and_bad_actions():
+    from swimmer_env.vector import SwimmerVecEnv
+
+    venv = SwimmerVecEnv(2, info_mode="minimal", max_episode_steps=3)
+    venv.reset()
+    for _ in range(3):
+        _, _, dones, infos = venv.step(np.zeros((2, 1), np.float32))
+    assert dones.all() and set(infos[0]) == {"TimeLimit.truncated", "terminal_observation"}
+    assert venv.step_quantities.mean_speed.shape == (2,)
+    with pytest.raises(ValueError, match="action"):
+        venv.step(np.zeros((3, 1)))
+    with pytest.raises(ValueError, match="action"):
+        venv.step(np.array([[np.nan], [0.0]]))
