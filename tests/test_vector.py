@@ -49,19 +49,17 @@ def test_batch_trajectories_equal_single_envs_to_1e12_with_per_swimmer_params():
     seeds = [0, 1, 2]
     dt = 2 * np.pi / 16
     batch = SwimmerBatch(params, 3, dt, 8)
-    rngs = [np.random.default_rng(np.random.SeedSequence(s)) for s in seeds]
     batch.reset(slice(None), [gym.utils.seeding.np_random(s)[0] for s in seeds])
     singles = [gym.make("SizeChangingSwimmer-v0", params=p) for p in params]
     obs = [env.reset(seed=s)[0] for env, s in zip(singles, seeds, strict=True)]
     np.testing.assert_array_equal(batch.observations(), np.stack(obs))
-    del rngs
     actions = np.random.default_rng(5).uniform(-1, 1, size=(200, 3))
     for a in actions:
         q = batch.step(a)
         for i, env in enumerate(singles):
             if q.status[i] != kernel.STATUS_VALID:
                 continue
-            o, r, term, _, info = env.step(a[i : i + 1])
+            *_, info = env.step(a[i : i + 1])
             np.testing.assert_allclose(batch.state[i], env.unwrapped.state, rtol=0, atol=1e-12)
             assert abs(q.mean_speed[i] - info["reward_forward"]) <= 1e-12
 
