@@ -28,6 +28,15 @@ def main(argv: list[str] | None = None) -> int:
     cmp_.add_argument("--seed", type=int, default=1000, help="first evaluation seed")
     cmp_.add_argument("--model", default="model.zip", help="model file inside each run directory")
 
+    swp = sub.add_parser("sweep", help="design-space sweep of a gait, run as one batch")
+    swp.add_argument(
+        "--grid", action="append", required=True, metavar="NAME=START:STOP:COUNT", help="a swept parameter"
+    )
+    swp.add_argument("--gait", default="cosine", help="cosine | bangbang | RUN_DIR (a trained policy)")
+    swp.add_argument("--periods", type=int, default=32, help="natural periods per run (measured over the second half)")
+    swp.add_argument("--hull-off", action="store_true", help="the paper's free reading (no hull)")
+    swp.add_argument("--out", type=Path, default=Path("runs/sweep"))
+
     args = parser.parse_args(sys.argv[1:] if argv is None else argv)
     if args.command == "reproduce":
         from evaluation.reproduce import COARSE_RATIOS, DEFAULT_RATIOS, run_reproduction
@@ -37,6 +46,25 @@ def main(argv: list[str] | None = None) -> int:
         for row in result["claims"]:
             print(f"- {row['claim']}: paper {row['paper']} | project {row['project']} | {row['verdict']}")
         print(f"wrote {args.out}/reproduction.md, reproduction.json and plots")
+        return 0
+    if args.command == "sweep":
+        from evaluation.sweep import parse_grid, run_sweep
+
+        try:
+            grids = [parse_grid(g) for g in args.grid]
+            if args.periods < 2:
+                raise ValueError("--periods must be >= 2")
+            result = run_sweep(grids, args.gait, args.periods, out=args.out, hull=not args.hull_off)
+        except (ValueError, FileNotFoundError) as error:
+            print(f"error: {error}", file=sys.stderr)
+            return 2
+        best = max(
+            (r for r in result["rows"] if r["mean_speed"] is not None), key=lambda r: r["mean_speed"], default=None
+        )
+        print(f"{result['points']} points in {result['wall_clock_s']:.1f} s ({result['points_per_s']:.0f} points/s)")
+        if best:
+            print("fastest point:", {k: v for k, v in best.items() if k != "valid"})
+        print(f"wrote {args.out}/sweep.csv, sweep.json and plots")
         return 0
     if args.command == "compare":
         from evaluation.compare import run_compare
