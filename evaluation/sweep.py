@@ -3,7 +3,8 @@
 Each grid point is one swimmer with its own parameters (any SwimmerParams field) and gait parameters
 (``frequency_ratio`` and ``amplitude`` for the cosine, ``amplitude`` for bang-bang). All are advanced
 together at the control rate, dt = 2 pi / 16 reference time units, for ``periods`` reference natural
-periods from rest, and measured over the whole periods of the second half, as ``evaluate.py compare`` does.
+periods from the same seeded rest state (the env's ``reset(seed=seed)``), and measured over the whole
+periods of the second half, as ``evaluate.py compare`` does.
 """
 
 from __future__ import annotations
@@ -95,7 +96,10 @@ def run_sweep(
         raise ValueError("amplitude must be in [0, 1]")
     dt = 2 * math.pi / DEFAULT_STEPS_PER_PERIOD
     batch = SwimmerBatch(param_list, n, dt, 8)
-    batch.reset(slice(None), np.random.default_rng(seed))
+    # every grid point starts from the same seeded rest state (the env's reset with this seed)
+    from gymnasium.utils import seeding
+
+    batch.reset(slice(None), [seeding.np_random(seed)[0] for _ in range(n)])
     omega_n = np.array([p.natural_frequency for p in param_list])
     policy = None
     if gait not in ("cosine", "bangbang"):
