@@ -12,7 +12,6 @@ from __future__ import annotations
 import csv
 import itertools
 import json
-import math
 import time
 from dataclasses import fields
 from pathlib import Path
@@ -20,11 +19,9 @@ from typing import Any
 
 import numpy as np
 
-from swimmer_env import integrate as kernel
-from swimmer_env.batch import SwimmerBatch
-from swimmer_env.env import DEFAULT_STEPS_PER_PERIOD
 from swimmer_env.params import SwimmerParams
 
+from .batchrun import bang_bang_gait, cosine_gait, run_gait_batch
 from .plotting import plt, save
 
 GAIT_KEYS = ("frequency_ratio", "amplitude")
@@ -94,49 +91,23 @@ def run_sweep(
             raise ValueError(f"grid point {dict(zip(names, point, strict=True))}: {error}") from None
     if not np.all((gait_amplitude >= 0) & (gait_amplitude <= 1)):
         raise ValueError("amplitude must be in [0, 1]")
-    dt = 2 * math.pi / DEFAULT_STEPS_PER_PERIOD
-    batch = SwimmerBatch(param_list, n, dt, 8)
-    # every grid point starts from the same seeded rest state (the env's reset with this seed)
-    from gymnasium.utils import seeding
-
-    batch.reset(slice(None), [seeding.np_random(seed)[0] for _ in range(n)])
     omega_n = np.array([p.natural_frequency for p in param_list])
-    policy = None
-    if gait not in ("cosine", "bangbang"):
+    if gait == "cosine":
+        gait_fn = cosine_gait(gait_ratio, gait_amplitude, omega_n)
+    elif gait == "bangbang":
+        gait_fn = bang_bang_gait(gait_amplitude)
+    else:
         from agents.runs import load_run
 
         policy = load_run(gait)
-    n_steps = periods * DEFAULT_STEPS_PER_PERIOD
-    first_steady = n_steps - (n_steps // 2) // DEFAULT_STEPS_PER_PERIOD * DEFAULT_STEPS_PER_PERIOD
-    sums = np.zeros((n, 4))  # speed, P_in, P_in^+, P_tow over the steady window
-    valid = np.ones(n, dtype=bool)
-    b_min, b_max = np.full(n, np.inf), np.full(n, -np.inf)
+
+        def gait_fn(batch, step):
+            return policy.predict(batch.observations(), deterministic=True)[0]
+
     start = time.perf_counter()
-    state = None
-    for step in range(n_steps):
-        if gait == "cosine":
-            actions = gait_amplitude * np.cos(gait_ratio * omega_n * batch.time)
-        elif gait == "bangbang":
-            actions = gait_amplitude * np.where(batch.state[:, kernel.BDOT] >= 0.0, 1.0, -1.0)
-        else:
-            raw, state = policy.predict(batch.observations(), state=state, deterministic=True)
-            actions = np.clip(np.asarray(raw, dtype=np.float64).reshape(n), -1.0, 1.0)
-        q = batch.step(actions)
-        valid &= q.status == kernel.STATUS_VALID
-        if step >= first_steady:
-            sums[:, 0] += q.mean_speed
-            sums[:, 1] += q.power_in
-            sums[:, 2] += q.power_in_positive
-            sums[:, 3] += q.power_tow
-            b_min = np.minimum(b_min, batch.state[:, kernel.B])
-            b_max = np.maximum(b_max, batch.state[:, kernel.B])
+    means = run_gait_batch(param_list, n, gait_fn, periods, seed)
     elapsed = time.perf_counter() - start
-    steady_steps = n_steps - first_steady
-    mean = sums / steady_steps
-    speed = np.where(valid, mean[:, 0], np.nan)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        cot = np.where(valid & (speed > 1e-3), mean[:, 2] / speed, np.nan)
-        eta = np.where(valid & (mean[:, 1] > 0), mean[:, 3] / mean[:, 1], np.nan)
+    speed, cot, eta, valid = means.mean_speed, means.cost_of_transport, means.efficiency_eta, means.valid
     scale = np.array([p.natural_frequency_rad_s for p in param_list])
     rows = []
     for k, point in enumerate(points):
@@ -146,7 +117,7 @@ def run_sweep(
             mean_speed_body_lengths_per_s=_clean(speed[k] * scale[k]),
             cost_of_transport=_clean(cot[k]),
             efficiency_eta=_clean(eta[k]),
-            deformation_amplitude=_clean(0.5 * (b_max[k] - b_min[k])) if valid[k] else None,
+            deformation_amplitude=_clean(means.deformation_amplitude[k]),
             valid=bool(valid[k]),
         )
         rows.append(row)

@@ -1,0 +1,101 @@
+"""Run N swimmers with a vectorized gait at the control rate and measure them over the steady window:
+the engine shared by the design sweep and the direct gait optimizer."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from gymnasium.utils import seeding
+
+from swimmer_env import integrate as kernel
+from swimmer_env.batch import SwimmerBatch
+from swimmer_env.env import DEFAULT_STEPS_PER_PERIOD, DEFAULT_SUBSTEPS
+from swimmer_env.params import SwimmerParams
+
+# (batch, step index) -> actions psi / psi_max of shape (N,)
+GaitFunction = Callable[[SwimmerBatch, int], np.ndarray]
+
+
+@dataclass
+class SteadyMeans:
+    """Means over the whole natural periods of the second half of the run, shape (N,) each; NaN where
+    the swimmer left the valid range (``valid`` False)."""
+
+    mean_speed: np.ndarray
+    power_in: np.ndarray
+    power_in_positive: np.ndarray
+    power_tow: np.ndarray
+    deformation_amplitude: np.ndarray
+    valid: np.ndarray
+
+    @property
+    def cost_of_transport(self) -> np.ndarray:
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return np.where(self.mean_speed > 1e-3, self.power_in_positive / self.mean_speed, np.nan)
+
+    @property
+    def efficiency_eta(self) -> np.ndarray:
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return np.where(self.power_in > 0, self.power_tow / self.power_in, np.nan)
+
+
+def run_gait_batch(
+    params: SwimmerParams | Sequence[SwimmerParams],
+    n: int,
+    gait: GaitFunction,
+    periods: int = 32,
+    seed: int = 0,
+    steps_per_period: int = DEFAULT_STEPS_PER_PERIOD,
+) -> SteadyMeans:
+    """Every swimmer starts from the env's seeded rest state ``reset(seed=seed)`` and is driven by
+    ``gait`` (clipped to [-1, 1]) for ``periods`` reference natural periods."""
+    dt = 2 * math.pi / steps_per_period
+    batch = SwimmerBatch(params, n, dt, DEFAULT_SUBSTEPS)
+    batch.reset(slice(None), [seeding.np_random(seed)[0] for _ in range(n)])
+    n_steps = periods * steps_per_period
+    first_steady = n_steps - (n_steps // 2) // steps_per_period * steps_per_period
+    sums = np.zeros((n, 4))
+    valid = np.ones(n, dtype=bool)
+    b_min, b_max = np.full(n, np.inf), np.full(n, -np.inf)
+    for step in range(n_steps):
+        actions = np.clip(np.asarray(gait(batch, step), dtype=np.float64).reshape(n), -1.0, 1.0)
+        q = batch.step(actions)
+        valid &= q.status == kernel.STATUS_VALID
+        if step >= first_steady:
+            sums[:, 0] += q.mean_speed
+            sums[:, 1] += q.power_in
+            sums[:, 2] += q.power_in_positive
+            sums[:, 3] += q.power_tow
+            b_min = np.minimum(b_min, batch.state[:, kernel.B])
+            b_max = np.maximum(b_max, batch.state[:, kernel.B])
+    mean = sums / (n_steps - first_steady)
+    mean[~valid] = np.nan
+    amplitude = np.where(valid, 0.5 * (b_max - b_min), np.nan)
+    return SteadyMeans(mean[:, 0], mean[:, 1], mean[:, 2], mean[:, 3], amplitude, valid)
+
+
+def cosine_gait(frequency_ratio: np.ndarray, amplitude: np.ndarray, natural_frequency: np.ndarray) -> GaitFunction:
+    """psi / psi_max = amplitude cos(ratio omega_n t), sampled at the start of each control step."""
+
+    def gait(batch: SwimmerBatch, step: int) -> np.ndarray:
+        return amplitude * np.cos(frequency_ratio * natural_frequency * batch.time)
+
+    return gait
+
+
+def bang_bang_gait(
+    amplitude: np.ndarray, phase: np.ndarray | float = 0.0, centre: np.ndarray | float = 0.0
+) -> GaitFunction:
+    """psi / psi_max = amplitude sign(sin(theta + phase)), theta the oscillator angle of
+    (b - b0 - centre, bdot / omega_n): phase 0 is sign(bdot), the plain bang-bang (sign(0) = +1)."""
+
+    def gait(batch: SwimmerBatch, step: int) -> np.ndarray:
+        b = batch.state[:, kernel.B] - batch.b0 - centre
+        bdot = batch.state[:, kernel.BDOT]
+        theta = np.arctan2(bdot, b)  # bdot = +|.| at theta = pi/2: sin(theta) has the sign of bdot
+        return amplitude * np.where(np.sin(theta + phase) >= 0.0, 1.0, -1.0)
+
+    return gait
