@@ -37,6 +37,24 @@ def main(argv: list[str] | None = None) -> int:
     swp.add_argument("--hull-off", action="store_true", help="the paper's free reading (no hull)")
     swp.add_argument("--out", type=Path, default=Path("runs/sweep"))
 
+    opt = sub.add_parser("optimize", help="direct optimization of the excitation (no RL)")
+    opt.add_argument("--family", choices=["fourier", "bangbang", "all"], default="all")
+    opt.add_argument("--objective", choices=["speed", "weighted"], default="speed")
+    opt.add_argument("--weight", type=float, default=None, help="energy weight of 'weighted' (default: the env's)")
+    opt.add_argument("--harmonics", type=int, default=3)
+    opt.add_argument("--restarts", type=int, default=3)
+    opt.add_argument("--maxiter", type=int, default=60, help="differential-evolution generations per restart")
+    opt.add_argument("--popsize", type=int, default=10)
+    opt.add_argument("--phases", type=int, default=144, help="bang-bang phase grid points")
+    opt.add_argument("--coarse", action="store_true", help="a quick preview (1 restart, few generations, coarse grid)")
+    opt.add_argument("--out", type=Path, default=Path("runs/optimize"))
+
+    par = sub.add_parser("pareto", help="speed against cost of transport of every gait family")
+    par.add_argument("runs", nargs="*", type=Path, help="trained run directories (learned agents)")
+    par.add_argument("--weights", default="0,100,200,300,450,700", help="energy weights for the direct optimizer")
+    par.add_argument("--coarse", action="store_true")
+    par.add_argument("--out", type=Path, default=Path("runs/pareto"))
+
     args = parser.parse_args(sys.argv[1:] if argv is None else argv)
     if args.command == "reproduce":
         from evaluation.reproduce import COARSE_RATIOS, DEFAULT_RATIOS, run_reproduction
@@ -66,6 +84,14 @@ def main(argv: list[str] | None = None) -> int:
             print("fastest point:", {k: v for k, v in best.items() if k != "valid"})
         print(f"wrote {args.out}/sweep.csv, sweep.json and plots")
         return 0
+    if args.command == "optimize":
+        from evaluation.optimize_cli import run_optimize_command
+
+        return run_optimize_command(args)
+    if args.command == "pareto":
+        from evaluation.optimize_cli import run_pareto_command
+
+        return run_pareto_command(args)
     if args.command == "compare":
         from evaluation.compare import run_compare
 

@@ -1,0 +1,153 @@
+"""The ``optimize`` and ``pareto`` subcommands of evaluate.py: argument handling, reports and figures."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from swimmer_env.env import DEFAULT_ENERGY_COST_WEIGHT
+from swimmer_env.params import SwimmerParams
+
+from .batchrun import bang_bang_gait
+from .optimize import fourier_actions, optimize_fourier, sweep_bang_bang
+from .pareto import (
+    bang_bang_family,
+    cosine_family,
+    dominates_front,
+    learned_family,
+    optimizer_family,
+    pareto_front,
+    run_pareto,
+)
+from .plotting import plt, save
+
+
+def _gait_trace(kind: str, spec: dict[str, Any], periods: int = 32) -> dict[str, np.ndarray]:
+    """psi and b over a run of the best gait (the batch engine with one swimmer, recorded)."""
+    from gymnasium.utils import seeding
+
+    from swimmer_env import integrate as kernel
+    from swimmer_env.batch import SwimmerBatch
+
+    params = SwimmerParams()
+    batch = SwimmerBatch(params, 1, 2 * np.pi / 16, 8)
+    batch.reset(slice(None), [seeding.np_random(0)[0]])
+    gait = bang_bang_gait(np.array([spec["amplitude"]]), spec["phase"], spec["centre"]) if kind == "bangbang" else None
+    t, psi, b = [], [], []
+    for step in range(periods * 16):
+        if kind == "bangbang":
+            action = gait(batch, step)
+        else:
+            action = fourier_actions(np.array([spec["x"]]), batch.time, params.natural_frequency)
+        t.append(batch.time[0])
+        psi.append(float(np.clip(action, -1, 1)[0]))
+        batch.step(np.clip(action, -1, 1))
+        b.append(batch.state[0, kernel.B])
+    return {"t": np.array(t), "psi": np.array(psi), "b": np.array(b)}
+
+
+def run_optimize_command(args) -> int:
+    weight = 0.0 if args.objective == "speed" else (DEFAULT_ENERGY_COST_WEIGHT if args.weight is None else args.weight)
+    if args.coarse:
+        args.restarts, args.maxiter, args.popsize, args.phases, args.harmonics = 1, 10, 6, 36, min(args.harmonics, 2)
+    for name in ("harmonics", "restarts", "maxiter", "popsize", "phases"):
+        if getattr(args, name) < 1:
+            print(f"error: --{name} must be >= 1", file=sys.stderr)
+            return 2
+    out: Path = args.out
+    out.mkdir(parents=True, exist_ok=True)
+    report: dict[str, Any] = {"objective": args.objective, "weight": weight}
+    traces = {}
+    if args.family in ("bangbang", "all"):
+        grid = sweep_bang_bang(weight, args.phases, centres=np.linspace(0.0, 0.02, 5))
+        report["bangbang"] = {
+            "best": grid["best"],
+            "phase_resolution": grid["phase_resolution"],
+            "grid_points": len(grid["phase"]),
+            "wall_clock_s": grid["wall_clock_s"],
+        }
+        traces["bang-bang (phased)"] = _gait_trace("bangbang", grid["best"])
+        print(f"bang-bang with phase: best {grid['best']} (phase grid {grid['phase_resolution']:.3f} rad)")
+    if args.family in ("fourier", "all"):
+        result = optimize_fourier(weight, args.harmonics, args.restarts, args.maxiter, args.popsize)
+        report["fourier"] = {
+            "harmonics": args.harmonics,
+            "best_x": result.best.tolist(),
+            "frequency_ratio": float(result.best[0]),
+            "objective": result.objective,
+            **result.means,
+            "restarts": result.restarts,
+            "polish": result.polish,
+            "evaluations": result.evaluations,
+            "wall_clock_s": result.wall_clock_s,
+        }
+        traces["open-loop Fourier"] = _gait_trace("fourier", {"x": result.best.tolist()})
+        print(
+            f"open-loop Fourier (K={args.harmonics}): objective {result.objective:.5f}, {result.means}, restarts {[round(r['objective'], 5) for r in result.restarts]}"
+        )
+    (out / "optimize.json").write_text(json.dumps(report, indent=2, default=lambda v: None))
+    fig, axes = plt.subplots(2, 1, figsize=(9, 5.5), sharex=True)
+    for name, trace in traces.items():
+        last = slice(len(trace["t"]) - 32, None)
+        periods = (trace["t"][last] - trace["t"][last][0]) / (2 * np.pi)
+        axes[0].step(periods, trace["psi"][last], where="post", label=name)
+        axes[1].plot(periods, trace["b"][last], label=name)
+    axes[0].set(ylabel="psi / psi_max", title=f"Best gaits, objective '{args.objective}' (last two natural periods)")
+    axes[1].set(xlabel="time [natural periods]", ylabel="b = B / L")
+    axes[1].axhline(SwimmerParams().b0, color="k", ls=":", lw=0.8)
+    axes[0].legend(fontsize=8)
+    save(fig, out / "best_gaits.png")
+    print(f"wrote {out}/optimize.json and best_gaits.png")
+    return 0
+
+
+def run_pareto_command(args) -> int:
+    try:
+        weights = [float(w) for w in args.weights.split(",")]
+    except ValueError:
+        print(f"error: --weights {args.weights!r}: expected comma-separated numbers", file=sys.stderr)
+        return 2
+    if args.coarse:
+        amplitudes, ratios = np.linspace(0.2, 1.0, 5), np.linspace(0.5, 2.0, 7)
+        phases, centres, bb_amplitudes = 24, np.array([0.0, 0.01]), np.array([0.5, 1.0])
+        opt = {"harmonics": 2, "restarts": 1, "maxiter": 8, "popsize": 6}
+        weights = weights[:3]
+    else:
+        amplitudes, ratios = np.linspace(0.1, 1.0, 10), np.linspace(0.5, 2.0, 31)
+        phases, centres, bb_amplitudes = 72, np.linspace(0.0, 0.02, 3), np.linspace(0.2, 1.0, 5)
+        opt = {"harmonics": 3, "restarts": 2, "maxiter": 40, "popsize": 10}
+    families = {
+        "cosine": cosine_family(amplitudes, ratios),
+        "bang-bang (phased)": bang_bang_family(phases, centres, bb_amplitudes),
+        "direct optimizer": optimizer_family(weights, **opt),
+    }
+    if args.runs:
+        families["learned (PPO)"] = learned_family(args.runs)
+    report = run_pareto(args.out, families)
+    summary = {}
+    if "learned (PPO)" in report["fronts"]:
+        learned = report["families"]["learned (PPO)"]
+        cos_front = report["fronts"]["cosine"]
+        ok, missing = dominates_front(
+            (np.array([r["mean_speed"] for r in learned]), np.array([r["cost_of_transport"] for r in learned])),
+            (np.array([r["mean_speed"] for r in cos_front]), np.array([r["cost_of_transport"] for r in cos_front])),
+        )
+        summary["learned_front_dominates_cosine_front"] = ok
+        summary["cosine_front_points_not_covered"] = missing
+    best_direct = max(
+        max(r["mean_speed"] for r in report["families"][k]) for k in ("bang-bang (phased)", "direct optimizer")
+    )
+    summary["best_direct_speed"] = best_direct
+    if "learned (PPO)" in report["families"]:
+        best_learned = max(r["mean_speed"] for r in report["families"]["learned (PPO)"])
+        summary["best_learned_speed"] = best_learned
+        summary["learned_over_direct"] = best_learned / best_direct
+    (args.out / "pareto_summary.json").write_text(json.dumps(summary, indent=2))
+    print(json.dumps(summary, indent=2))
+    print(f"wrote {args.out}/pareto.png, pareto.json, pareto.md")
+    _ = pareto_front  # re-exported for tests
+    return 0

@@ -1,0 +1,185 @@
+"""``evaluate.py pareto``: the front of speed against cost of transport (faster and cheaper per
+distance is better), with eta beside each point, for the cosine family, the phased bang-bang family,
+the direct optimizer's weighted objective over a range of weights, and trained agents."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from swimmer_env.params import SwimmerParams
+
+from .batchrun import cosine_gait, run_gait_batch
+from .optimize import optimize_fourier, sweep_bang_bang
+from .plotting import plt, save
+
+
+def pareto_front(speed: np.ndarray, cost: np.ndarray) -> np.ndarray:
+    """Indices of the non-dominated points (maximize speed, minimize cost), sorted by speed.
+
+    A point is dominated if another is at least as fast and at most as costly, and strictly better in
+    one of the two. Points with a non-finite value are never on the front."""
+    speed = np.asarray(speed, float)
+    cost = np.asarray(cost, float)
+    ok = np.flatnonzero(np.isfinite(speed) & np.isfinite(cost))
+    front = []
+    for i in ok:
+        dominated = np.any(
+            (speed[ok] >= speed[i]) & (cost[ok] <= cost[i]) & ((speed[ok] > speed[i]) | (cost[ok] < cost[i]))
+        )
+        if not dominated:
+            front.append(i)
+    front = np.array(front, dtype=int)
+    return front[np.argsort(speed[front])] if front.size else front
+
+
+def dominates_front(
+    candidate: tuple[np.ndarray, np.ndarray], reference: tuple[np.ndarray, np.ndarray]
+) -> tuple[bool, list[dict[str, float]]]:
+    """For every reference point, is there a candidate point at least as fast with at most its cost?
+    Returns (all covered, the uncovered reference points)."""
+    cs, cc = (np.asarray(a, float) for a in candidate)
+    missing = []
+    for s, c in zip(*reference, strict=True):
+        if not np.any((cs >= s) & (cc <= c)):
+            missing.append({"mean_speed": float(s), "cost_of_transport": float(c)})
+    return not missing, missing
+
+
+def cosine_family(amplitudes: np.ndarray, ratios: np.ndarray, periods: int = 32) -> list[dict[str, float]]:
+    params = SwimmerParams()
+    A, R = np.meshgrid(amplitudes, ratios, indexing="ij")
+    a, r = A.ravel(), R.ravel()
+    means = run_gait_batch(params, len(a), cosine_gait(r, a, np.full(len(a), params.natural_frequency)), periods)
+    return [
+        {
+            "amplitude": float(a[i]),
+            "frequency_ratio": float(r[i]),
+            "mean_speed": float(means.mean_speed[i]),
+            "cost_of_transport": float(means.cost_of_transport[i]),
+            "efficiency_eta": float(means.efficiency_eta[i]),
+        }
+        for i in range(len(a))
+    ]
+
+
+def bang_bang_family(
+    phases: int, centres: np.ndarray, amplitudes: np.ndarray, periods: int = 32
+) -> list[dict[str, float]]:
+    grid = sweep_bang_bang(0.0, phases, centres, amplitudes, periods)
+    m = grid["means"]
+    return [
+        {
+            "phase": float(grid["phase"][i]),
+            "centre": float(grid["centre"][i]),
+            "amplitude": float(grid["amplitude"][i]),
+            "mean_speed": float(m.mean_speed[i]),
+            "cost_of_transport": float(m.cost_of_transport[i]),
+            "efficiency_eta": float(m.efficiency_eta[i]),
+        }
+        for i in range(len(grid["phase"]))
+        if m.valid[i]
+    ]
+
+
+def optimizer_family(
+    weights: list[float], harmonics: int, restarts: int, maxiter: int, popsize: int, periods: int = 32
+) -> list[dict[str, Any]]:
+    rows = []
+    for w in weights:
+        result = optimize_fourier(
+            weight=w, harmonics=harmonics, restarts=restarts, maxiter=maxiter, popsize=popsize, periods=periods
+        )
+        rows.append(
+            {
+                "weight": w,
+                **result.means,
+                "objective": result.objective,
+                "x": result.best.tolist(),
+                "restart_relative_spread": result.polish["restart_relative_spread"],
+            }
+        )
+    return rows
+
+
+def learned_family(run_dirs: list[Path], episodes: int = 3) -> list[dict[str, Any]]:
+    from agents.runs import load_run
+
+    from .compare import evaluate_policy_on_seeds
+
+    rows = []
+    for path in run_dirs:
+        run = load_run(path)
+        metrics, _ = evaluate_policy_on_seeds(
+            run, list(range(1000, 1000 + episodes)), dict(run.config["env"]["kwargs"])
+        )
+        rows.append(
+            {
+                "run": str(path),
+                "reward": run.config["env"]["kwargs"].get("reward", "speed"),
+                "energy_cost_weight": run.config["env"]["kwargs"].get("energy_cost_weight"),
+                "mean_speed": float(np.mean([m.mean_speed for m in metrics])),
+                "cost_of_transport": float(np.mean([m.cost_of_transport for m in metrics])),
+                "efficiency_eta": float(np.mean([m.efficiency_eta for m in metrics])),
+            }
+        )
+    return rows
+
+
+MARKERS = {
+    "cosine": ("o", "C0"),
+    "bang-bang (phased)": ("s", "C2"),
+    "direct optimizer": ("D", "C3"),
+    "learned (PPO)": ("^", "C1"),
+}
+
+
+def run_pareto(out: Path, families: dict[str, list[dict[str, Any]]]) -> dict[str, Any]:
+    out.mkdir(parents=True, exist_ok=True)
+    fronts = {}
+    fig, ax = plt.subplots(figsize=(8.5, 5.5))
+    for name, rows in families.items():
+        if not rows:
+            continue
+        speed = np.array([r["mean_speed"] for r in rows])
+        cost = np.array([r["cost_of_transport"] for r in rows])
+        marker, color = MARKERS.get(name, ("x", "k"))
+        front = pareto_front(speed, cost)
+        fronts[name] = [rows[i] for i in front]
+        ax.scatter(
+            cost,
+            speed,
+            marker=marker,
+            color=color,
+            alpha=0.25 if len(rows) > 30 else 0.8,
+            s=14 if len(rows) > 30 else 36,
+            label=f"{name} ({len(rows)} gaits)",
+        )
+        ax.plot(cost[front], speed[front], "-", color=color, lw=1.8, label=f"{name}: non-dominated front")
+    ax.set(
+        xlabel="cost of transport: mean (psi bdot)^+ / mean u  [positive input energy per body length]",
+        ylabel="mean speed u [L omega_n]",
+        title="Speed against cost of transport (up and left is better)",
+    )
+    ax.legend(fontsize=8, loc="lower right")
+    save(fig, out / "pareto.png")
+    report = {"families": families, "fronts": fronts}
+    (out / "pareto.json").write_text(json.dumps(report, indent=2, default=lambda v: None))
+    lines = ["| family | mean u | COT | eta | gait |", "|---|---|---|---|---|"]
+    for name, rows in fronts.items():
+        for r in rows:
+            gait = ", ".join(
+                f"{k}={v:.3g}"
+                for k, v in r.items()
+                if k in ("amplitude", "frequency_ratio", "phase", "centre", "weight", "energy_cost_weight")
+                and v is not None
+            )
+            gait = gait or r.get("run", "")
+            lines.append(
+                f"| {name} | {r['mean_speed']:.4g} | {r['cost_of_transport']:.4g} | {r['efficiency_eta']:.4g} | {gait} |"
+            )
+    (out / "pareto.md").write_text("\n".join(lines) + "\n")
+    return report
