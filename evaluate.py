@@ -55,6 +55,12 @@ def main(argv: list[str] | None = None) -> int:
     par.add_argument("--coarse", action="store_true")
     par.add_argument("--out", type=Path, default=Path("runs/pareto"))
 
+    stu = sub.add_parser("study", help="report an Optuna study (train.py sweep / seeds)")
+    stu.add_argument("--storage", required=True, help="SQLAlchemy URL, e.g. sqlite:///runs/studies/NAME/study.db")
+    stu.add_argument("--study", required=True)
+    stu.add_argument("--out", type=Path, default=None)
+    stu.add_argument("--top", type=int, default=10)
+
     args = parser.parse_args(sys.argv[1:] if argv is None else argv)
     if args.command == "reproduce":
         from evaluation.reproduce import COARSE_RATIOS, DEFAULT_RATIOS, run_reproduction
@@ -92,6 +98,19 @@ def main(argv: list[str] | None = None) -> int:
         from evaluation.optimize_cli import run_pareto_command
 
         return run_pareto_command(args)
+    if args.command == "study":
+        from evaluation.study_report import report_study
+
+        out = args.out or Path("runs/studies") / args.study / "report"
+        try:
+            summary = report_study(args.storage, args.study, out, args.top)
+        except KeyError:
+            print(f"error: no study {args.study!r} in {args.storage}", file=sys.stderr)
+            return 2
+        print((out / "trials.md").read_text())
+        print(f"best trial {summary.get('best_trial')}: {summary.get('best_params')}")
+        print(f"wrote {out}/trials.md, history.png, importances.png, best_config.yaml")
+        return 0
     if args.command == "compare":
         from evaluation.compare import run_compare
 

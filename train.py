@@ -4,6 +4,8 @@
     python train.py --config configs/ppo_speed.yaml [--seed N] [--timesteps N] [--out runs/NAME]
                     [--set hyperparams.learning_rate=1e-4 ...] [--no-progress]
     python train.py --resume runs/NAME [--timesteps N]
+    python train.py sweep --config CONFIG --search configs/search/ppo.yaml --trials N [--storage URL] [--study NAME] [--n-jobs K]
+    python train.py seeds --config CONFIG --seeds 0-9 [--storage URL]
 
 The run directory receives model.zip, vecnormalize.pkl (when the config normalizes), config.yaml
 (resolved, overrides included), best_model.zip and eval/evaluations.npz (EvalCallback),
@@ -14,9 +16,7 @@ from __future__ import annotations
 
 import argparse
 import sys
-import time
 from pathlib import Path
-from typing import Any
 
 
 def _parse(argv: list[str]) -> argparse.Namespace:
@@ -33,132 +33,81 @@ def _parse(argv: list[str]) -> argparse.Namespace:
     return parser.parse_args(argv)
 
 
-def _policy_kwargs(config: dict[str, Any]) -> dict[str, Any]:
-    import torch.nn as nn
-
-    kwargs = dict(config["policy_kwargs"])
-    activations = {"tanh": nn.Tanh, "relu": nn.ReLU, "elu": nn.ELU, "leaky_relu": nn.LeakyReLU}
-    if "activation_fn" in kwargs:
-        kwargs["activation_fn"] = activations[kwargs["activation_fn"]]
-    return kwargs
-
-
-def _hyperparams(config: dict[str, Any]) -> dict[str, Any]:
-    from agents.config import parse_schedule
-
-    params = dict(config["hyperparams"])
-    for key in ("learning_rate", "clip_range"):
-        if key in params:
-            params[key] = parse_schedule(params[key])
-    if isinstance(params.get("train_freq"), list):
-        params["train_freq"] = tuple(params["train_freq"])
-    return params
-
-
-def train(
-    config: dict[str, Any],
-    run_dir: Path,
-    seed: int,
-    total_timesteps: int,
-    progress: bool,
-    verbose: int,
-    resume: bool = False,
-) -> int:
-    import torch
-    from stable_baselines3.common.callbacks import CallbackList, CheckpointCallback, EvalCallback
-    from stable_baselines3.common.vec_env import VecNormalize
-
-    from agents.config import algorithm_class
-    from agents.runs import MODEL_FILE, VECNORMALIZE_FILE, make_vec_env_from_config, save_config
-
-    torch.set_num_threads(1)
-    run_dir.mkdir(parents=True, exist_ok=True)
-    (run_dir / "monitor").mkdir(exist_ok=True)
-    config = dict(config)
-    config["seeds"] = [seed] + [s for s in config["seeds"] if s != seed] if not resume else config["seeds"]
-    config["n_timesteps"] = total_timesteps if not resume else config["n_timesteps"]
-    save_config(config, run_dir / "config.yaml")
-
-    venv = make_vec_env_from_config(config, config["n_envs"], seed, str(run_dir / "monitor"))
-    eval_env = make_vec_env_from_config(config, 1, seed + 10_000)
-    normalize = config["normalize"]
-    if normalize:
-        if resume and (run_dir / VECNORMALIZE_FILE).is_file():
-            venv = VecNormalize.load(str(run_dir / VECNORMALIZE_FILE), venv)
-        else:
-            venv = VecNormalize(venv, **normalize)
-        eval_env = VecNormalize(eval_env, training=False, norm_obs=normalize.get("norm_obs", True), norm_reward=False)
-
-    cls = algorithm_class(config["algo"])
-    if resume:
-        model = cls.load(run_dir / MODEL_FILE, env=venv, device="cpu", tensorboard_log=str(run_dir / "tb"))
-        buffer = run_dir / "replay_buffer.pkl"
-        if hasattr(model, "load_replay_buffer") and buffer.is_file():
-            model.load_replay_buffer(buffer)
+def _study_main(command: str, argv: list[str]) -> int:
+    """train.py sweep | seeds: Optuna studies on SQLite (default) or any SQLAlchemy URL."""
+    parser = argparse.ArgumentParser(prog=f"train.py {command}")
+    parser.add_argument("--config", required=True)
+    if command == "sweep":
+        parser.add_argument("--search", required=True, help="search space YAML (configs/search/*.yaml)")
+        parser.add_argument("--trials", type=int, required=True, help="trials in the study (enqueued by its creator)")
     else:
-        model = cls(
-            config["policy"],
-            venv,
-            seed=seed,
-            device="cpu",
-            verbose=verbose,
-            tensorboard_log=str(run_dir / "tb"),
-            policy_kwargs=_policy_kwargs(config),
-            **_hyperparams(config),
-        )
-    n_envs = config["n_envs"]
-    callbacks = CallbackList(
-        [
-            EvalCallback(
-                eval_env,
-                n_eval_episodes=config["eval"]["episodes"],
-                eval_freq=max(config["eval"]["freq"] // n_envs, 1),
-                best_model_save_path=str(run_dir),
-                log_path=str(run_dir / "eval"),
-                deterministic=True,
-                verbose=verbose,
-            ),
-            CheckpointCallback(
-                save_freq=max(config["checkpoint_freq"] // n_envs, 1),
-                save_path=str(run_dir / "checkpoints"),
-                name_prefix="model",
-                save_vecnormalize=bool(normalize),
-            ),
-        ]
+        parser.add_argument("--seeds", required=True, help="e.g. 0-9 or 1,3,5 (one trial per seed)")
+    parser.add_argument("--storage", help="SQLAlchemy URL (default: sqlite:///<runs>/<study>/study.db)")
+    parser.add_argument("--study", help="study name (default: from the config and search file)")
+    parser.add_argument("--n-jobs", type=int, default=1, help="worker processes started by this command")
+    parser.add_argument("--timesteps", type=int, help="training steps per trial (default: the config's)")
+    parser.add_argument("--runs", type=Path, default=Path("runs/studies"), help="where trial run directories go")
+    parser.add_argument("--heartbeat", type=int, default=10, help="heartbeat interval in seconds")
+    parser.add_argument(
+        "--grace", type=int, default=30, help="seconds without heartbeat before a trial is failed and retried"
     )
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
+    args = parser.parse_args(argv)
+    import yaml
 
-    def save() -> None:
-        model.save(run_dir / MODEL_FILE)
-        if normalize:
-            venv.save(str(run_dir / VECNORMALIZE_FILE))
-        if hasattr(model, "save_replay_buffer"):
-            model.save_replay_buffer(run_dir / "replay_buffer.pkl")  # for --resume; not part of trained/
+    from agents.config import ConfigError, apply_overrides, load_config
+    from agents.study import load_search_space, make_storage, open_study, parse_seeds, run_worker, trial_objective
 
-    start = time.time()
-    status = 0
     try:
-        model.learn(
-            total_timesteps=total_timesteps,
-            callback=callbacks,
-            progress_bar=progress,
-            tb_log_name="run",
-            reset_num_timesteps=not resume,
-        )
-    except KeyboardInterrupt:
-        print(f"\ninterrupted at {model.num_timesteps} steps: saving to {run_dir}", file=sys.stderr)
-        status = 130
-    finally:
-        save()
-        (run_dir / "train_time.txt").write_text(
-            f"wall_clock_s: {time.time() - start:.1f}\ntimesteps: {model.num_timesteps}\n"
-        )
-    print(f"saved {run_dir / MODEL_FILE} after {model.num_timesteps} steps in {time.time() - start:.0f} s")
-    return status
+        load_config(args.config, args.set)  # validate the base config before anything runs
+        raw = apply_overrides(yaml.safe_load(Path(args.config).read_text()), args.set)
+        if command == "sweep":
+            space = load_search_space(args.search)
+            if args.trials < 1:
+                raise ValueError("--trials must be >= 1")
+            enqueue = [{} for _ in range(args.trials)]
+            default_name = f"{Path(args.config).stem}-{Path(args.search).stem}"
+        else:
+            space = None
+            enqueue = [{"seed": s} for s in parse_seeds(args.seeds)]
+            default_name = f"{Path(args.config).stem}-seeds"
+        if args.n_jobs < 1 or args.heartbeat < 1 or args.grace <= args.heartbeat:
+            raise ValueError("--n-jobs >= 1, --heartbeat >= 1 and --grace > --heartbeat are required")
+    except (ConfigError, ValueError) as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    name = args.study or default_name
+    root = args.runs / name
+    root.mkdir(parents=True, exist_ok=True)
+    url = args.storage or f"sqlite:///{(root / 'study.db').resolve()}"
+    if args.n_jobs > 1:
+        import subprocess
+
+        child = [a for a in (argv) if not a.startswith("--n-jobs")]
+        if "--n-jobs" in argv:
+            i = argv.index("--n-jobs")
+            child = argv[:i] + argv[i + 2 :]
+        if "--storage" not in child:
+            child += ["--storage", url]
+        if "--study" not in child:
+            child += ["--study", name]
+        procs = [subprocess.Popen([sys.executable, __file__, command, *child]) for _ in range(args.n_jobs)]
+        return max(p.wait() for p in procs)
+    storage = make_storage(url, args.heartbeat, args.grace)
+    study, created = open_study(storage, name, enqueue, prune=command == "sweep")
+    print(f"{'created' if created else 'joined'} study {name!r} on {url.split('@')[-1]}", flush=True)
+    ran = run_worker(study, trial_objective(raw, args.config, root, space, args.timesteps))
+    print(f"worker done: ran {ran} trial(s)")
+    return 0
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = _parse(sys.argv[1:] if argv is None else argv)
+    argv = sys.argv[1:] if argv is None else argv
+    if argv and argv[0] in ("sweep", "seeds"):
+        return _study_main(argv[0], argv[1:])
+    args = _parse(argv)
     from agents.config import ConfigError, load_config
+    from agents.training import train
 
     try:
         if args.resume:
@@ -190,7 +139,7 @@ def main(argv: list[str] | None = None) -> int:
         print("error: --timesteps must be >= 1", file=sys.stderr)
         return 2
     out = Path(args.out) if args.out else Path("runs") / Path(args.config).stem / f"seed{seed}"
-    return train(config, out, seed, timesteps, not args.no_progress, args.verbose)
+    return train(config, out, seed, timesteps, not args.no_progress, args.verbose).status
 
 
 if __name__ == "__main__":

@@ -15,7 +15,7 @@ Shape (one file per experiment; hyperparameters as Stable-Baselines3 takes them,
     hyperparams: {learning_rate: 3.0e-4, n_steps: 512, ...}   # keywords of PPO(...) / SAC(...)
     eval: {freq: 10000, episodes: 5}                           # every `freq` total env steps
     checkpoint_freq: 50000
-    vec_env: dummy                 # dummy (DummyVecEnv over single envs) | native (SwimmerVecEnv)
+    vec_env: native                # native (SwimmerVecEnv, the default) | dummy (DummyVecEnv over single envs)
 """
 
 from __future__ import annotations
@@ -58,7 +58,7 @@ DEFAULTS: dict[str, Any] = {
     "hyperparams": {},
     "eval": {"freq": 10000, "episodes": 5},
     "checkpoint_freq": 50000,
-    "vec_env": "dummy",
+    "vec_env": "native",
 }
 NORMALIZE_KEYS = {"norm_obs": bool, "norm_reward": bool, "gamma": float, "clip_obs": float, "clip_reward": float}
 EVAL_KEYS = {"freq": int, "episodes": int}

@@ -37,8 +37,7 @@ def make_vec_env_from_config(config: dict[str, Any], n_envs: int, seed: int, mon
     if config.get("vec_env", "dummy") == "native":
         from swimmer_env.vector import SwimmerVecEnv
 
-        max_steps = kwargs.pop("max_episode_steps", None)
-        venv = SwimmerVecEnv(n_envs, max_episode_steps=max_steps, **kwargs)
+        venv = SwimmerVecEnv(n_envs, **kwargs)  # max_episode_steps defaults to the registration's (512)
         venv.seed(seed)
         filename = str(Path(monitor_dir) / "vec") if monitor_dir else None
         return VecMonitor(venv, filename=filename)

@@ -30,4 +30,4 @@ eval:
   freq: 20000
   episodes: 3
 checkpoint_freq: 100000
-vec_env: dummy
+vec_env: native  # SwimmerVecEnv (equals DummyVecEnv step for step); 'dummy' for DummyVecEnv over single envs

@@ -29,4 +29,4 @@ eval:
   freq: 25000
   episodes: 3
 checkpoint_freq: 50000
-vec_env: dummy
+vec_env: native  # SwimmerVecEnv (equals DummyVecEnv step for step); 'dummy' for DummyVecEnv over single envs

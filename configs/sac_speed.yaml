@@ -25,8 +25,11 @@ hyperparams:
   train_freq: 1
   gradient_steps: 1
   ent_coef: auto
+  # a lower entropy target than SAC's default (-1) lets the squashed policy saturate at +-psi_max;
+  # with -1 the agents settled at |psi| ~ 0.9-0.96 psi_max and 2.4 % slower than bang-bang (docs/benchmark.md)
+  target_entropy: -4.0
 eval:
   freq: 25000
   episodes: 3
 checkpoint_freq: 50000
-vec_env: dummy
+vec_env: native  # SwimmerVecEnv (equals DummyVecEnv step for step); 'dummy' for DummyVecEnv over single envs

@@ -126,3 +126,19 @@ def test_minimal_info_mode_and_bad_actions():
         venv.step(np.zeros((3, 1)))
     with pytest.raises(ValueError, match="action"):
         venv.step(np.array([[np.nan], [0.0]]))
+
+
+def test_native_training_env_from_config_keeps_the_time_limit():
+    from agents.config import load_config
+    from agents.runs import make_vec_env_from_config
+
+    root = __import__("pathlib").Path(__file__).parents[1]
+    config = load_config(root / "configs" / "ppo_speed.yaml", ["vec_env=native"])
+    venv = make_vec_env_from_config(config, 2, 0)
+    assert venv.venv.core.max_episode_steps == 512  # the registration's 32 natural periods
+    config = load_config(root / "configs" / "ppo_speed.yaml", ["vec_env=native", "env.kwargs.max_episode_steps=7"])
+    venv = make_vec_env_from_config(config, 2, 0)
+    venv.reset()
+    for _ in range(7):
+        _, _, dones, infos = venv.step(np.zeros((2, 1), np.float32))
+    assert dones.all() and infos[0]["episode"]["l"] == 7

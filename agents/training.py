@@ -1,0 +1,143 @@
+"""Training one run directory from a validated config with Stable-Baselines3 (used by train.py and by the
+Optuna studies)."""
+
+from __future__ import annotations
+
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+
+@dataclass
+class TrainResult:
+    status: int  # 0 finished, 130 interrupted (Ctrl-C), the model saved either way
+    num_timesteps: int
+    last_mean_reward: float  # the last periodic evaluation's mean return (nan before the first)
+    wall_clock_s: float
+
+
+def _policy_kwargs(config: dict[str, Any]) -> dict[str, Any]:
+    import torch.nn as nn
+
+    kwargs = dict(config["policy_kwargs"])
+    activations = {"tanh": nn.Tanh, "relu": nn.ReLU, "elu": nn.ELU, "leaky_relu": nn.LeakyReLU}
+    if "activation_fn" in kwargs:
+        kwargs["activation_fn"] = activations[kwargs["activation_fn"]]
+    return kwargs
+
+
+def _hyperparams(config: dict[str, Any]) -> dict[str, Any]:
+    from agents.config import parse_schedule
+
+    params = dict(config["hyperparams"])
+    for key in ("learning_rate", "clip_range"):
+        if key in params:
+            params[key] = parse_schedule(params[key])
+    if isinstance(params.get("train_freq"), list):
+        params["train_freq"] = tuple(params["train_freq"])
+    return params
+
+
+def train(
+    config: dict[str, Any],
+    run_dir: Path,
+    seed: int,
+    total_timesteps: int,
+    progress: bool = False,
+    verbose: int = 0,
+    resume: bool = False,
+    after_eval: Any = None,
+) -> TrainResult:
+    """Train (or with ``resume`` continue) the run in ``run_dir``; ``after_eval`` is an SB3 callback
+    run after every periodic evaluation (the Optuna pruning hook). KeyboardInterrupt saves and returns
+    status 130; ``optuna.TrialPruned`` raised by the hook saves and propagates."""
+    import torch
+    from stable_baselines3.common.callbacks import CallbackList, CheckpointCallback, EvalCallback
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    from agents.config import algorithm_class
+    from agents.runs import MODEL_FILE, VECNORMALIZE_FILE, make_vec_env_from_config, save_config
+
+    torch.set_num_threads(1)
+    run_dir.mkdir(parents=True, exist_ok=True)
+    (run_dir / "monitor").mkdir(exist_ok=True)
+    config = dict(config)
+    config["seeds"] = [seed] + [s for s in config["seeds"] if s != seed] if not resume else config["seeds"]
+    config["n_timesteps"] = total_timesteps if not resume else config["n_timesteps"]
+    save_config(config, run_dir / "config.yaml")
+
+    venv = make_vec_env_from_config(config, config["n_envs"], seed, str(run_dir / "monitor"))
+    eval_env = make_vec_env_from_config(config, 1, seed + 10_000)
+    normalize = config["normalize"]
+    if normalize:
+        if resume and (run_dir / VECNORMALIZE_FILE).is_file():
+            venv = VecNormalize.load(str(run_dir / VECNORMALIZE_FILE), venv)
+        else:
+            venv = VecNormalize(venv, **normalize)
+        eval_env = VecNormalize(eval_env, training=False, norm_obs=normalize.get("norm_obs", True), norm_reward=False)
+
+    cls = algorithm_class(config["algo"])
+    if resume:
+        model = cls.load(run_dir / MODEL_FILE, env=venv, device="cpu", tensorboard_log=str(run_dir / "tb"))
+        buffer = run_dir / "replay_buffer.pkl"
+        if hasattr(model, "load_replay_buffer") and buffer.is_file():
+            model.load_replay_buffer(buffer)
+    else:
+        model = cls(
+            config["policy"],
+            venv,
+            seed=seed,
+            device="cpu",
+            verbose=verbose,
+            tensorboard_log=str(run_dir / "tb"),
+            policy_kwargs=_policy_kwargs(config),
+            **_hyperparams(config),
+        )
+    n_envs = config["n_envs"]
+    eval_callback = EvalCallback(
+        eval_env,
+        n_eval_episodes=config["eval"]["episodes"],
+        eval_freq=max(config["eval"]["freq"] // n_envs, 1),
+        best_model_save_path=str(run_dir),
+        log_path=str(run_dir / "eval"),
+        deterministic=True,
+        verbose=verbose,
+        callback_after_eval=after_eval,
+    )
+    checkpoints = CheckpointCallback(
+        save_freq=max(config["checkpoint_freq"] // n_envs, 1),
+        save_path=str(run_dir / "checkpoints"),
+        name_prefix="model",
+        save_vecnormalize=bool(normalize),
+    )
+    callbacks = CallbackList([eval_callback, checkpoints])
+
+    def save() -> None:
+        model.save(run_dir / MODEL_FILE)
+        if normalize:
+            venv.save(str(run_dir / VECNORMALIZE_FILE))
+        if hasattr(model, "save_replay_buffer"):
+            model.save_replay_buffer(run_dir / "replay_buffer.pkl")  # for --resume; not part of trained/
+
+    start = time.time()
+    status = 0
+    try:
+        model.learn(
+            total_timesteps=total_timesteps,
+            callback=callbacks,
+            progress_bar=progress,
+            tb_log_name="run",
+            reset_num_timesteps=not resume,
+        )
+    except KeyboardInterrupt:
+        print(f"\ninterrupted at {model.num_timesteps} steps: saving to {run_dir}", file=sys.stderr)
+        status = 130
+    finally:
+        save()
+        (run_dir / "train_time.txt").write_text(
+            f"wall_clock_s: {time.time() - start:.1f}\ntimesteps: {model.num_timesteps}\n"
+        )
+    print(f"saved {run_dir / MODEL_FILE} after {model.num_timesteps} steps in {time.time() - start:.0f} s")
+    return TrainResult(status, int(model.num_timesteps), float(eval_callback.last_mean_reward), time.time() - start)

@@ -1,0 +1,91 @@
+"""``evaluate.py study``: the best trials of an Optuna study as a table, the optimization history and
+parameter importances as PNGs, and the best trial's resolved config, ready for ``train.py --config``."""
+
+from __future__ import annotations
+
+import json
+import warnings
+from pathlib import Path
+
+import yaml
+
+from .plotting import plt, save
+
+
+def report_study(storage: str, name: str, out: Path, top: int = 10) -> dict:
+    import optuna
+
+    warnings.filterwarnings("ignore", category=optuna.exceptions.ExperimentalWarning)
+    study = optuna.load_study(study_name=name, storage=storage)
+    out.mkdir(parents=True, exist_ok=True)
+    trials = study.get_trials(deepcopy=False)
+    states: dict[str, int] = {}
+    for t in trials:
+        states[t.state.name] = states.get(t.state.name, 0) + 1
+    complete = sorted((t for t in trials if t.state.name == "COMPLETE"), key=lambda t: t.value, reverse=True)
+    lines = [
+        f"# Study `{name}`",
+        "",
+        f"Trials: {len(trials)} ({', '.join(f'{k.lower()} {v}' for k, v in sorted(states.items()))}); "
+        f"requested: {study.user_attrs.get('requested_trials', '?')}.",
+        "",
+        "| rank | trial | mean eval return | parameters | run directory |",
+        "|---|---|---|---|---|",
+    ]
+    for rank, t in enumerate(complete[:top], 1):
+        params = ", ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}" for k, v in t.params.items())
+        lines.append(f"| {rank} | {t.number} | {t.value:.2f} | {params} | {t.user_attrs.get('run_dir', '')} |")
+    (out / "trials.md").write_text("\n".join(lines) + "\n")
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    numbers = [t.number for t in trials if t.state.name == "COMPLETE"]
+    values = [t.value for t in trials if t.state.name == "COMPLETE"]
+    ax.plot(numbers, values, "o", label="completed trial")
+    best, running = [], float("-inf")
+    for v in values:
+        running = max(running, v)
+        best.append(running)
+    ax.plot(numbers, best, "-", label="best so far")
+    ax.set(xlabel="trial number", ylabel="mean evaluation return", title=f"Optimization history: {name}")
+    ax.legend()
+    save(fig, out / "history.png")
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    importances = {}
+    if len(complete) >= 2 and complete[0].params:
+        try:
+            importances = optuna.importance.get_param_importances(study)
+        except (RuntimeError, ValueError) as error:  # e.g. parameters that never varied
+            ax.text(0.5, 0.5, f"importances unavailable: {error}", ha="center", transform=ax.transAxes, fontsize=8)
+    if importances:
+        names = list(importances)[::-1]
+        ax.barh(names, [importances[n] for n in names])
+    elif not ax.texts:
+        ax.text(
+            0.5,
+            0.5,
+            "importances need >= 2 completed trials with varied parameters",
+            ha="center",
+            transform=ax.transAxes,
+            fontsize=8,
+        )
+    ax.set(xlabel="importance (fANOVA)", title=f"Parameter importances: {name}")
+    save(fig, out / "importances.png")
+
+    summary = {
+        "study": name,
+        "states": states,
+        "best_value": complete[0].value if complete else None,
+        "importances": importances,
+    }
+    if complete:
+        run_dir = complete[0].user_attrs.get("run_dir")
+        config_path = Path(run_dir) / "config.yaml" if run_dir else None
+        if config_path and config_path.is_file():
+            (out / "best_config.yaml").write_text(config_path.read_text())
+        else:
+            (out / "best_config.yaml").write_text(yaml.safe_dump({"params": complete[0].params}))
+        summary["best_trial"] = complete[0].number
+        summary["best_params"] = complete[0].params
+    (out / "study.json").write_text(json.dumps(summary, indent=2, default=str))
+    return summary
