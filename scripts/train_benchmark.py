@@ -4,6 +4,7 @@ loadable part of each run (model.zip, vecnormalize.pkl, config.yaml, train_time.
 trained/<config>/seed<N>/. No replay buffers or checkpoints are copied.
 
     python scripts/train_benchmark.py [--configs ppo_speed sac_speed ...] [--workers 2]
+    python scripts/train_benchmark.py --energy-weights 100,200,400,600,1000   # the Pareto study's agents
 """
 
 from __future__ import annotations
@@ -23,7 +24,10 @@ CONFIGS = ["ppo_speed", "ppo_efficiency", "sac_speed", "sac_efficiency"]
 KEEP = ["model.zip", "vecnormalize.pkl", "config.yaml", "train_time.txt"]
 
 
-def train_one(name: str, seed: int, runs: Path, trained: Path) -> str:
+def train_one(
+    name: str, seed: int, runs: Path, trained: Path, config_name: str | None = None, overrides: tuple[str, ...] = ()
+) -> str:
+    config_name = config_name or name
     run_dir = runs / name / f"seed{seed}"
     if run_dir.exists():
         shutil.rmtree(run_dir)
@@ -63,16 +67,30 @@ def main() -> None:
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--runs", type=Path, default=ROOT / "runs" / "benchmark")
     parser.add_argument("--trained", type=Path, default=ROOT / "trained")
+    parser.add_argument(
+        "--energy-weights",
+        default="",
+        help="comma-separated weights: train configs/ppo_efficiency.yaml at each into trained/ppo_efficiency_w<W>/ (the Pareto study)",
+    )
     args = parser.parse_args()
     args.runs.mkdir(parents=True, exist_ok=True)
     jobs = []
-    for name in args.configs:
-        config = yaml.safe_load((ROOT / "configs" / f"{name}.yaml").read_text())
-        jobs += [(name, seed) for seed in config.get("seeds", [0])]
+    if args.energy_weights:
+        config = yaml.safe_load((ROOT / "configs" / "ppo_efficiency.yaml").read_text())
+        for weight in args.energy_weights.split(","):
+            name = f"ppo_efficiency_w{int(float(weight))}"
+            jobs += [
+                (name, seed, "ppo_efficiency", (f"env.kwargs.energy_cost_weight={float(weight)}",))
+                for seed in config["seeds"]
+            ]
+    else:
+        for name in args.configs:
+            config = yaml.safe_load((ROOT / "configs" / f"{name}.yaml").read_text())
+            jobs += [(name, seed, name, ()) for seed in config.get("seeds", [0])]
     # longest first (SAC), so the two workers finish together
     jobs.sort(key=lambda job: job[0].startswith("ppo"))
     with ThreadPoolExecutor(args.workers) as pool:
-        for line in pool.map(lambda job: train_one(job[0], job[1], args.runs, args.trained), jobs):
+        for line in pool.map(lambda job: train_one(job[0], job[1], args.runs, args.trained, job[2], job[3]), jobs):
             print(line, flush=True)
 
 

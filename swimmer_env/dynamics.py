@@ -18,13 +18,13 @@ from numba import njit
 PI = math.pi
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def translation_inertia(b: float) -> float:
     """m_u = (2/3) pi b^2 (2 + b): body + internal fluid (4/3 pi b^2) + added mass (2/3 pi b^3), eq. 6."""
     return (2.0 / 3.0) * PI * b * b * (2.0 + b)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def jet_thrust(b: float, bdot: float, inverse_exit_area: float, deflating: bool) -> float:
     """tau = (1/a_e) ((8/3) pi b bdot)^2 while deflating, 0 while inflating (eq. 6)."""
     if not deflating:
@@ -33,25 +33,25 @@ def jet_thrust(b: float, bdot: float, inverse_exit_area: float, deflating: bool)
     return inverse_exit_area * volume_rate * volume_rate
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def added_mass_force(b: float, bdot: float, u: float) -> float:
     """-dM_xx/dt u = -2 pi b^2 bdot u: a thrust while deflating (eq. 5)."""
     return -2.0 * PI * b * b * bdot * u
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def drag_force(b: float, u: float, drag_coefficient: float) -> float:
     """Quasi-steady drag -(1/2) C_D pi b^2 |u| u on the frontal area (eq. 3)."""
     return -0.5 * drag_coefficient * PI * b * b * abs(u) * u
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def towing_power(u: float, b0: float, drag_coefficient: float) -> float:
     """P_tow = (1/2) C_D pi b0^2 |u| u^2: power to tow the body at its resting size (eq. 17)."""
     return 0.5 * drag_coefficient * PI * b0 * b0 * abs(u) * u * u
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def deformation_acceleration(
     b: float,
     bdot: float,
@@ -72,7 +72,7 @@ def deformation_acceleration(
     return (psi - damping - stiffness * (b - b0)) / deformation_inertia
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def excitation(t: float, offset: float, amplitude: float, frequency: float, phase: float) -> float:
     """psi(t) = offset + amplitude cos(frequency t + phase): a held value (amplitude 0) or a cosine (eq. 16)."""
     if amplitude == 0.0:

@@ -116,12 +116,12 @@ def params_row(params: SwimmerParams) -> np.ndarray:
     return row
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _psi(t, e):
     return excitation(t, e[E_OFFSET], e[E_AMPLITUDE], e[E_FREQUENCY], e[E_PHASE])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _rhs(t, y, out, direction, on_hull, p, e):
     """dy/dt on one smooth piece (fixed direction and contact state)."""
     u = y[U]
@@ -158,7 +158,7 @@ def _rhs(t, y, out, direction, on_hull, p, e):
     out[4 + I_DRAG_IMPULSE] = f_drag
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _rk4(t, y, h, direction, on_hull, p, e, out, k1, k2, k3, k4, tmp):
     """One classical RK4 step of size h from (t, y) into out."""
     n = y.shape[0]
@@ -176,7 +176,7 @@ def _rk4(t, y, h, direction, on_hull, p, e, out, k1, k2, k3, k4, tmp):
         out[i] = y[i] + (h / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _direction(t, y, on_hull, p, e):
     """Sign of bdot on the piece that starts at (t, y); at bdot = 0 the sign of b''."""
     if on_hull:
@@ -189,7 +189,7 @@ def _direction(t, y, on_hull, p, e):
     return -1.0 if acc < 0.0 else 1.0
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _event_value(kind, t, y, p, e):
     if kind == EVENT_SWITCH:
         return y[BDOT]
@@ -198,7 +198,7 @@ def _event_value(kind, t, y, p, e):
     return _psi(t, e)  # EVENT_LIFT_OFF
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _locate(kind, t, y0, h, g0, g1, direction, on_hull, p, e, out, k1, k2, k3, k4, tmp, deriv):
     """Fraction theta in (0, 1] of the step h where the event function crosses zero on the RK4 flow.
 
@@ -237,7 +237,7 @@ def _locate(kind, t, y0, h, g0, g1, direction, on_hull, p, e, out, k1, k2, k3, k
     return theta
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _check_valid(y, p):
     b = y[B]
     for i in range(4):
@@ -254,7 +254,7 @@ def _check_valid(y, p):
     return STATUS_VALID
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _settle_on_hull(t, y, on_hull, p, e):
     """Contact state at the start of a piece: land on the hull, stay, or lift off."""
     if p[P_HULL] == 0.0:
@@ -268,7 +268,7 @@ def _settle_on_hull(t, y, on_hull, p, e):
     return False
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _advance_one(y, on_hull, t, duration, n_substeps, p, e, work):
     """Advance one swimmer; returns (on_hull, t, elapsed, touched, status). y holds state + integrals."""
     out = work[0]
@@ -392,36 +392,43 @@ def _advance_one(y, on_hull, t, duration, n_substeps, p, e, work):
     return on_hull, t, t - t_start, touched, STATUS_VALID
 
 
+CHUNK = 64  # swimmers per work-buffer allocation (and per parallel task)
+
+
 def _advance_impl(state, contact, time, params, excitation_table, duration, n_substeps, means, touched, status):
     n = state.shape[0]
-    for k in prange(n):
-        for j in range(N_MEANS):
-            means[k, j] = 0.0
-        if status[k] != STATUS_VALID:
-            touched[k] = False
-            continue
+    n_chunks = (n + CHUNK - 1) // CHUNK
+    for c in prange(n_chunks):
         work = np.empty((10, N_Y))
-        y = np.zeros(N_Y)
-        for j in range(4):
-            y[j] = state[k, j]
-        on_hull, t, dt, hit, st = _advance_one(
-            y, contact[k], time[k], duration, n_substeps, params[k], excitation_table[k], work
-        )
-        if dt > 0.0:
-            means[k, M_SPEED] = (y[X] - state[k, X]) / dt
-            for j in range(N_INTEGRALS):
-                means[k, 1 + j] = y[4 + j] / dt
-        means[k, M_ELAPSED] = dt
-        for j in range(4):
-            state[k, j] = y[j]
-        contact[k] = on_hull
-        time[k] = t
-        touched[k] = hit
-        status[k] = st
+        y = np.empty(N_Y)
+        for k in range(c * CHUNK, min(n, (c + 1) * CHUNK)):
+            for j in range(N_MEANS):
+                means[k, j] = 0.0
+            if status[k] != STATUS_VALID:
+                touched[k] = False
+                continue
+            for j in range(4):
+                y[j] = state[k, j]
+            for j in range(4, N_Y):
+                y[j] = 0.0
+            on_hull, t, dt, hit, st = _advance_one(
+                y, contact[k], time[k], duration, n_substeps, params[k], excitation_table[k], work
+            )
+            if dt > 0.0:
+                means[k, M_SPEED] = (y[X] - state[k, X]) / dt
+                for j in range(N_INTEGRALS):
+                    means[k, 1 + j] = y[4 + j] / dt
+            means[k, M_ELAPSED] = dt
+            for j in range(4):
+                state[k, j] = y[j]
+            contact[k] = on_hull
+            time[k] = t
+            touched[k] = hit
+            status[k] = st
 
 
-_advance_serial = njit(cache=True)(_advance_impl)
-_advance_parallel = njit(cache=True, parallel=True)(_advance_impl)
+_advance_serial = njit(cache=True, error_model="numpy")(_advance_impl)
+_advance_parallel = njit(cache=True, parallel=True, error_model="numpy")(_advance_impl)
 
 PARALLEL_THRESHOLD = 256
 
