@@ -23,11 +23,12 @@ hyperparams:
   train_freq: 1
   gradient_steps: 1
   ent_coef: auto
+  target_entropy: -4.0
 eval:
   freq: 25000
   episodes: 3
 checkpoint_freq: 50000
-vec_env: dummy
+vec_env: native
 algo: sac
 env:
   id: SizeChangingSwimmer-v0
