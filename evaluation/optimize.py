@@ -75,9 +75,11 @@ def optimize_fourier(
     seed: int = 0,
     params: SwimmerParams | None = None,
     polish_iterations: int = 300,
+    coefficient_bound: float = COEFFICIENT_BOUND,
+    ratio_bounds: tuple[float, float] = RATIO_BOUNDS,
 ) -> FourierResult:
     params = params or SwimmerParams()
-    bounds = [RATIO_BOUNDS] + [(-COEFFICIENT_BOUND, COEFFICIENT_BOUND)] * (2 * harmonics + 1)
+    bounds = [ratio_bounds] + [(-coefficient_bound, coefficient_bound)] * (2 * harmonics + 1)
     count = {"n": 0}
     start = time.perf_counter()
 
@@ -91,7 +93,7 @@ def optimize_fourier(
     for r in range(restarts):
         # start the population from a cosine at omega_n (and random members): x0 is one member
         x0 = np.zeros(len(bounds))
-        x0[0], x0[2] = 1.0, 1.0
+        x0[0], x0[2] = 1.0, min(1.0, coefficient_bound)
         result = differential_evolution(
             batch_loss,
             bounds,
