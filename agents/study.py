@@ -90,18 +90,40 @@ def _apply(config_raw: dict[str, Any], pairs: list[tuple[str, Any]]) -> dict[str
     return raw
 
 
-def make_storage(url: str, heartbeat_interval: int = HEARTBEAT_INTERVAL, grace_period: int = GRACE_PERIOD):
+def make_storage(
+    url: str, heartbeat_interval: int = HEARTBEAT_INTERVAL, grace_period: int = GRACE_PERIOD, attempts: int = 8
+):
+    """Optuna RDB storage with heartbeat and retry of trials whose worker died.
+
+    Workers started together on a new database race to create its tables; the losers see an integrity
+    or operational error and retry after a short random wait."""
+    import random
+
     import optuna
+    import sqlalchemy.exc
 
     # heartbeat, retry and fail_stale_trials are marked experimental by Optuna; the tests pin their behaviour
     warnings.filterwarnings("ignore", category=optuna.exceptions.ExperimentalWarning)
-    return optuna.storages.RDBStorage(
-        url,
-        heartbeat_interval=heartbeat_interval,
-        grace_period=grace_period,
-        failed_trial_callback=optuna.storages.RetryFailedTrialCallback(max_retry=MAX_RETRY),
-        engine_kwargs={"pool_pre_ping": True},
-    )
+    if hasattr(optuna.storages, "RetryHeartbeatStaleTrialCallback"):  # Optuna >= 4.9
+        callback = {
+            "heartbeat_stale_trial_callback": optuna.storages.RetryHeartbeatStaleTrialCallback(max_retry=MAX_RETRY)
+        }
+    else:
+        callback = {"failed_trial_callback": optuna.storages.RetryFailedTrialCallback(max_retry=MAX_RETRY)}
+    for attempt in range(attempts):
+        try:
+            return optuna.storages.RDBStorage(
+                url,
+                heartbeat_interval=heartbeat_interval,
+                grace_period=grace_period,
+                engine_kwargs={"pool_pre_ping": True},
+                **callback,
+            )
+        except (sqlalchemy.exc.IntegrityError, sqlalchemy.exc.OperationalError):
+            if attempt == attempts - 1:
+                raise
+            time.sleep(0.5 + random.random())
+    raise AssertionError("unreachable")
 
 
 def open_study(
