@@ -127,12 +127,17 @@ def make_storage(
 
 
 def open_study(
-    storage, name: str, enqueue: list[dict[str, Any]], direction: str = "maximize", seed: int = 0, prune: bool = True
+    storage, name: str, enqueue: list[dict[str, Any]], direction: str = "maximize", seed: int | None = None, prune: bool = True
 ):
     """Create the study and enqueue its trials, or load it if another worker made it. Hyperparameter
     sweeps prune bad trials (median rule on the periodic evaluations); seed studies never prune."""
+    import os
+
     import optuna
 
+    # each worker needs its own sampler stream: workers seeded alike would propose the same parameters
+    if seed is None:
+        seed = (os.getpid() * 7919 + time.time_ns()) % (2**31)
     sampler = optuna.samplers.TPESampler(seed=seed)
     pruner = optuna.pruners.MedianPruner(n_startup_trials=3, n_warmup_steps=1) if prune else optuna.pruners.NopPruner()
     try:

@@ -178,3 +178,14 @@ def test_killed_worker_trial_is_retried_and_the_study_finishes(tmp_path):
     assert "RUNNING" not in states and "WAITING" not in states
     retried = [t for t in complete if "retry_history" in t.system_attrs]
     assert retried, "the failed trial should have been retried"
+
+
+def test_workers_do_not_propose_the_same_parameters(tmp_path):
+    from agents.study import make_storage, open_study
+
+    url = f"sqlite:///{tmp_path / 'dup.db'}"
+    storage = make_storage(url)
+    a, _ = open_study(storage, "dup", [{} for _ in range(4)])
+    b, _ = open_study(storage, "dup", [])
+    ta, tb = a.ask(), b.ask()
+    assert ta.suggest_float("x", 0, 1) != tb.suggest_float("x", 0, 1)
