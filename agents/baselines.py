@@ -32,8 +32,11 @@ def _out(actions: np.ndarray, batched: bool) -> np.ndarray:
     return actions if batched else actions[0]
 
 
-class ZeroPolicy:
-    """psi = 0: no excitation (the swimmer only relaxes from its start state)."""
+class _FeedbackPolicy:
+    """A stateless policy: actions from the current observations only."""
+
+    def _actions(self, obs: np.ndarray) -> np.ndarray:
+        raise NotImplementedError
 
     def predict(
         self,
@@ -43,10 +46,17 @@ class ZeroPolicy:
         deterministic: bool = True,
     ) -> tuple[np.ndarray, Any]:
         obs, batched = _batched(observation)
-        return _out(np.zeros(len(obs)), batched), state
+        return _out(self._actions(obs), batched), state
 
 
-class BangBangPolicy:
+class ZeroPolicy(_FeedbackPolicy):
+    """psi = 0: no excitation (the swimmer only relaxes from its start state)."""
+
+    def _actions(self, obs: np.ndarray) -> np.ndarray:
+        return np.zeros(len(obs))
+
+
+class BangBangPolicy(_FeedbackPolicy):
     """psi = psi_max sign(bdot) (sign(0) = +1): saturated velocity feedback, a self-excited resonant
     gait that puts in the most energy per cycle the bound allows. From rest it starts by inflating."""
 
@@ -55,15 +65,8 @@ class BangBangPolicy:
             raise ValueError(f"amplitude must be in (0, 1], got {amplitude!r}")
         self.amplitude = float(amplitude)
 
-    def predict(
-        self,
-        observation: np.ndarray,
-        state: Any = None,
-        episode_start: np.ndarray | None = None,
-        deterministic: bool = True,
-    ) -> tuple[np.ndarray, Any]:
-        obs, batched = _batched(observation)
-        return _out(self.amplitude * np.where(obs[:, 2] >= 0.0, 1.0, -1.0), batched), state
+    def _actions(self, obs: np.ndarray) -> np.ndarray:
+        return self.amplitude * np.where(obs[:, 2] >= 0.0, 1.0, -1.0)
 
 
 class CosinePolicy:

@@ -127,7 +127,12 @@ def make_storage(
 
 
 def open_study(
-    storage, name: str, enqueue: list[dict[str, Any]], direction: str = "maximize", seed: int | None = None, prune: bool = True
+    storage,
+    name: str,
+    enqueue: list[dict[str, Any]],
+    direction: str = "maximize",
+    seed: int | None = None,
+    prune: bool = True,
 ):
     """Create the study and enqueue its trials, or load it if another worker made it. Hyperparameter
     sweeps prune bad trials (median rule on the periodic evaluations); seed studies never prune."""
