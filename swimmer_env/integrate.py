@@ -30,6 +30,8 @@ Arrays (N = number of swimmers):
 
 from __future__ import annotations
 
+import types
+
 import numpy as np
 from numba import njit, prange
 
@@ -427,8 +429,21 @@ def _advance_impl(state, contact, time, params, excitation_table, duration, n_su
             status[k] = st
 
 
-_advance_serial = njit(cache=True, error_model="numpy")(_advance_impl)
-_advance_parallel = njit(cache=True, parallel=True, error_model="numpy")(_advance_impl)
+def _named_copy(function, name: str):
+    """The same function under another name: numba's on-disk cache is keyed by the function's name, so
+    the serial and the parallel compilation of one source must not share it (the parallel one would
+    load the serial machine code)."""
+    copy = types.FunctionType(
+        function.__code__, function.__globals__, name, function.__defaults__, function.__closure__
+    )
+    copy.__qualname__ = name
+    return copy
+
+
+_advance_serial = njit(cache=True, error_model="numpy")(_named_copy(_advance_impl, "_advance_serial"))
+_advance_parallel = njit(cache=True, parallel=True, error_model="numpy")(
+    _named_copy(_advance_impl, "_advance_parallel")
+)
 
 PARALLEL_THRESHOLD = 256
 
