@@ -14,6 +14,10 @@ from dataclasses import dataclass, field, fields
 # valid beyond that.
 MAX_MINOR_AXIS = 1.0
 
+# Smallest exit location at which eq. 12's deformation inertia is positive: 2 ln(2/(1-x)) + x = 34/15.
+MIN_EXIT_LOCATION = 0.264893
+
+
 # Default excitation bound as a fraction of the stiffness: the paper's ||psi|| = 0.025 k_s (eq. 16).
 PSI_MAX_PER_STIFFNESS = 0.025
 
@@ -89,6 +93,14 @@ class SwimmerParams:
             f"0 < exit_area < pi*b0^2 = {resting_section:.6g} (the nozzle must be smaller than the "
             "resting cross-section)",
         )
+        inertia = self.deformation_inertia
+        if not inertia > 0:
+            limit = resting_section * (1.0 - MIN_EXIT_LOCATION**2)
+            raise ValueError(
+                f"SwimmerParams.exit_area={self.exit_area!r} is invalid with b0={self.b0!r}: the exit location "
+                f"x_e = {self.exit_location:.3f} is so far from the tip that eq. 12 gives m_b = {inertia:.3g} <= 0 "
+                f"(its x_e ~ 1 approximation fails); allowed: exit_area < {limit:.6g} (x_e > {MIN_EXIT_LOCATION:.3f})"
+            )
         _finite_positive("drag_coefficient", self.drag_coefficient)
         ff = self.friction_factor
         _check(

@@ -96,3 +96,14 @@ def test_params_are_frozen_and_resolved():
     assert p.psi_max == pytest.approx(0.025 * p.stiffness)
     with pytest.raises(AttributeError):
         p.b0 = 0.3  # type: ignore[misc]
+
+
+def test_nozzle_too_far_from_the_tip_for_eq12_is_a_clear_error():
+    from swimmer_env.params import MIN_EXIT_LOCATION
+
+    x = MIN_EXIT_LOCATION
+    assert abs(2 * math.log(2 / (1 - x)) + x - 34 / 15) < 1e-4  # where eq. 12 crosses zero
+    with pytest.raises(
+        ValueError, match=r"SwimmerParams\.exit_area=0\.07 is invalid with b0=0\.15.*allowed: exit_area <"
+    ):
+        SwimmerParams(b0=0.15, exit_area=0.07)
