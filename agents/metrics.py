@@ -9,6 +9,17 @@ import numpy as np
 from swimmer_env.params import SwimmerParams
 
 MIN_SWIMMING_SPEED = 1e-3
+# A gait is steady when the mean speeds of the two halves of the steady window agree to 2 %. A swimmer
+# that strokes during the transient and then coasts (slowing under drag, no input) is not: its window
+# would show a cost of transport of 0. Such gaits get NaN for COT and eta and steady = False; so does a
+# window without positive input work (no steady swimming against drag is possible without it).
+STEADY_TOLERANCE = 0.02
+
+
+def is_steady(first_half_speed: np.ndarray | float, second_half_speed: np.ndarray | float) -> np.ndarray | bool:
+    first, second = np.asarray(first_half_speed, float), np.asarray(second_half_speed, float)
+    scale = np.maximum(np.maximum(np.abs(first), np.abs(second)), MIN_SWIMMING_SPEED)
+    return np.abs(second - first) <= STEADY_TOLERANCE * scale
 
 
 @dataclass
@@ -41,6 +52,7 @@ class GaitMetrics:
     deformation_amplitude: float  # (max b - min b) / 2 over the steady part
     dominant_frequency_ratio: float  # dominant frequency of b(t) over omega_n
     steady_periods: float  # length of the steady window in natural periods
+    steady: bool = True  # the two halves of the window agree (see STEADY_TOLERANCE)
 
     def as_dict(self) -> dict[str, float]:
         return asdict(self)
@@ -74,6 +86,13 @@ def dominant_frequency(signal: np.ndarray, dt: float) -> float:
 def gait_metrics(traj: Trajectory, params: SwimmerParams, dt: float, steps_per_period: int) -> GaitMetrics:
     window = steady_window(len(traj.t), steps_per_period)
     speed = float(np.mean(traj.mean_speed[window]))
+    half = (window.stop - window.start) // 2
+    steady = bool(
+        is_steady(
+            np.mean(traj.mean_speed[window.start : window.start + half]),
+            np.mean(traj.mean_speed[window.start + half : window.stop]),
+        )
+    )
     power_in = float(np.mean(traj.power_in[window]))
     positive = float(np.mean(traj.power_in_positive[window]))
     tow = float(np.mean(traj.power_tow[window]))
@@ -81,13 +100,14 @@ def gait_metrics(traj: Trajectory, params: SwimmerParams, dt: float, steps_per_p
     return GaitMetrics(
         mean_speed=speed,
         mean_speed_body_lengths_per_s=params.speed_to_body_lengths_per_second(speed),
-        efficiency_eta=tow / power_in if power_in > 0 else float("nan"),
-        # a swimmer that does not swim (mean u below 1e-3) has no cost of transport
-        cost_of_transport=positive / speed if speed > MIN_SWIMMING_SPEED else float("nan"),
+        efficiency_eta=tow / power_in if power_in > 0 and steady else float("nan"),
+        # a swimmer that does not swim (mean u below 1e-3), or only coasts, has no cost of transport
+        cost_of_transport=positive / speed if speed > MIN_SWIMMING_SPEED and steady and positive > 0 else float("nan"),
         mean_power_in=power_in,
         mean_positive_power_in=positive,
         distance=float(traj.x[-1]),
         deformation_amplitude=float(0.5 * (b.max() - b.min())),
         dominant_frequency_ratio=dominant_frequency(b, dt) / params.natural_frequency,
         steady_periods=(window.stop - window.start) / steps_per_period,
+        steady=steady,
     )

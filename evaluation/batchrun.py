@@ -10,6 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 from gymnasium.utils import seeding
 
+from agents.metrics import MIN_SWIMMING_SPEED, is_steady
 from swimmer_env import integrate as kernel
 from swimmer_env.batch import SwimmerBatch
 from swimmer_env.env import DEFAULT_STEPS_PER_PERIOD, DEFAULT_SUBSTEPS
@@ -30,16 +31,19 @@ class SteadyMeans:
     power_tow: np.ndarray
     deformation_amplitude: np.ndarray
     valid: np.ndarray
+    steady: np.ndarray  # the two halves of the window agree (agents.metrics.is_steady)
 
     @property
     def cost_of_transport(self) -> np.ndarray:
         with np.errstate(divide="ignore", invalid="ignore"):
-            return np.where(self.mean_speed > 1e-3, self.power_in_positive / self.mean_speed, np.nan)
+            return np.where(
+                (self.mean_speed > MIN_SWIMMING_SPEED) & self.steady, self.power_in_positive / self.mean_speed, np.nan
+            )
 
     @property
     def efficiency_eta(self) -> np.ndarray:
         with np.errstate(divide="ignore", invalid="ignore"):
-            return np.where(self.power_in > 0, self.power_tow / self.power_in, np.nan)
+            return np.where((self.power_in > 0) & self.steady, self.power_tow / self.power_in, np.nan)
 
 
 def run_gait_batch(
@@ -58,6 +62,7 @@ def run_gait_batch(
     n_steps = periods * steps_per_period
     first_steady = n_steps - (n_steps // 2) // steps_per_period * steps_per_period
     sums = np.zeros((n, 4))
+    half_speed = np.zeros(n)  # speed summed over the first half of the window
     valid = np.ones(n, dtype=bool)
     b_min, b_max = np.full(n, np.inf), np.full(n, -np.inf)
     for step in range(n_steps):
@@ -65,16 +70,23 @@ def run_gait_batch(
         q = batch.step(actions)
         valid &= q.status == kernel.STATUS_VALID
         if step >= first_steady:
+            if step < first_steady + (n_steps - first_steady) // 2:
+                half_speed += q.mean_speed
             sums[:, 0] += q.mean_speed
             sums[:, 1] += q.power_in
             sums[:, 2] += q.power_in_positive
             sums[:, 3] += q.power_tow
             b_min = np.minimum(b_min, batch.state[:, kernel.B])
             b_max = np.maximum(b_max, batch.state[:, kernel.B])
-    mean = sums / (n_steps - first_steady)
+    window = n_steps - first_steady
+    mean = sums / window
     mean[~valid] = np.nan
+    first_half = half_speed / (window // 2)
+    second_half = (sums[:, 0] - half_speed) / (window - window // 2)
     amplitude = np.where(valid, 0.5 * (b_max - b_min), np.nan)
-    return SteadyMeans(mean[:, 0], mean[:, 1], mean[:, 2], mean[:, 3], amplitude, valid)
+    return SteadyMeans(
+        mean[:, 0], mean[:, 1], mean[:, 2], mean[:, 3], amplitude, valid, is_steady(first_half, second_half) & valid
+    )
 
 
 def cosine_gait(frequency_ratio: np.ndarray, amplitude: np.ndarray, natural_frequency: np.ndarray) -> GaitFunction:

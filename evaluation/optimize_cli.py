@@ -63,7 +63,7 @@ def run_optimize_command(args) -> int:
     report: dict[str, Any] = {"objective": args.objective, "weight": weight}
     traces = {}
     if args.family in ("bangbang", "all"):
-        grid = sweep_bang_bang(weight, args.phases, centres=np.linspace(0.0, 0.04, 9))
+        grid = sweep_bang_bang(weight, args.phases, centres=np.linspace(0.0, 0.1, 11))
         report["bangbang"] = {
             "best": grid["best"],
             "phase_resolution": grid["phase_resolution"],

@@ -25,10 +25,10 @@ def test_parse_grid():
 
 
 def test_sweep_point_equals_the_environment_with_the_cosine_policy():
-    result = run_sweep([("frequency_ratio", np.array([1.0, 1.5]))], "cosine", periods=8)
+    result = run_sweep([("frequency_ratio", np.array([1.0, 1.5]))], "cosine", periods=32)
     params = SwimmerParams()
     for row in result["rows"]:
-        traj = rollout_episodes(CosinePolicy(row["frequency_ratio"]), [0], max_episode_steps=8 * 16)[0]
+        traj = rollout_episodes(CosinePolicy(row["frequency_ratio"]), [0], max_episode_steps=32 * 16)[0]
         metrics = gait_metrics(traj, params, 2 * np.pi / 16, 16)
         # same model, start, gait and steady window; the env's actions are float32 (1e-8 relative)
         assert row["mean_speed"] == pytest.approx(metrics.mean_speed, rel=1e-6)
