@@ -35,10 +35,9 @@ class SteadyMeans:
 
     @property
     def cost_of_transport(self) -> np.ndarray:
+        ok = (self.mean_speed > MIN_SWIMMING_SPEED) & self.steady & (self.power_in_positive > 0)
         with np.errstate(divide="ignore", invalid="ignore"):
-            return np.where(
-                (self.mean_speed > MIN_SWIMMING_SPEED) & self.steady, self.power_in_positive / self.mean_speed, np.nan
-            )
+            return np.where(ok, self.power_in_positive / self.mean_speed, np.nan)
 
     @property
     def efficiency_eta(self) -> np.ndarray:

@@ -26,11 +26,13 @@ def pareto_front(speed: np.ndarray, cost: np.ndarray) -> np.ndarray:
     cost = np.asarray(cost, float)
     ok = np.flatnonzero(np.isfinite(speed) & np.isfinite(cost))
     front = []
+    seen = set()
     for i in ok:
         dominated = np.any(
             (speed[ok] >= speed[i]) & (cost[ok] <= cost[i]) & ((speed[ok] > speed[i]) | (cost[ok] < cost[i]))
         )
-        if not dominated:
+        if not dominated and (speed[i], cost[i]) not in seen:  # identical gaits appear once
+            seen.add((speed[i], cost[i]))
             front.append(i)
     front = np.array(front, dtype=int)
     return front[np.argsort(speed[front])] if front.size else front
