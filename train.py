@@ -123,9 +123,10 @@ def main(argv: list[str] | None = None) -> int:
             if remaining <= 0:
                 print(f"{run_dir}: already trained {done} of {config['n_timesteps']} steps; pass --timesteps to go on")
                 return 0
-            return train(
+            result = train(
                 config, run_dir, config["seeds"][0], remaining, not args.no_progress, args.verbose, resume=True
             )
+            return result.status
         config = load_config(args.config, args.set)
     except (ConfigError, FileNotFoundError) as error:
         print(f"error: {error}", file=sys.stderr)
