@@ -24,7 +24,7 @@ from typing import Any
 
 import yaml
 
-from .config import ConfigError, apply_overrides, validate
+from .config import ConfigError, validate
 
 DISTRIBUTION_TYPES = ("float", "int", "categorical")
 HEARTBEAT_INTERVAL = 10
@@ -276,7 +276,6 @@ def parse_seeds(text: str) -> list[int]:
 
 
 __all__ = [
-    "apply_overrides",
     "load_search_space",
     "make_storage",
     "open_study",

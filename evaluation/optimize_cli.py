@@ -20,7 +20,6 @@ from .pareto import (
     dominates_front,
     learned_family,
     optimizer_family,
-    pareto_front,
     run_pareto,
 )
 from .plotting import plt, save
@@ -149,5 +148,4 @@ def run_pareto_command(args) -> int:
     (args.out / "pareto_summary.json").write_text(json.dumps(summary, indent=2))
     print(json.dumps(summary, indent=2))
     print(f"wrote {args.out}/pareto.png, pareto.json, pareto.md")
-    _ = pareto_front  # re-exported for tests
     return 0

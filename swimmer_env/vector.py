@@ -284,13 +284,11 @@ class SwimmerVectorEnv(gym.vector.VectorEnv):
         resetting = self._autoreset.copy()
         # the environments that ended last step are reset now (their actions are ignored)
         safe_actions = np.where(resetting[:, None], 0.0, actions) if resetting.any() else actions
-        state_before = None
         if resetting.any():
-            # keep their state out of the step: freeze them by marking them invalid for this call
-            state_before = self.core.batch.status.copy()
+            # keep them out of the physics this call (the kernel skips swimmers with a status); reset below
             self.core.batch.status[resetting] = kernel.STATUS_NON_FINITE
         clipped, total, forward, energy, terminated, truncated = self.core.step(safe_actions)
-        if state_before is not None:
+        if resetting.any():
             self.core.reset_envs(np.flatnonzero(resetting))
             total = np.where(resetting, 0.0, total)
             terminated = terminated & ~resetting
