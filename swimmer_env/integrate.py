@@ -163,7 +163,7 @@ def _rhs(t, y, out, direction, on_hull, p, e):
 @njit(cache=True, error_model="numpy")
 def _rk4(t, y, h, direction, on_hull, p, e, out, k1, k2, k3, k4, tmp):
     """One classical RK4 step of size h from (t, y) into out."""
-    n = y.shape[0]
+    n = N_Y  # a compile-time constant, so the loops below unroll
     _rhs(t, y, k1, direction, on_hull, p, e)
     for i in range(n):
         tmp[i] = y[i] + 0.5 * h * k1[i]
