@@ -173,7 +173,7 @@ def claims_table(
             "project": f"peak ratio {100 * escape_hull['peak_added_mass_to_jet_force_ratio']:.0f} %; "
             f"impulse ratio {100 * escape_hull['added_mass_to_jet_impulse_ratio']:.0f} %",
             "verdict": _verdict(escape_hull["peak_added_mass_to_jet_force_ratio"], 0.25, 0.1),
-            "reason": "ratio = 9 a_e u / (32 pi |bdot|) from eqs. 5-6 grows as the body speeds up and peaks just "
+            "reason": "ratio = 9 a_e u / (32 pi abs(bdot)) from eqs. 5-6 grows as the body speeds up and peaks just "
             f"before the hull stops the jet; hull off (jet continues past b0) it reaches "
             f"{100 * escape_free['peak_added_mass_to_jet_force_ratio']:.0f} %, passing 25 %, so the paper's figure "
             "fits its free oscillation better than the hull",
@@ -229,7 +229,10 @@ def claims_table(
             f"{at_one['mean_speed_body_lengths_per_s']:.2f} (omega_n) / "
             f"{above[-1]['mean_speed_body_lengths_per_s']:.2f} L/s (omega/omega_n = {above[-1]['frequency_ratio']:.1f})",
             "verdict": "partly",
-            "reason": "see the sweep figure",
+            "reason": f"speed drops on both sides of its peak (at omega/omega_n = {best_speed['frequency_ratio']:.1f}); "
+            f"eta = P_tow/P_in does not drop below omega_n but rises as the frequency falls ({sweep[0]['efficiency_eta']:.1f} at "
+            f"{sweep[0]['frequency_ratio']:.1f}, {at_one['efficiency_eta']:.2f} at 1.0, {sweep[-1]['efficiency_eta']:.1f} at "
+            f"{sweep[-1]['frequency_ratio']:.1f}): slow pulses spend less input per stroke",
         },
     ]
     return rows
