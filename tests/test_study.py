@@ -133,17 +133,33 @@ def test_sqlite_sweep_and_seeds(tmp_path):
 def test_two_workers_share_one_postgres_study(tmp_path):
     url = postgres_url()
     name = f"two-workers-{uuid.uuid4().hex[:8]}"
-    # trials long enough (~2 s) that the second worker joins before the first has run them all
-    procs = [_worker("sweep", name, url, tmp_path, "--trials", "6", timesteps=2048) for _ in range(2)]
-    outputs = [p.communicate(timeout=600) for p in procs]
-    for p, (_out, err) in zip(procs, outputs, strict=True):
+    n = 8
+    first = _worker("sweep", name, url, tmp_path, "--trials", str(n), timesteps=4096)
+    _wait_for_running(name, url)
+    # the first worker alone needs ~30 s for the 8 trials; the second joins within a few seconds
+    second = _worker("sweep", name, url, tmp_path, "--trials", str(n), timesteps=4096)
+    outputs = [p.communicate(timeout=600) for p in (first, second)]
+    for p, (_out, err) in zip((first, second), outputs, strict=True):
         assert p.returncode == 0, err[-3000:]
+    assert "created study" in outputs[0][0] and "joined study" in outputs[1][0]
     ran = [int(out.strip().splitlines()[-1].split("ran ")[1].split()[0]) for out, _ in outputs]
     study = optuna.load_study(study_name=name, storage=url)
     trials = study.get_trials(deepcopy=False)
-    assert sorted(t.number for t in trials) == list(range(6))  # the requested trials, each once
+    assert sorted(t.number for t in trials) == list(range(n))  # the requested trials, each once
     assert set(_states(study)) <= {"COMPLETE", "PRUNED"}  # a sweep may prune bad trials
-    assert sum(ran) == 6 and all(r >= 1 for r in ran), ran  # both workers took part
+    assert sum(ran) == n and all(r >= 1 for r in ran), ran  # both workers took part
+
+
+def _wait_for_running(name: str, url: str, timeout: float = 300) -> None:
+    deadline = time.time() + timeout
+    while time.time() < deadline:
+        try:
+            if "RUNNING" in _states(optuna.load_study(study_name=name, storage=url)):
+                return
+        except KeyError:
+            pass
+        time.sleep(0.3)
+    raise AssertionError(f"no trial of {name} started within {timeout} s")
 
 
 def test_killed_worker_trial_is_retried_and_the_study_finishes(tmp_path):
@@ -152,17 +168,7 @@ def test_killed_worker_trial_is_retried_and_the_study_finishes(tmp_path):
     fast = ["--heartbeat", "1", "--grace", "3"]
     victim = _worker("seeds", name, url, tmp_path, "--seeds", "0-3", *fast, timesteps=4096)
     # wait until the victim has a trial running, then start the survivor and kill the victim mid-trial
-    deadline = time.time() + 300
-    study = None
-    while time.time() < deadline:
-        try:
-            study = optuna.load_study(study_name=name, storage=url)
-            if "RUNNING" in _states(study):
-                break
-        except KeyError:
-            pass
-        time.sleep(0.3)
-    assert study is not None and "RUNNING" in _states(study)
+    _wait_for_running(name, url)
     survivor = _worker("seeds", name, url, tmp_path, "--seeds", "0-3", *fast, timesteps=4096)
     time.sleep(1.0)
     victim.send_signal(signal.SIGKILL)
