@@ -83,10 +83,15 @@ def _study_main(command: str, argv: list[str]) -> int:
     if args.n_jobs > 1:
         import subprocess
 
-        child = [a for a in (argv) if not a.startswith("--n-jobs")]
-        if "--n-jobs" in argv:
-            i = argv.index("--n-jobs")
-            child = argv[:i] + argv[i + 2 :]
+        child, skip = [], False
+        for arg in argv:  # the same command for every worker, without --n-jobs K / --n-jobs=K
+            if skip or arg.startswith("--n-jobs="):
+                skip = False
+                continue
+            if arg == "--n-jobs":
+                skip = True
+                continue
+            child.append(arg)
         if "--storage" not in child:
             child += ["--storage", url]
         if "--study" not in child:

@@ -268,16 +268,21 @@ def parse_override(text: str) -> tuple[list[str], Any]:
     return key.strip().split("."), value
 
 
+def set_path(raw: dict[str, Any], path: list[str], value: Any, source: str = "--set", key: str = "") -> None:
+    """raw[path[0]][path[1]]... = value, creating mappings on the way (in place)."""
+    node = raw
+    for part in path[:-1]:
+        node = node.setdefault(part, {})
+        if not isinstance(node, dict):
+            raise ConfigError(source, key or ".".join(path), f"{part} is not a mapping")
+    node[path[-1]] = value
+
+
 def apply_overrides(raw: dict[str, Any], overrides: list[str]) -> dict[str, Any]:
     raw = copy.deepcopy(raw)
     for text in overrides:
         path, value = parse_override(text)
-        node = raw
-        for part in path[:-1]:
-            node = node.setdefault(part, {})
-            if not isinstance(node, dict):
-                raise ConfigError("--set", text, f"{part} is not a mapping")
-        node[path[-1]] = value
+        set_path(raw, path, value, "--set", text)
     return raw
 
 

@@ -24,7 +24,7 @@ from typing import Any
 
 import yaml
 
-from .config import ConfigError, validate
+from .config import ConfigError, set_path, validate
 
 DISTRIBUTION_TYPES = ("float", "int", "categorical")
 HEARTBEAT_INTERVAL = 10
@@ -82,11 +82,7 @@ def suggest(trial, space: dict[str, dict[str, Any]]) -> list[str]:
 def _apply(config_raw: dict[str, Any], pairs: list[tuple[str, Any]]) -> dict[str, Any]:
     raw = copy.deepcopy(config_raw)
     for key, value in pairs:
-        node = raw
-        parts = key.split(".")
-        for part in parts[:-1]:
-            node = node.setdefault(part, {})
-        node[parts[-1]] = value
+        set_path(raw, key.split("."), value, "search space", key)
     return raw
 
 

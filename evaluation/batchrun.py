@@ -32,6 +32,7 @@ class SteadyMeans:
     deformation_amplitude: np.ndarray
     valid: np.ndarray
     steady: np.ndarray  # the two halves of the window agree (agents.metrics.is_steady)
+    trace: dict[str, np.ndarray] | None = None  # with record=True: t, psi, b per step, shape (steps, N)
 
     @property
     def cost_of_transport(self) -> np.ndarray:
@@ -52,9 +53,11 @@ def run_gait_batch(
     periods: int = 32,
     seed: int = 0,
     steps_per_period: int = DEFAULT_STEPS_PER_PERIOD,
+    record: bool = False,
 ) -> SteadyMeans:
     """Every swimmer starts from the env's seeded rest state ``reset(seed=seed)`` and is driven by
-    ``gait`` (clipped to [-1, 1]) for ``periods`` reference natural periods."""
+    ``gait`` (clipped to [-1, 1]) for ``periods`` reference natural periods. ``record`` keeps the time
+    at the start of each step, the applied psi / psi_max and b at its end."""
     dt = 2 * math.pi / steps_per_period
     batch = SwimmerBatch(params, n, dt, DEFAULT_SUBSTEPS)
     batch.reset(slice(None), [seeding.np_random(seed)[0] for _ in range(n)])
@@ -64,9 +67,16 @@ def run_gait_batch(
     half_speed = np.zeros(n)  # speed summed over the first half of the window
     valid = np.ones(n, dtype=bool)
     b_min, b_max = np.full(n, np.inf), np.full(n, -np.inf)
+    trace = (
+        {"t": np.zeros((n_steps, n)), "psi": np.zeros((n_steps, n)), "b": np.zeros((n_steps, n))} if record else None
+    )
     for step in range(n_steps):
         actions = np.clip(np.asarray(gait(batch, step), dtype=np.float64).reshape(n), -1.0, 1.0)
+        if trace is not None:
+            trace["t"][step], trace["psi"][step] = batch.time, actions
         q = batch.step(actions)
+        if trace is not None:
+            trace["b"][step] = batch.state[:, kernel.B]
         valid &= q.status == kernel.STATUS_VALID
         if step >= first_steady:
             if step < first_steady + (n_steps - first_steady) // 2:
@@ -83,9 +93,8 @@ def run_gait_batch(
     first_half = half_speed / (window // 2)
     second_half = (sums[:, 0] - half_speed) / (window - window // 2)
     amplitude = np.where(valid, 0.5 * (b_max - b_min), np.nan)
-    return SteadyMeans(
-        mean[:, 0], mean[:, 1], mean[:, 2], mean[:, 3], amplitude, valid, is_steady(first_half, second_half) & valid
-    )
+    steady = is_steady(first_half, second_half) & valid
+    return SteadyMeans(mean[:, 0], mean[:, 1], mean[:, 2], mean[:, 3], amplitude, valid, steady, trace)
 
 
 def cosine_gait(frequency_ratio: np.ndarray, amplitude: np.ndarray, natural_frequency: np.ndarray) -> GaitFunction:

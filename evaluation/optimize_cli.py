@@ -12,7 +12,7 @@ import numpy as np
 from swimmer_env.env import DEFAULT_ENERGY_COST_WEIGHT
 from swimmer_env.params import SwimmerParams
 
-from .batchrun import bang_bang_gait
+from .batchrun import bang_bang_gait, run_gait_batch
 from .optimize import fourier_actions, optimize_fourier, sweep_bang_bang
 from .pareto import (
     bang_bang_family,
@@ -26,27 +26,18 @@ from .plotting import plt, save
 
 
 def _gait_trace(kind: str, spec: dict[str, Any], periods: int = 32) -> dict[str, np.ndarray]:
-    """psi and b over a run of the best gait (the batch engine with one swimmer, recorded)."""
-    from gymnasium.utils import seeding
-
-    from swimmer_env import integrate as kernel
-    from swimmer_env.batch import SwimmerBatch
-
+    """psi and b over a run of the best gait (the shared batch runner with one swimmer, recorded)."""
     params = SwimmerParams()
-    batch = SwimmerBatch(params, 1, 2 * np.pi / 16, 8)
-    batch.reset(slice(None), [seeding.np_random(0)[0]])
-    gait = bang_bang_gait(np.array([spec["amplitude"]]), spec["phase"], spec["centre"]) if kind == "bangbang" else None
-    t, psi, b = [], [], []
-    for step in range(periods * 16):
-        if kind == "bangbang":
-            action = gait(batch, step)
-        else:
-            action = fourier_actions(np.array([spec["x"]]), batch.time, params.natural_frequency)
-        t.append(batch.time[0])
-        psi.append(float(np.clip(action, -1, 1)[0]))
-        batch.step(np.clip(action, -1, 1))
-        b.append(batch.state[0, kernel.B])
-    return {"t": np.array(t), "psi": np.array(psi), "b": np.array(b)}
+    if kind == "bangbang":
+        gait = bang_bang_gait(np.array([spec["amplitude"]]), spec["phase"], spec["centre"])
+    else:
+        z = np.array([spec["x"]])
+
+        def gait(batch, step):
+            return fourier_actions(z, batch.time, params.natural_frequency)
+
+    trace = run_gait_batch(params, 1, gait, periods, record=True).trace
+    return {key: values[:, 0] for key, values in trace.items()}
 
 
 def run_optimize_command(args) -> int:
