@@ -25,7 +25,9 @@ Arrays (N = number of swimmers):
                                 time actually advanced (M_ELAPSED, less than duration if status != 0);
                                 all means are 0 where nothing was advanced
     touched     (N,)   bool     out: on or hit the hull at any time during the call
-    status      (N,)   int64    in/out: 0 valid; STATUS_* otherwise (swimmers with status != 0 are skipped)
+    status      (N,)   int64    in/out: 0 valid; STATUS_* otherwise
+    active      (N,)   bool     in: the swimmers to advance (the others are left as they are, means 0);
+                                by default those with status 0
 """
 
 from __future__ import annotations
@@ -45,6 +47,7 @@ from .dynamics import (
     translation_inertia,
 )
 from .params import SwimmerParams
+from .quantities import MEAN_COLUMN
 
 # state columns
 X, U, B, BDOT = 0, 1, 2, 3
@@ -65,21 +68,25 @@ X, U, B, BDOT = 0, 1, 2, 3
 N_PARAMS = 11
 # excitation columns
 E_OFFSET, E_AMPLITUDE, E_FREQUENCY, E_PHASE = range(4)
-# integral columns (time integrals over the call)
-(
-    I_WORK_IN,  # int psi bdot dt
-    I_POSITIVE_WORK_IN,  # int (psi bdot)^+ dt
-    I_TOWING_WORK,  # int P_tow dt
-    I_JET_IMPULSE,  # int tau dt
-    I_ADDED_MASS_IMPULSE,  # int -2 pi b^2 bdot u dt
-    I_DRAG_IMPULSE,  # int drag dt
-) = range(6)
-N_INTEGRALS = 6
-# means columns: the mean speed, then the integrals divided by the elapsed time, then the elapsed time
-M_SPEED = 0
-M_POWER_IN, M_POSITIVE_POWER_IN, M_POWER_TOW, M_THRUST_JET, M_FORCE_ADDED_MASS, M_FORCE_DRAG = range(1, 7)
-M_ELAPSED = 7
-N_MEANS = 8
+# means columns come from the table of step quantities: the mean speed (from x), the time integrals the
+# kernel accumulates (I_* = M_* - 1, integrated after the state in y), divided by the elapsed time, then
+# the elapsed time itself
+M_SPEED = MEAN_COLUMN["mean_speed"]
+M_POWER_IN = MEAN_COLUMN["power_in"]
+M_POSITIVE_POWER_IN = MEAN_COLUMN["power_in_positive"]
+M_POWER_TOW = MEAN_COLUMN["power_tow"]
+M_THRUST_JET = MEAN_COLUMN["thrust_jet"]
+M_FORCE_ADDED_MASS = MEAN_COLUMN["force_added_mass"]
+M_FORCE_DRAG = MEAN_COLUMN["force_drag"]
+M_ELAPSED = MEAN_COLUMN["elapsed"]
+N_MEANS = len(MEAN_COLUMN)
+N_INTEGRALS = N_MEANS - 2
+I_WORK_IN = M_POWER_IN - 1  # int psi bdot dt
+I_POSITIVE_WORK_IN = M_POSITIVE_POWER_IN - 1  # int (psi bdot)^+ dt
+I_TOWING_WORK = M_POWER_TOW - 1  # int P_tow dt
+I_JET_IMPULSE = M_THRUST_JET - 1  # int tau dt
+I_ADDED_MASS_IMPULSE = M_FORCE_ADDED_MASS - 1  # int -2 pi b^2 bdot u dt
+I_DRAG_IMPULSE = M_FORCE_DRAG - 1  # int drag dt
 N_Y = 4 + N_INTEGRALS  # integrated vector: state then integrals
 
 STATUS_VALID = 0
@@ -160,6 +167,12 @@ def _rhs(t, y, out, direction, on_hull, p, e):
     out[4 + I_DRAG_IMPULSE] = f_drag
 
 
+# rows of the per-swimmer work buffer (views of them are taken once per swimmer and passed down
+# explicitly: taking row views inside the hot loop costs 30 % of the kernel's throughput)
+W_OUT, W_K1, W_K2, W_K3, W_K4, W_TMP, W_DERIV, W_START, W_FULL, W_CANDIDATE = range(10)
+N_WORK_ROWS = 10
+
+
 @njit(cache=True, error_model="numpy")
 def _rk4(t, y, h, direction, on_hull, p, e, out, k1, k2, k3, k4, tmp):
     """One classical RK4 step of size h from (t, y) into out."""
@@ -201,6 +214,18 @@ def _event_value(kind, t, y, p, e):
 
 
 @njit(cache=True, error_model="numpy")
+def _event_slope(kind, t, h, y, direction, on_hull, p, e, deriv):
+    """d(event value)/d(step fraction) at (t, y): h times its time derivative."""
+    _rhs(t, y, deriv, direction, on_hull, p, e)
+    if kind == EVENT_SWITCH:
+        return deriv[BDOT] * h
+    if kind == EVENT_HULL:
+        return deriv[B] * h
+    dt = 1e-7 * h
+    return (_psi(t + dt, e) - _psi(t - dt, e)) / (2 * dt) * h
+
+
+@njit(cache=True, error_model="numpy")
 def _locate(kind, t, y0, h, g0, g1, direction, on_hull, p, e, out, k1, k2, k3, k4, tmp, deriv):
     """Fraction theta in (0, 1] of the step h where the event function crosses zero on the RK4 flow.
 
@@ -219,15 +244,7 @@ def _locate(kind, t, y0, h, g0, g1, direction, on_hull, p, e, out, k1, k2, k3, k
             lo, glo = theta, g
         else:
             hi = theta
-        # dg/dtheta = h dg/dt
-        _rhs(t + theta * h, out, deriv, direction, on_hull, p, e)
-        if kind == EVENT_SWITCH:
-            slope = deriv[BDOT] * h
-        elif kind == EVENT_HULL:
-            slope = deriv[B] * h
-        else:
-            dt = 1e-7 * h
-            slope = (_psi(t + theta * h + dt, e) - _psi(t + theta * h - dt, e)) / (2 * dt) * h
+        slope = _event_slope(kind, t + theta * h, h, out, direction, on_hull, p, e, deriv)
         new_theta = theta - g / slope if slope != 0.0 else -1.0
         if not (lo < new_theta < hi):
             new_theta = 0.5 * (lo + hi)
@@ -271,121 +288,86 @@ def _settle_on_hull(t, y, on_hull, p, e):
 
 
 @njit(cache=True, error_model="numpy")
-def _advance_one(y, on_hull, t, duration, n_substeps, p, e, work):
-    """Advance one swimmer; returns (on_hull, t, elapsed, touched, status). y holds state + integrals."""
-    out = work[0]
-    k1 = work[1]
-    k2 = work[2]
-    k3 = work[3]
-    k4 = work[4]
-    tmp = work[5]
-    deriv = work[6]
-    y_start = work[7]
-    full = work[8]
-    candidate = work[9]
+def _take_event(t, y, remaining, direction, on_hull, p, e, out, full, candidate, k1, k2, k3, k4, tmp, deriv):
+    """Locate the first event on the piece, move y there and apply it; returns (on_hull, t, lifted,
+    hit the hull). Called only when one is ahead."""
+    if on_hull:
+        g0, g1 = _psi(t, e), _psi(t + remaining, e)
+        theta = _locate(
+            EVENT_LIFT_OFF, t, y, remaining, g0, g1, direction, on_hull, p, e, out, k1, k2, k3, k4, tmp, deriv
+        )
+        kind = EVENT_LIFT_OFF
+    else:
+        kind, theta = EVENT_NONE, 1.0
+        if direction * full[BDOT] < 0.0:
+            kind = EVENT_SWITCH
+            g0, g1 = y[BDOT], full[BDOT]
+            theta = _locate(kind, t, y, remaining, g0, g1, direction, on_hull, p, e, out, k1, k2, k3, k4, tmp, deriv)
+        if p[P_HULL] != 0.0 and full[B] < p[P_B0]:
+            g0, g1 = y[B] - p[P_B0], full[B] - p[P_B0]
+            theta_hull = _locate(
+                EVENT_HULL, t, y, remaining, g0, g1, direction, on_hull, p, e, candidate, k1, k2, k3, k4, tmp, deriv
+            )
+            if kind == EVENT_NONE or theta_hull < theta:
+                kind, theta = EVENT_HULL, theta_hull
+                for i in range(N_Y):
+                    out[i] = candidate[i]
+    for i in range(N_Y):
+        y[i] = out[i]
+    t = t + theta * remaining
+    if kind == EVENT_SWITCH:
+        y[BDOT] = 0.0
+        return on_hull, t, False, False
+    if kind == EVENT_HULL:
+        y[B] = p[P_B0]
+        y[BDOT] = 0.0
+        return _psi(t, e) <= 0.0, t, False, True
+    return False, t, True, False  # lift-off
+
+
+@njit(cache=True, error_model="numpy")
+def _advance_one(y, on_hull, t, duration, n_substeps, p, e, w):
+    """Advance one swimmer; returns (on_hull, t, elapsed, touched, status). y holds state + integrals.
+
+    The event-free path of a sub-step stays in this function (calls with many array arguments cost
+    about half the kernel's throughput when taken every sub-step); events go to ``_take_event``."""
+    out, full, candidate, deriv, y_start = w[W_OUT], w[W_FULL], w[W_CANDIDATE], w[W_DERIV], w[W_START]
+    k1, k2, k3, k4, tmp = w[W_K1], w[W_K2], w[W_K3], w[W_K4], w[W_TMP]
     h = duration / n_substeps
     t_start = t
-    hull = p[P_HULL] != 0.0
     touched = on_hull
     for step in range(n_substeps):
         for i in range(N_Y):
             y_start[i] = y[i]
-        t_substep = t
-        contact_substep = on_hull
-        remaining = h
+        t_substep, contact_substep = t, on_hull
         t_end = t_start + (step + 1) * h
+        remaining = h
         lifted = False
         for _ in range(MAX_EVENTS_PER_SUBSTEP):
             if not lifted:  # just after a located lift-off psi may be -1e-17: do not land again
                 on_hull = _settle_on_hull(t, y, on_hull, p, e)
-            lifted = False
             touched = touched or on_hull
             direction = _direction(t, y, on_hull, p, e)
             _rk4(t, y, remaining, direction, on_hull, p, e, full, k1, k2, k3, k4, tmp)
-            kind = EVENT_NONE
-            theta = 1.0
-            if on_hull:
-                g1 = _psi(t + remaining, e)
-                if g1 > 0.0:
-                    kind = EVENT_LIFT_OFF
-                    g0 = _psi(t, e)
-                    theta = _locate(
-                        kind, t, y, remaining, g0, g1, direction, on_hull, p, e, out, k1, k2, k3, k4, tmp, deriv
-                    )
+            if on_hull:  # an event ahead: lift-off on the hull, a jet switch or hull contact off it
+                event = _psi(t + remaining, e) > 0.0
             else:
-                if direction * full[BDOT] < 0.0:
-                    kind = EVENT_SWITCH
-                    theta = _locate(
-                        kind,
-                        t,
-                        y,
-                        remaining,
-                        y[BDOT],
-                        full[BDOT],
-                        direction,
-                        on_hull,
-                        p,
-                        e,
-                        out,
-                        k1,
-                        k2,
-                        k3,
-                        k4,
-                        tmp,
-                        deriv,
-                    )
-                if hull and full[B] < p[P_B0]:
-                    theta_hull = _locate(
-                        EVENT_HULL,
-                        t,
-                        y,
-                        remaining,
-                        y[B] - p[P_B0],
-                        full[B] - p[P_B0],
-                        direction,
-                        on_hull,
-                        p,
-                        e,
-                        candidate,
-                        k1,
-                        k2,
-                        k3,
-                        k4,
-                        tmp,
-                        deriv,
-                    )
-                    if kind == EVENT_NONE or theta_hull < theta:
-                        kind = EVENT_HULL
-                        theta = theta_hull
-                        for i in range(N_Y):
-                            out[i] = candidate[i]
-            if kind == EVENT_NONE:
+                event = direction * full[BDOT] < 0.0 or (p[P_HULL] != 0.0 and full[B] < p[P_B0])
+            if not event:
                 for i in range(N_Y):
                     y[i] = full[i]
-                t = t_end
                 break
-            for i in range(N_Y):
-                y[i] = out[i]
-            t = t + theta * remaining
+            on_hull, t, lifted, hit = _take_event(
+                t, y, remaining, direction, on_hull, p, e, out, full, candidate, k1, k2, k3, k4, tmp, deriv
+            )
+            touched = touched or hit
             remaining = t_end - t
-            if kind == EVENT_SWITCH:
-                y[BDOT] = 0.0
-            elif kind == EVENT_HULL:
-                y[B] = p[P_B0]
-                y[BDOT] = 0.0
-                on_hull = _psi(t, e) <= 0.0
-                touched = True
-            else:  # lift-off
-                on_hull = False
-                lifted = True
             if remaining <= 1e-14 * h:
-                t = t_end
                 break
-        else:
-            # pathological number of events in one sub-step: finish it without event handling
+        else:  # pathological number of events in one sub-step: finish it without event handling
             for i in range(N_Y):
                 y[i] = full[i]
-            t = t_end
+        t = t_end
         status = _check_valid(y, p)
         if status != STATUS_VALID:
             for i in range(N_Y):
@@ -397,16 +379,16 @@ def _advance_one(y, on_hull, t, duration, n_substeps, p, e, work):
 CHUNK = 64  # swimmers per work-buffer allocation (and per parallel task)
 
 
-def _advance_impl(state, contact, time, params, excitation_table, duration, n_substeps, means, touched, status):
+def _advance_impl(state, contact, time, params, excitation_table, duration, n_substeps, means, touched, status, active):
     n = state.shape[0]
     n_chunks = (n + CHUNK - 1) // CHUNK
     for c in prange(n_chunks):
-        work = np.empty((10, N_Y))
+        work = np.empty((N_WORK_ROWS, N_Y))
         y = np.empty(N_Y)
         for k in range(c * CHUNK, min(n, (c + 1) * CHUNK)):
             for j in range(N_MEANS):
                 means[k, j] = 0.0
-            if status[k] != STATUS_VALID:
+            if not active[k]:
                 touched[k] = False
                 continue
             for j in range(4):
@@ -459,7 +441,13 @@ def advance(
     means: np.ndarray,
     touched: np.ndarray,
     status: np.ndarray,
+    active: np.ndarray | None = None,
 ) -> None:
-    """Advance every swimmer by ``duration`` in place (see the module docstring for the arrays)."""
+    """Advance every swimmer by ``duration`` in place (see the module docstring for the arrays).
+    ``active`` (bool, N) selects the swimmers to advance; by default those whose status is valid."""
+    if active is None:
+        active = status == STATUS_VALID
     kernel = _advance_parallel if state.shape[0] >= PARALLEL_THRESHOLD else _advance_serial
-    kernel(state, contact, time, params, excitation_table, float(duration), int(n_substeps), means, touched, status)
+    kernel(
+        state, contact, time, params, excitation_table, float(duration), int(n_substeps), means, touched, status, active
+    )

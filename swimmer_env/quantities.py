@@ -1,0 +1,76 @@
+"""The one table of step quantities: every value a control step reports, written once.
+
+Each row names a quantity (its ``info`` key), where it comes from, its unit and its meaning. The kernel's
+output columns, the single env's ``info``, the SB3 VecEnv's info dicts and ``step_quantities``, the
+Gymnasium dict-of-arrays infos, recorded trajectories and the README's list of info keys are all made
+from this table (``python -m swimmer_env.quantities`` prints the README's list).
+
+Sources:
+* ``mean``: a time mean over the step, integrated by the kernel (``column`` in its means array);
+* ``end``: the value at the end of the step;
+* ``applied``: the excitation held over the step, after clipping;
+* ``flag``: a boolean over the step;
+* ``reward``: a reward term.
+
+Units are nondimensional: lengths in L, masses in rho L^3, time in 1/omega_n, so forces are in
+rho L^4 omega_n^2 and powers in rho L^5 omega_n^3.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+FORCE = "rho L^4 omega_n^2"
+POWER = "rho L^5 omega_n^3"
+
+
+@dataclass(frozen=True)
+class StepQuantity:
+    name: str
+    source: str  # mean | end | applied | flag | reward
+    unit: str
+    meaning: str
+    in_info: bool = True  # an ``info`` key (the kernel's bookkeeping columns are not)
+    at_reset: bool = False  # in the reset info too (as 0 / False)
+
+
+# The kernel's means, in column order: the mean speed, the time integrals it accumulates divided by the
+# elapsed time, then the elapsed time itself.
+KERNEL_MEANS: tuple[StepQuantity, ...] = (
+    StepQuantity("mean_speed", "mean", "L omega_n", "displacement / elapsed time (the speed reward)", in_info=False),
+    StepQuantity("power_in", "mean", POWER, "psi bdot: power put into the deformation by the excitation"),
+    StepQuantity("power_in_positive", "mean", POWER, "(psi bdot)^+: positive input power (no recovery)"),
+    StepQuantity("power_tow", "mean", POWER, "(1/2) C_D pi b0^2 |u| u^2: power to tow the resting body (eq. 17)"),
+    StepQuantity("thrust_jet", "mean", FORCE, "jet thrust tau = ((8/3) pi b bdot)^2 / a_e while deflating (eq. 6)"),
+    StepQuantity("force_added_mass", "mean", FORCE, "-2 pi b^2 bdot u: added-mass-variation force (eq. 5)"),
+    StepQuantity("force_drag", "mean", FORCE, "-(1/2) C_D pi b^2 |u| u: quasi-steady drag (eq. 3)"),
+    StepQuantity("elapsed", "mean", "1/omega_n", "time actually advanced (less than dt on termination)", in_info=False),
+)
+MEAN_COLUMN: dict[str, int] = {q.name: i for i, q in enumerate(KERNEL_MEANS)}
+N_MEANS = len(KERNEL_MEANS)
+
+STEP_QUANTITIES: tuple[StepQuantity, ...] = (
+    StepQuantity("t", "end", "1/omega_n", "time at the end of the step", at_reset=True),
+    StepQuantity("x", "end", "L", "position at the end of the step", at_reset=True),
+    StepQuantity("psi", "applied", FORCE, "excitation held over the step, after clipping", at_reset=True),
+    *KERNEL_MEANS,
+    StepQuantity(
+        "hull_contact", "flag", "-", "the membrane touched or rested on the hull during the step", at_reset=True
+    ),
+    StepQuantity("reward_forward", "reward", "L omega_n", "forward term: the mean speed over the step"),
+    StepQuantity("reward_energy", "reward", POWER, "energy term: energy_cost_weight x power_in_positive"),
+)
+INFO_QUANTITIES: tuple[StepQuantity, ...] = tuple(q for q in STEP_QUANTITIES if q.in_info)
+INFO_KEYS: tuple[str, ...] = tuple(q.name for q in INFO_QUANTITIES)
+RESET_KEYS: tuple[str, ...] = tuple(q.name for q in INFO_QUANTITIES if q.at_reset)
+
+
+def info_keys_markdown() -> str:
+    """The README's table of ``info`` keys."""
+    lines = ["| key | unit | meaning |", "|---|---|---|"]
+    lines += [f"| `{q.name}` | {q.unit} | {q.meaning} |" for q in INFO_QUANTITIES]
+    return "\n".join(lines)
+
+
+if __name__ == "__main__":
+    print(info_keys_markdown())
