@@ -22,7 +22,7 @@ from agents.baselines import CosinePolicy
 from agents.metrics import gait_metrics
 from agents.rollout import rollout_episodes
 from swimmer_env import SwimmerParams
-from swimmer_env.env import DEFAULT_ENERGY_COST_WEIGHT, DEFAULT_STEPS_PER_PERIOD, control_interval
+from swimmer_env.core import DEFAULT_ENERGY_COST_WEIGHT, DEFAULT_STEPS_PER_PERIOD, control_interval
 
 WEIGHT_FRACTION = 0.5
 

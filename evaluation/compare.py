@@ -14,7 +14,7 @@ import numpy as np
 from agents.baselines import BangBangPolicy, CosinePolicy, ZeroPolicy
 from agents.metrics import GaitMetrics, Trajectory, gait_metrics
 from agents.rollout import rollout_episodes
-from swimmer_env.env import DEFAULT_MAX_EPISODE_STEPS, DEFAULT_STEPS_PER_PERIOD, control_interval
+from swimmer_env.core import DEFAULT_MAX_EPISODE_STEPS, DEFAULT_STEPS_PER_PERIOD, control_interval
 from swimmer_env.params import SwimmerParams
 
 from .plotting import plt, save

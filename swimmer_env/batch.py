@@ -13,29 +13,29 @@ import numpy as np
 
 from . import integrate as kernel
 from .params import SwimmerParams
+from .quantities import MEAN_COLUMN
 
 START_STATES = ("rest", "inflated")
 DEFAULT_RESET_NOISE = 1e-3
 
 
 class StepQuantities:
-    """Means over the control step just taken, as views of one (N, N_MEANS) array (shape (N,) each)."""
+    """The kernel's outputs for the control step just taken, shape (N,) each: every mean of the table
+    of step quantities as an attribute (``q.power_in``, ``q.mean_speed``, ...), ``hull_contact`` (on or
+    hit the hull during the step) and ``status`` (``integrate.STATUS_*``)."""
 
     __slots__ = ("hull_contact", "means", "status")
 
     def __init__(self, means: np.ndarray, hull_contact: np.ndarray, status: np.ndarray) -> None:
         self.means = means
-        self.hull_contact = hull_contact  # bool: on or hit the hull during the step
-        self.status = status  # int: integrate.STATUS_*
+        self.hull_contact = hull_contact
+        self.status = status
 
-    mean_speed = property(lambda self: self.means[:, kernel.M_SPEED], doc="displacement / elapsed time")
-    power_in = property(lambda self: self.means[:, kernel.M_POWER_IN], doc="mean psi bdot")
-    power_in_positive = property(lambda self: self.means[:, kernel.M_POSITIVE_POWER_IN], doc="mean (psi bdot)^+")
-    power_tow = property(lambda self: self.means[:, kernel.M_POWER_TOW], doc="mean P_tow")
-    thrust_jet = property(lambda self: self.means[:, kernel.M_THRUST_JET], doc="mean jet thrust tau")
-    force_added_mass = property(lambda self: self.means[:, kernel.M_FORCE_ADDED_MASS], doc="mean -2 pi b^2 bdot u")
-    force_drag = property(lambda self: self.means[:, kernel.M_FORCE_DRAG], doc="mean drag")
-    elapsed = property(lambda self: self.means[:, kernel.M_ELAPSED], doc="time actually advanced")
+    def __getattr__(self, name: str) -> np.ndarray:
+        try:
+            return self.means[:, MEAN_COLUMN[name]]
+        except KeyError:
+            raise AttributeError(f"no step quantity {name!r}; the kernel's means are {list(MEAN_COLUMN)}") from None
 
 
 def _as_param_list(params: SwimmerParams | Sequence[SwimmerParams], n: int) -> list[SwimmerParams]:
@@ -132,12 +132,25 @@ class SwimmerBatch:
         self.time[idx] = 0.0
         self.status[idx] = kernel.STATUS_VALID
 
-    # --- step -------------------------------------------------------------------------------
-    def step(self, actions: np.ndarray) -> StepQuantities:
+    # --- step ---------------------------------------------------------------------------------
+    def step(self, actions: np.ndarray, skip: np.ndarray | None = None) -> StepQuantities:
         """Hold psi = action * psi_max (actions already clipped to [-1, 1]) over one control step.
+        ``skip`` (bool, N) leaves those swimmers as they are this step (their means are 0).
 
         The returned arrays are overwritten by the next step; copy what you keep."""
         self.excitation[:, kernel.E_OFFSET] = actions * self.psi_max
+        return self._advance(skip)
+
+    def step_excitation(self, excitation: np.ndarray, skip: np.ndarray | None = None) -> StepQuantities:
+        """One control step under psi(t) = offset + amplitude cos(frequency t + phase), the (N, 4)
+        ``excitation`` rows in psi units, evaluated continuously by the kernel (no hold)."""
+        self.excitation[:] = excitation
+        return self._advance(skip)
+
+    def _advance(self, skip: np.ndarray | None) -> StepQuantities:
+        active = self.status == kernel.STATUS_VALID
+        if skip is not None:
+            active &= ~skip
         kernel.advance(
             self.state,
             self.contact,
@@ -149,6 +162,7 @@ class SwimmerBatch:
             self._means,
             self._touched,
             self.status,
+            active,
         )
         return StepQuantities(self._means, self._touched, self.status)
 

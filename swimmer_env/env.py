@@ -1,134 +1,34 @@
-"""SizeChangingSwimmer-v0: the Gymnasium environment, a thin shell over ``SwimmerBatch`` (N = 1)."""
+"""SizeChangingSwimmer-v0: the Gymnasium environment, a thin shell over ``swimmer_env.core`` (N = 1)."""
 
 from __future__ import annotations
 
-import math
 from typing import Any, ClassVar
 
 import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from . import integrate as kernel
-from .batch import DEFAULT_RESET_NOISE, START_STATES, StepQuantities, SwimmerBatch
-from .params import PARAM_NAMES, SwimmerParams
+from .core import (
+    DEFAULT_ENERGY_COST_WEIGHT,
+    DEFAULT_MAX_EPISODE_STEPS,
+    DEFAULT_STEPS_PER_PERIOD,
+    DEFAULT_SUBSTEPS,
+    REWARDS,
+    StepOutput,
+    SwimmerCore,
+    check_actions,
+    reset_info,
+)
+from .params import SwimmerParams
 
-REWARDS = ("speed", "efficiency")
-# Weight of the mean positive input power in the efficiency reward: 0.5 / COT of the resonant gait
-# psi = psi_max cos(omega_n t) at the default control rate (COT = mean (psi bdot)^+ / mean u = 1.850e-3
-# in steady state, from `python benchmarks/reward_weight.py`; a test recomputes it). For that gait the
-# energy term is half the forward term, so the reward u (1 - w COT) values a gait by its speed, discounted
-# by its cost of transport in units of twice the cosine's.
-DEFAULT_ENERGY_COST_WEIGHT = 270.0
-DEFAULT_STEPS_PER_PERIOD = 16
-DEFAULT_SUBSTEPS = 8
-DEFAULT_MAX_EPISODE_STEPS = 32 * DEFAULT_STEPS_PER_PERIOD  # 32 natural periods
-RESET_OPTIONS = ("start", "noise")
-
-
-def resolve_params(params: SwimmerParams | None, overrides: dict[str, Any]) -> SwimmerParams:
-    """``params`` or the defaults, with keyword overrides named as the SwimmerParams fields."""
-    unknown = sorted(set(overrides) - set(PARAM_NAMES))
-    if unknown:
-        raise TypeError(f"unknown SizeChangingSwimmer argument(s) {unknown}; model parameters are {list(PARAM_NAMES)}")
-    if params is not None:
-        if not isinstance(params, SwimmerParams):
-            raise TypeError(f"params must be a SwimmerParams, got {type(params).__name__}")
-        if overrides:
-            raise ValueError(
-                f"pass either params=SwimmerParams(...) or parameter keywords, not both ({sorted(overrides)})"
-            )
-        return params
-    return SwimmerParams(**overrides)
-
-
-def check_reward_settings(reward: str, energy_cost_weight: float) -> None:
-    if reward not in REWARDS:
-        raise ValueError(f"reward must be one of {REWARDS}, got {reward!r}")
-    if not (
-        isinstance(energy_cost_weight, (int, float)) and math.isfinite(energy_cost_weight) and energy_cost_weight >= 0
-    ):
-        raise ValueError(f"energy_cost_weight must be a finite number >= 0, got {energy_cost_weight!r}")
-
-
-def control_interval(params: SwimmerParams, steps_per_period: int) -> float:
-    if not (
-        isinstance(steps_per_period, (int, np.integer))
-        and not isinstance(steps_per_period, bool)
-        and steps_per_period >= 2
-    ):
-        raise ValueError(f"steps_per_period must be an integer >= 2, got {steps_per_period!r}")
-    return params.natural_period / int(steps_per_period)
-
-
-def check_actions(actions: Any, shape: tuple[int, ...]) -> np.ndarray:
-    """Validate and clip actions: right shape, finite; values outside [-1, 1] are clipped."""
-    if type(actions) is np.ndarray and actions.shape == shape == (1,):  # the common single-env case, fast
-        value = float(actions[0])
-        if math.isfinite(value):
-            return np.array([min(1.0, max(-1.0, value))])
-    try:
-        array = np.asarray(actions, dtype=np.float64)
-    except (TypeError, ValueError) as error:
-        raise ValueError(f"action must be a numeric array of shape {shape}, got {actions!r}") from error
-    if array.shape != shape:
-        raise ValueError(f"action must have shape {shape} (psi / psi_max in [-1, 1]), got shape {array.shape}")
-    if not np.all(np.isfinite(array)):
-        raise ValueError(f"action must be finite (psi / psi_max in [-1, 1]), got {actions!r}")
-    return np.clip(array, -1.0, 1.0)
-
-
-def parse_reset_options(options: dict[str, Any] | None) -> tuple[str, float]:
-    """(start, noise) from reset options, with a clear error for anything else."""
-    options = dict(options or {})
-    unknown = sorted(set(options) - set(RESET_OPTIONS))
-    if unknown:
-        raise ValueError(f"unknown reset option(s) {unknown}; allowed: {list(RESET_OPTIONS)}")
-    start = options.get("start", "rest")
-    if start not in START_STATES:
-        raise ValueError(f"options['start'] must be one of {START_STATES}, got {start!r}")
-    return start, options.get("noise", DEFAULT_RESET_NOISE)
-
-
-def reset_info() -> dict[str, Any]:
-    """The ``info`` returned by reset."""
-    return {"t": 0.0, "x": 0.0, "psi": 0.0, "hull_contact": False}
-
-
-def rewards(
-    quantities: StepQuantities, reward: str, energy_cost_weight: float
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(reward, reward_forward, reward_energy): forward is the mean speed over the step, energy the
-    weighted mean positive input power (reported for both rewards, subtracted only for 'efficiency')."""
-    forward = quantities.mean_speed
-    energy = energy_cost_weight * quantities.power_in_positive
-    total = forward - energy if reward == "efficiency" else forward
-    return total, forward, energy
-
-
-def step_info(
-    batch: SwimmerBatch, quantities: StepQuantities, forward: np.ndarray, energy: np.ndarray, psi: np.ndarray, i: int
-) -> dict[str, Any]:
-    """The documented ``info`` of swimmer i after a step (means over the step, end values of t and x)."""
-    means = quantities.means[i].tolist()
-    info: dict[str, Any] = {
-        "t": float(batch.time[i]),
-        "x": float(batch.state[i, kernel.X]),
-        "psi": float(psi[i]),
-        "power_in": means[kernel.M_POWER_IN],
-        "power_in_positive": means[kernel.M_POSITIVE_POWER_IN],
-        "power_tow": means[kernel.M_POWER_TOW],
-        "thrust_jet": means[kernel.M_THRUST_JET],
-        "force_added_mass": means[kernel.M_FORCE_ADDED_MASS],
-        "force_drag": means[kernel.M_FORCE_DRAG],
-        "hull_contact": bool(quantities.hull_contact[i]),
-        "reward_forward": float(forward[i]),
-        "reward_energy": float(energy[i]),
-    }
-    status = int(quantities.status[i])
-    if status != kernel.STATUS_VALID:
-        info["termination_reason"] = kernel.STATUS_NAMES[status]
-    return info
+__all__ = [
+    "DEFAULT_ENERGY_COST_WEIGHT",
+    "DEFAULT_MAX_EPISODE_STEPS",
+    "DEFAULT_STEPS_PER_PERIOD",
+    "DEFAULT_SUBSTEPS",
+    "REWARDS",
+    "SizeChangingSwimmerEnv",
+]
 
 
 class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
@@ -234,58 +134,49 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
         params: SwimmerParams | None = None,
         **param_overrides: Any,
     ) -> None:
-        self.params = resolve_params(params, param_overrides)
-        check_reward_settings(reward, energy_cost_weight)
+        if params is not None and not isinstance(params, SwimmerParams):
+            raise TypeError(f"params must be a SwimmerParams, got {type(params).__name__}")
+        self._core = SwimmerCore(1, reward, energy_cost_weight, steps_per_period, substeps, params, **param_overrides)
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be None or one of {self.metadata['render_modes']}, got {render_mode!r}")
+        self.params = self._core.params[0]
         self.reward = reward
-        self.energy_cost_weight = float(energy_cost_weight)
-        self.steps_per_period = int(steps_per_period)
-        self.dt = control_interval(self.params, steps_per_period)
+        self.energy_cost_weight = self._core.energy_cost_weight
+        self.steps_per_period = self._core.steps_per_period
+        self.dt = self._core.dt
+        self.substeps = self._core.batch.substeps
         self.render_mode = render_mode
-        self._batch = SwimmerBatch(self.params, 1, self.dt, substeps)
-        self.substeps = self._batch.substeps
-        self.observation_space = spaces.Box(
-            self._batch.observation_low[0], self._batch.observation_high[0], dtype=np.float32
-        )
+        batch = self._core.batch
+        self.observation_space = spaces.Box(batch.observation_low[0], batch.observation_high[0], dtype=np.float32)
         self.action_space = spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float32)
         self._last_psi = 0.0
-        self._last_info: dict[str, Any] = {}
         self._renderer = None
 
     @property
     def state(self) -> np.ndarray:
         """[x, u, b, bdot] in float64 (a copy)."""
-        return self._batch.state[0].copy()
+        return self._core.batch.state[0].copy()
 
     @property
     def time(self) -> float:
-        return float(self._batch.time[0])
+        return float(self._core.batch.time[0])
 
     @property
     def on_hull(self) -> bool:
-        return bool(self._batch.contact[0])
+        return bool(self._core.batch.contact[0])
 
     def reset(
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[np.ndarray, dict[str, Any]]:
         super().reset(seed=seed)
-        start, noise = parse_reset_options(options)
-        self._batch.reset(slice(None), self.np_random, start=start, noise=noise)
+        self._core.reset(slice(None), self.np_random, options)
         self._last_psi = 0.0
-        self._last_info = reset_info()
-        return self._batch.observations()[0], reset_info()
+        return self._core.observations()[0], reset_info()
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
-        actions = check_actions(action, (1,))
-        quantities = self._batch.step(actions)
-        total, forward, energy = rewards(quantities, self.reward, self.energy_cost_weight)
-        psi = actions * self._batch.psi_max
-        info = step_info(self._batch, quantities, forward, energy, psi, 0)
-        terminated = int(quantities.status[0]) != kernel.STATUS_VALID
-        self._last_psi = float(psi[0])
-        self._last_info = info
-        return self._batch.observations()[0], float(total[0]), terminated, False, info
+        out: StepOutput = self._core.step_clipped(check_actions(action, (1,)))
+        self._last_psi = float(out.psi[0])
+        return self._core.observations()[0], float(out.reward[0]), bool(out.terminated[0]), False, out.info(0)
 
     def render(self) -> np.ndarray | None:
         if self.render_mode is None:

@@ -24,75 +24,42 @@ import numpy as np
 from gymnasium import spaces
 from gymnasium.utils import seeding
 
-from . import integrate as kernel
-from .batch import SwimmerBatch
-from .env import (
-    DEFAULT_ENERGY_COST_WEIGHT,
+from .core import (
     DEFAULT_MAX_EPISODE_STEPS,
-    DEFAULT_STEPS_PER_PERIOD,
-    DEFAULT_SUBSTEPS,
-    SizeChangingSwimmerEnv,
-    check_actions,
-    check_reward_settings,
-    control_interval,
-    parse_reset_options,
+    StepOutput,
+    SwimmerCore,
     reset_info,
-    resolve_params,
-    rewards,
-    step_info,
 )
+from .env import SizeChangingSwimmerEnv
 from .params import SwimmerParams
 
 
-class SwimmerVectorCore:
-    """State, seeding, time limit and rewards of N swimmers; the two vector envs wrap it."""
+class VectorCore(SwimmerCore):
+    """``SwimmerCore`` plus what a vector env adds: one seeded generator per swimmer and the time limit."""
 
-    def __init__(
-        self,
-        num_envs: int,
-        reward: str = "speed",
-        energy_cost_weight: float = DEFAULT_ENERGY_COST_WEIGHT,
-        steps_per_period: int = DEFAULT_STEPS_PER_PERIOD,
-        substeps: int = DEFAULT_SUBSTEPS,
-        max_episode_steps: int | None = DEFAULT_MAX_EPISODE_STEPS,
-        params: SwimmerParams | Sequence[SwimmerParams] | None = None,
-        **param_overrides: Any,
-    ) -> None:
+    def __init__(self, num_envs: int, max_episode_steps: int | None = DEFAULT_MAX_EPISODE_STEPS, **kwargs: Any) -> None:
         if not (isinstance(num_envs, (int, np.integer)) and not isinstance(num_envs, bool) and num_envs >= 1):
             raise ValueError(f"num_envs must be an integer >= 1, got {num_envs!r}")
-        if isinstance(params, (list, tuple)):
-            if param_overrides:
-                raise ValueError("pass either a list of params or parameter keywords, not both")
-            param_list = [resolve_params(p, {}) for p in params]
-        else:
-            param_list = [resolve_params(params, param_overrides)]
-        check_reward_settings(reward, energy_cost_weight)
         if max_episode_steps is not None and not (
             isinstance(max_episode_steps, (int, np.integer)) and max_episode_steps >= 1
         ):
             raise ValueError(f"max_episode_steps must be an integer >= 1 or None, got {max_episode_steps!r}")
-        intervals = {control_interval(p, steps_per_period) for p in param_list}
-        if len(intervals) != 1:
-            raise ValueError(
-                "all swimmers of a vector env must share omega_n (the control interval); vary other parameters"
-            )
-        self.num_envs = int(num_envs)
-        self.params = param_list[0] if len(param_list) == 1 else param_list
-        self.reward = reward
-        self.energy_cost_weight = float(energy_cost_weight)
-        self.steps_per_period = int(steps_per_period)
-        self.dt = intervals.pop()
+        super().__init__(int(num_envs), **kwargs)
+        self.num_envs = self.num_swimmers
         self.max_episode_steps = None if max_episode_steps is None else int(max_episode_steps)
-        self.batch = SwimmerBatch(
-            self.params if len(param_list) > 1 else param_list[0], self.num_envs, self.dt, substeps
-        )
         self.single_observation_space = spaces.Box(
             self.batch.observation_low.min(axis=0), self.batch.observation_high.max(axis=0), dtype=np.float32
         )
         self.single_action_space = spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float32)
         self.rngs = [seeding.np_random(None)[0] for _ in range(self.num_envs)]
         self.elapsed_steps = np.zeros(self.num_envs, dtype=np.int64)
-        self.last_quantities = None
+        self.last: StepOutput | None = None
+
+    @property
+    def env_params(self) -> SwimmerParams | list[SwimmerParams]:
+        """The parameters as passed: one SwimmerParams shared by all, or the list."""
+        first = self.params[0]
+        return first if all(p is first for p in self.params) else list(self.params)
 
     def seed_envs(self, seeds: Sequence[int | None]) -> None:
         for i, seed in enumerate(seeds):
@@ -100,26 +67,20 @@ class SwimmerVectorCore:
                 self.rngs[i] = seeding.np_random(int(seed))[0]
 
     def reset_envs(self, indices: np.ndarray, options: dict[str, Any] | None = None) -> None:
-        start, noise = parse_reset_options(options)
-        self.batch.reset(indices, self.rngs, start=start, noise=noise)
+        self.reset(indices, self.rngs, options)
         self.elapsed_steps[indices] = 0
 
-    def step(self, actions: Any):
-        """Advance every swimmer; returns (clipped actions, rewards, reward terms, terminated, truncated)."""
-        clipped = check_actions(actions, (self.num_envs, 1))[:, 0]
-        quantities = self.batch.step(clipped)
-        total, forward, energy = rewards(quantities, self.reward, self.energy_cost_weight)
-        self.elapsed_steps += 1
-        terminated = quantities.status != kernel.STATUS_VALID
+    def step_envs(self, actions: Any, skip: np.ndarray | None = None) -> tuple[StepOutput, np.ndarray]:
+        """One step of every environment not skipped; returns (output, truncated)."""
+        out = self.step(actions, skip)
+        stepped = np.ones(self.num_envs, dtype=bool) if skip is None else ~skip
+        self.elapsed_steps[stepped] += 1
         if self.max_episode_steps is None:
             truncated = np.zeros(self.num_envs, dtype=bool)
         else:
-            truncated = self.elapsed_steps >= self.max_episode_steps
-        self.last_quantities = quantities
-        return clipped, total, forward, energy, terminated, truncated
-
-    def info(self, i: int, clipped: np.ndarray, forward: np.ndarray, energy: np.ndarray) -> dict[str, Any]:
-        return step_info(self.batch, self.last_quantities, forward, energy, clipped * self.batch.psi_max, i)
+            truncated = stepped & (self.elapsed_steps >= self.max_episode_steps)
+        self.last = out
+        return out, truncated
 
 
 # --------------------------------------------------------------------------------------------------
@@ -145,7 +106,7 @@ if _SB3VecEnv is not None:
         def __init__(self, num_envs: int, info_mode: str = "full", **kwargs: Any) -> None:
             if info_mode not in ("full", "minimal"):
                 raise ValueError(f"info_mode must be 'full' or 'minimal', got {info_mode!r}")
-            self.core = SwimmerVectorCore(num_envs, **kwargs)
+            self.core = VectorCore(num_envs, **kwargs)
             self.info_mode = info_mode
             self.render_mode = None
             super().__init__(self.core.num_envs, self.core.single_observation_space, self.core.single_action_space)
@@ -159,22 +120,22 @@ if _SB3VecEnv is not None:
 
         @property
         def step_quantities(self):
-            return self.core.last_quantities
+            """The kernel's outputs of the last step (``batch.StepQuantities``: arrays of shape (N,))."""
+            return None if self.core.last is None else self.core.last.quantities
 
         def reset(self):
             self.core.seed_envs(self._seeds)
-            everyone = np.arange(self.num_envs)
             options = [o or None for o in self._options]
             if all(o == options[0] for o in options):
-                self.core.reset_envs(everyone, options[0])
-            else:
+                self.core.reset_envs(np.arange(self.num_envs), options[0])
+            else:  # per-environment options (set_options with a list)
                 for i, o in enumerate(options):
                     self.core.reset_envs(np.array([i]), o)
             self._reset_seeds()
             self._reset_options()
             self.reset_infos = [reset_info() for _ in range(self.num_envs)]
             self._needs_reset = False
-            return self.core.batch.observations()
+            return self.core.observations()
 
         def step_async(self, actions: np.ndarray) -> None:
             self._actions = actions
@@ -182,29 +143,29 @@ if _SB3VecEnv is not None:
         def step_wait(self):
             if self._needs_reset:
                 raise RuntimeError("call reset() before step()")
-            clipped, total, forward, energy, terminated, truncated = self.core.step(self._actions)
-            obs = self.core.batch.observations()
+            out, truncated = self.core.step_envs(self._actions)
+            obs = self.core.observations()
+            terminated = out.terminated
             dones = terminated | truncated
-            if self.info_mode == "full":
-                infos = [self.core.info(i, clipped, forward, energy) for i in range(self.num_envs)]
-            else:
-                infos = [{} for _ in range(self.num_envs)]
-                for i in np.flatnonzero(terminated):
-                    infos[i]["termination_reason"] = kernel.STATUS_NAMES[int(self.core.batch.status[i])]
+            infos = self._infos(out)
             done_idx = np.flatnonzero(dones)
+            for i in done_idx:
+                infos[i]["TimeLimit.truncated"] = bool(truncated[i] and not terminated[i])
+                infos[i]["terminal_observation"] = obs[i].copy()
             if done_idx.size:
-                for i in done_idx:
-                    infos[i]["TimeLimit.truncated"] = bool(truncated[i] and not terminated[i])
-                    infos[i]["terminal_observation"] = obs[i].copy()
                 self.core.reset_envs(done_idx)
                 for i in done_idx:
                     self.reset_infos[i] = reset_info()
-                obs[done_idx] = self.core.batch.observations()[done_idx]
+                obs[done_idx] = self.core.observations()[done_idx]
+            return obs, out.reward.astype(np.float32), dones, infos
+
+        def _infos(self, out: StepOutput) -> list[dict[str, Any]]:
             if self.info_mode == "full":
-                not_done = ~dones
-                for i in np.flatnonzero(not_done):
-                    infos[i]["TimeLimit.truncated"] = False
-            return obs, total.astype(np.float32), dones, infos
+                return [{**out.info(i), "TimeLimit.truncated": False} for i in range(self.num_envs)]
+            infos: list[dict[str, Any]] = [{} for _ in range(self.num_envs)]
+            for i in np.flatnonzero(out.terminated):
+                infos[i]["termination_reason"] = out.termination_reason(i)
+            return infos
 
         def close(self) -> None:
             pass
@@ -212,8 +173,7 @@ if _SB3VecEnv is not None:
         def get_attr(self, attr_name: str, indices=None) -> list[Any]:
             indices = self._get_indices(indices)
             if attr_name == "params":
-                params = self.core.params
-                return [params[i] if isinstance(params, list) else params for i in indices]
+                return [self.core.params[i] for i in indices]
             value = getattr(self.core, attr_name) if hasattr(self.core, attr_name) else getattr(self, attr_name)
             return [value for _ in indices]
 
@@ -249,7 +209,7 @@ class SwimmerVectorEnv(gym.vector.VectorEnv):
     def __init__(self, num_envs: int, render_mode: str | None = None, **kwargs: Any) -> None:
         if render_mode is not None:
             raise ValueError("SwimmerVectorEnv does not render; use the single environment for videos")
-        self.core = SwimmerVectorCore(num_envs, **kwargs)
+        self.core = VectorCore(num_envs, **kwargs)
         self.num_envs = self.core.num_envs
         self.single_observation_space = self.core.single_observation_space
         self.single_action_space = self.core.single_action_space
@@ -277,61 +237,21 @@ class SwimmerVectorEnv(gym.vector.VectorEnv):
         self.core.reset_envs(np.arange(self.num_envs), options)
         self._autoreset[:] = False
         info = self._infos_from([reset_info()] * self.num_envs, np.ones(self.num_envs, dtype=bool))
-        return self.core.batch.observations(), info
+        return self.core.observations(), info
 
     def step(self, actions):
-        actions = np.asarray(actions)
+        # the environments that ended last step are reset now: their actions are ignored, reward 0
         resetting = self._autoreset.copy()
-        # the environments that ended last step are reset now (their actions are ignored)
-        safe_actions = np.where(resetting[:, None], 0.0, actions) if resetting.any() else actions
-        if resetting.any():
-            # keep them out of the physics this call (the kernel skips swimmers with a status); reset below
-            self.core.batch.status[resetting] = kernel.STATUS_NON_FINITE
-        clipped, total, forward, energy, terminated, truncated = self.core.step(safe_actions)
+        actions = np.where(resetting[:, None], 0.0, actions) if resetting.any() else actions
+        out, truncated = self.core.step_envs(actions, skip=resetting if resetting.any() else None)
+        stepped = ~resetting
         if resetting.any():
             self.core.reset_envs(np.flatnonzero(resetting))
-            total = np.where(resetting, 0.0, total)
-            terminated = terminated & ~resetting
-            truncated = truncated & ~resetting
-        infos = self._step_infos(~resetting, terminated, clipped, forward, energy)
+        terminated = out.terminated & stepped
+        reward = np.where(stepped, out.reward, 0.0)
         self._autoreset = terminated | truncated
-        return self.core.batch.observations(), total.astype(np.float64), terminated, truncated, infos
-
-    def _step_infos(self, stepped, terminated, clipped, forward, energy) -> dict[str, Any]:
-        """The dict of arrays with ``_key`` masks that SyncVectorEnv would build from the single envs'
-        infos (reset infos for the environments reset this step), built without a loop over them."""
-        q = self.core.last_quantities
-        batch = self.core.batch
-        everyone = np.ones(self.num_envs, dtype=bool)
-        infos: dict[str, Any] = {}
-
-        def put(key: str, values: np.ndarray, mask: np.ndarray) -> None:
-            infos[key] = values
-            infos[f"_{key}"] = mask.copy()
-
-        put("t", batch.time.copy(), everyone)
-        put("x", batch.state[:, kernel.X].copy(), everyone)
-        put("psi", np.where(stepped, clipped * batch.psi_max, 0.0), everyone)
-        put("hull_contact", np.where(stepped, q.hull_contact, False), everyone)
-        if stepped.any():
-            columns = {
-                "power_in": kernel.M_POWER_IN,
-                "power_in_positive": kernel.M_POSITIVE_POWER_IN,
-                "power_tow": kernel.M_POWER_TOW,
-                "thrust_jet": kernel.M_THRUST_JET,
-                "force_added_mass": kernel.M_FORCE_ADDED_MASS,
-                "force_drag": kernel.M_FORCE_DRAG,
-            }
-            for key, column in columns.items():
-                put(key, np.where(stepped, q.means[:, column], 0.0), stepped)
-            put("reward_forward", np.where(stepped, forward, 0.0), stepped)
-            put("reward_energy", np.where(stepped, energy, 0.0), stepped)
-        if terminated.any():
-            reasons = np.full(self.num_envs, None, dtype=object)
-            for i in np.flatnonzero(terminated):
-                reasons[i] = kernel.STATUS_NAMES[int(batch.status[i])]
-            put("termination_reason", reasons, terminated)
-        return infos
+        infos = out.info_arrays(stepped)
+        return self.core.observations(), reward.astype(np.float64), terminated, truncated, infos
 
     def _infos_from(self, infos_list: list[dict[str, Any]], mask: np.ndarray) -> dict[str, Any]:
         infos: dict[str, Any] = {}

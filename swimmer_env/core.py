@@ -1,0 +1,237 @@
+"""The step pipeline shared by the single and the vector environments: parameter, action, reward and
+reset-option checks, rewards, and every ``info`` format, all made from the one table of step quantities
+(``swimmer_env.quantities``). Knows nothing of Gymnasium: one swimmer or thousands with the same code."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from . import integrate as kernel
+from .batch import DEFAULT_RESET_NOISE, START_STATES, StepQuantities, SwimmerBatch
+from .params import PARAM_NAMES, SwimmerParams
+from .quantities import INFO_QUANTITIES, MEAN_COLUMN, StepQuantity
+
+REWARDS = ("speed", "efficiency")
+# Weight of the mean positive input power in the efficiency reward: 0.5 / COT of the resonant gait
+# psi = psi_max cos(omega_n t) at the default control rate (COT = mean (psi bdot)^+ / mean u = 1.850e-3
+# in steady state, from `python benchmarks/reward_weight.py`; a test recomputes it). For that gait the
+# energy term is half the forward term, so the reward u (1 - w COT) values a gait by its speed, discounted
+# by its cost of transport in units of twice the cosine's.
+DEFAULT_ENERGY_COST_WEIGHT = 270.0
+DEFAULT_STEPS_PER_PERIOD = 16
+DEFAULT_SUBSTEPS = 8
+DEFAULT_MAX_EPISODE_STEPS = 32 * DEFAULT_STEPS_PER_PERIOD  # 32 natural periods
+RESET_OPTIONS = ("start", "noise")
+
+
+# --- checks -------------------------------------------------------------------------------------
+def resolve_params(params: SwimmerParams | None, overrides: dict[str, Any]) -> SwimmerParams:
+    """``params`` or the defaults, with keyword overrides named as the SwimmerParams fields."""
+    unknown = sorted(set(overrides) - set(PARAM_NAMES))
+    if unknown:
+        raise TypeError(f"unknown SizeChangingSwimmer argument(s) {unknown}; model parameters are {list(PARAM_NAMES)}")
+    if params is not None:
+        if not isinstance(params, SwimmerParams):
+            raise TypeError(f"params must be a SwimmerParams, got {type(params).__name__}")
+        if overrides:
+            raise ValueError(
+                f"pass either params=SwimmerParams(...) or parameter keywords, not both ({sorted(overrides)})"
+            )
+        return params
+    return SwimmerParams(**overrides)
+
+
+def resolve_param_list(
+    params: SwimmerParams | Sequence[SwimmerParams] | None, overrides: dict[str, Any]
+) -> list[SwimmerParams]:
+    """One parameter set (``params`` or keywords), or a list of them, one per swimmer."""
+    if isinstance(params, (list, tuple)):
+        if overrides:
+            raise ValueError("pass either a list of params or parameter keywords, not both")
+        if not params:
+            raise ValueError("params: an empty list; pass one SwimmerParams, or one per swimmer")
+        return [resolve_params(p, {}) for p in params]
+    return [resolve_params(params, overrides)]
+
+
+def check_reward_settings(reward: str, energy_cost_weight: float) -> None:
+    if reward not in REWARDS:
+        raise ValueError(f"reward must be one of {REWARDS}, got {reward!r}")
+    if not (
+        isinstance(energy_cost_weight, (int, float))
+        and not isinstance(energy_cost_weight, bool)
+        and math.isfinite(energy_cost_weight)
+        and energy_cost_weight >= 0
+    ):
+        raise ValueError(f"energy_cost_weight must be a finite number >= 0, got {energy_cost_weight!r}")
+
+
+def control_interval(params: SwimmerParams, steps_per_period: int) -> float:
+    if not (
+        isinstance(steps_per_period, (int, np.integer))
+        and not isinstance(steps_per_period, bool)
+        and steps_per_period >= 2
+    ):
+        raise ValueError(f"steps_per_period must be an integer >= 2, got {steps_per_period!r}")
+    return params.natural_period / int(steps_per_period)
+
+
+def shared_control_interval(params: Sequence[SwimmerParams], steps_per_period: int) -> float:
+    """The control interval of a batch: every swimmer must share omega_n."""
+    intervals = {control_interval(p, steps_per_period) for p in params}
+    if len(intervals) != 1:
+        raise ValueError(
+            "all swimmers of a vector env must share omega_n (the control interval); vary other parameters"
+        )
+    return intervals.pop()
+
+
+def check_actions(actions: Any, shape: tuple[int, ...]) -> np.ndarray:
+    """Validate and clip actions: right shape, finite; values outside [-1, 1] are clipped."""
+    if type(actions) is np.ndarray and actions.shape == shape == (1,):  # the common single-env case, fast
+        value = float(actions[0])
+        if math.isfinite(value):
+            return np.array([min(1.0, max(-1.0, value))])
+    try:
+        array = np.asarray(actions, dtype=np.float64)
+    except (TypeError, ValueError) as error:
+        raise ValueError(f"action must be a numeric array of shape {shape}, got {actions!r}") from error
+    if array.shape != shape:
+        raise ValueError(f"action must have shape {shape} (psi / psi_max in [-1, 1]), got shape {array.shape}")
+    if not np.all(np.isfinite(array)):
+        raise ValueError(f"action must be finite (psi / psi_max in [-1, 1]), got {actions!r}")
+    return np.clip(array, -1.0, 1.0)
+
+
+def parse_reset_options(options: dict[str, Any] | None) -> tuple[str, float]:
+    """(start, noise) from reset options, with a clear error for anything else."""
+    if options is not None and not isinstance(options, dict):
+        raise ValueError(f"reset options must be a dict with keys {list(RESET_OPTIONS)}, got {options!r}")
+    options = dict(options or {})
+    unknown = sorted(set(options) - set(RESET_OPTIONS))
+    if unknown:
+        raise ValueError(f"unknown reset option(s) {unknown}; allowed: {list(RESET_OPTIONS)}")
+    start = options.get("start", "rest")
+    if start not in START_STATES:
+        raise ValueError(f"options['start'] must be one of {START_STATES}, got {start!r}")
+    return start, options.get("noise", DEFAULT_RESET_NOISE)
+
+
+def reset_info() -> dict[str, Any]:
+    """The ``info`` returned by reset: the table's reset quantities at zero."""
+    return {q.name: False if q.source == "flag" else 0.0 for q in INFO_QUANTITIES if q.at_reset}
+
+
+_INFO_MEANS = tuple((q.name, MEAN_COLUMN[q.name]) for q in INFO_QUANTITIES if q.source == "mean")
+
+
+# --- one step -----------------------------------------------------------------------------------
+class StepOutput:
+    """One control step of N swimmers: rewards, terminations and every quantity of the table, as arrays
+    (``values``), as the single env's ``info`` (``info(i)``) or as Gymnasium's dict of arrays."""
+
+    def __init__(
+        self, batch: SwimmerBatch, quantities: StepQuantities, psi: np.ndarray, reward_kind: str, weight: float
+    ) -> None:
+        self.batch = batch
+        self.quantities = quantities
+        self.psi = psi
+        self.reward_forward = quantities.means[:, MEAN_COLUMN["mean_speed"]]
+        self.reward_energy = weight * quantities.means[:, MEAN_COLUMN["power_in_positive"]]
+        self.reward = self.reward_forward - self.reward_energy if reward_kind == "efficiency" else self.reward_forward
+        self.terminated = quantities.status != kernel.STATUS_VALID
+        # every quantity of the table that is not a kernel mean, by its source
+        self._others = {q.name: self._source(q) for q in INFO_QUANTITIES if q.source != "mean"}
+
+    def _source(self, q: StepQuantity) -> np.ndarray:
+        if q.source == "end":
+            return self.batch.time if q.name == "t" else self.batch.state[:, kernel.X]
+        if q.source == "applied":
+            return self.psi
+        if q.source == "flag":
+            return self.quantities.hull_contact
+        return getattr(self, q.name)  # reward terms
+
+    def values(self, q: StepQuantity) -> np.ndarray:
+        """The (N,) values of one quantity of the table (views: copy what you keep)."""
+        if q.source == "mean":
+            return self.quantities.means[:, MEAN_COLUMN[q.name]]
+        return self._others[q.name]
+
+    def termination_reason(self, i: int) -> str:
+        return kernel.STATUS_NAMES[int(self.quantities.status[i])]
+
+    def info(self, i: int) -> dict[str, Any]:
+        """The documented ``info`` of swimmer i (Python scalars; the single env's hot path)."""
+        means = self.quantities.means[i].tolist()
+        info: dict[str, Any] = {name: means[column] for name, column in _INFO_MEANS}
+        for name, values in self._others.items():
+            info[name] = values[i].item()
+        if self.terminated[i]:
+            info["termination_reason"] = self.termination_reason(i)
+        return info
+
+    def info_arrays(self, stepped: np.ndarray) -> dict[str, Any]:
+        """Gymnasium's dict of arrays with ``_key`` masks, as ``SyncVectorEnv`` builds it from the single
+        envs' infos; the swimmers not ``stepped`` were reset this step and carry the reset info."""
+        infos: dict[str, Any] = {}
+        everyone = np.ones(len(stepped), dtype=bool)
+        for q in INFO_QUANTITIES:
+            if not (q.at_reset or stepped.any()):
+                continue
+            values = self.values(q)
+            resting = False if q.source == "flag" else 0.0
+            infos[q.name] = values.copy() if q.source == "end" else np.where(stepped, values, resting)
+            infos[f"_{q.name}"] = everyone.copy() if q.at_reset else stepped.copy()
+        ended = self.terminated & stepped
+        if ended.any():
+            reasons = np.full(len(stepped), None, dtype=object)
+            for i in np.flatnonzero(ended):
+                reasons[i] = self.termination_reason(i)
+            infos["termination_reason"], infos["_termination_reason"] = reasons, ended.copy()
+        return infos
+
+
+class SwimmerCore:
+    """N swimmers with their rewards: what the single env (N = 1) and the vector envs step."""
+
+    def __init__(
+        self,
+        num_swimmers: int,
+        reward: str = "speed",
+        energy_cost_weight: float = DEFAULT_ENERGY_COST_WEIGHT,
+        steps_per_period: int = DEFAULT_STEPS_PER_PERIOD,
+        substeps: int = DEFAULT_SUBSTEPS,
+        params: SwimmerParams | Sequence[SwimmerParams] | None = None,
+        **param_overrides: Any,
+    ) -> None:
+        param_list = resolve_param_list(params, param_overrides)
+        check_reward_settings(reward, energy_cost_weight)
+        self.reward = reward
+        self.energy_cost_weight = float(energy_cost_weight)
+        self.dt = shared_control_interval(param_list, steps_per_period)
+        self.steps_per_period = int(steps_per_period)
+        self.batch = SwimmerBatch(param_list if len(param_list) > 1 else param_list[0], num_swimmers, self.dt, substeps)
+        self.params = self.batch.params  # one SwimmerParams per swimmer
+        self.num_swimmers = self.batch.num_swimmers
+
+    def reset(self, indices: np.ndarray | slice, rng, options: dict[str, Any] | None = None) -> None:
+        start, noise = parse_reset_options(options)
+        self.batch.reset(indices, rng, start=start, noise=noise)
+
+    def step(self, actions: Any, skip: np.ndarray | None = None) -> StepOutput:
+        """Check and clip the (N, 1) actions, hold them over one control step; ``skip`` (bool, N) leaves
+        those swimmers out of this step."""
+        return self.step_clipped(check_actions(actions, (self.num_swimmers, 1))[:, 0], skip)
+
+    def step_clipped(self, clipped: np.ndarray, skip: np.ndarray | None = None) -> StepOutput:
+        """One control step with actions already checked and clipped, shape (N,)."""
+        quantities = self.batch.step(clipped, skip)
+        return StepOutput(self.batch, quantities, clipped * self.batch.psi_max, self.reward, self.energy_cost_weight)
+
+    def observations(self) -> np.ndarray:
+        return self.batch.observations()
