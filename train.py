@@ -18,6 +18,8 @@ import argparse
 import sys
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))  # agents/ and swimmer_env/ beside this file
+
 
 def _parse(argv: list[str]) -> argparse.Namespace:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -33,8 +35,7 @@ def _parse(argv: list[str]) -> argparse.Namespace:
     return parser.parse_args(argv)
 
 
-def _study_main(command: str, argv: list[str]) -> int:
-    """train.py sweep | seeds: Optuna studies on SQLite (default) or any SQLAlchemy URL."""
+def _study_parser(command: str) -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog=f"train.py {command}")
     parser.add_argument("--config", required=True)
     if command == "sweep":
@@ -52,27 +53,61 @@ def _study_main(command: str, argv: list[str]) -> int:
         "--grace", type=int, default=30, help="seconds without heartbeat before a trial is failed and retried"
     )
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
-    args = parser.parse_args(argv)
+    return parser
+
+
+def _study_plan(command: str, args: argparse.Namespace):
+    """(raw config with overrides, search space, enqueued trials, default study name); raises
+    ConfigError or ValueError for anything wrong, before anything runs."""
     import yaml
 
-    from agents.config import ConfigError, apply_overrides, load_config
-    from agents.study import load_search_space, make_storage, open_study, parse_seeds, run_worker, trial_objective
+    from agents.config import apply_overrides, load_config
+    from agents.study import load_search_space, parse_seeds
 
+    load_config(args.config, args.set)  # validate the base config before anything runs
+    raw = apply_overrides(yaml.safe_load(Path(args.config).read_text()), args.set)
+    if command == "sweep":
+        if args.trials < 1:
+            raise ValueError("--trials must be >= 1")
+        space, enqueue = load_search_space(args.search), [{} for _ in range(args.trials)]
+        default_name = f"{Path(args.config).stem}-{Path(args.search).stem}"
+    else:
+        space, enqueue = None, [{"seed": s} for s in parse_seeds(args.seeds)]
+        default_name = f"{Path(args.config).stem}-seeds"
+    if args.n_jobs < 1 or args.heartbeat < 1 or args.grace <= args.heartbeat:
+        raise ValueError("--n-jobs >= 1, --heartbeat >= 1 and --grace > --heartbeat are required")
+    return raw, space, enqueue, default_name
+
+
+def _spawn_workers(command: str, argv: list[str], url: str, name: str, n_jobs: int) -> int:
+    """The same command for every worker, without --n-jobs K / --n-jobs=K, on one storage and study."""
+    import subprocess
+
+    child, skip = [], False
+    for arg in argv:
+        if skip or arg.startswith("--n-jobs="):
+            skip = False
+            continue
+        if arg == "--n-jobs":
+            skip = True
+            continue
+        child.append(arg)
+    if "--storage" not in child:
+        child += ["--storage", url]
+    if "--study" not in child:
+        child += ["--study", name]
+    procs = [subprocess.Popen([sys.executable, __file__, command, *child]) for _ in range(n_jobs)]
+    return max(p.wait() for p in procs)
+
+
+def _study_main(command: str, argv: list[str]) -> int:
+    """train.py sweep | seeds: Optuna studies on SQLite (default) or any SQLAlchemy URL."""
+    from agents.config import ConfigError
+    from agents.study import make_storage, open_study, run_worker, trial_objective
+
+    args = _study_parser(command).parse_args(argv)
     try:
-        load_config(args.config, args.set)  # validate the base config before anything runs
-        raw = apply_overrides(yaml.safe_load(Path(args.config).read_text()), args.set)
-        if command == "sweep":
-            space = load_search_space(args.search)
-            if args.trials < 1:
-                raise ValueError("--trials must be >= 1")
-            enqueue = [{} for _ in range(args.trials)]
-            default_name = f"{Path(args.config).stem}-{Path(args.search).stem}"
-        else:
-            space = None
-            enqueue = [{"seed": s} for s in parse_seeds(args.seeds)]
-            default_name = f"{Path(args.config).stem}-seeds"
-        if args.n_jobs < 1 or args.heartbeat < 1 or args.grace <= args.heartbeat:
-            raise ValueError("--n-jobs >= 1, --heartbeat >= 1 and --grace > --heartbeat are required")
+        raw, space, enqueue, default_name = _study_plan(command, args)
     except (ConfigError, ValueError) as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
@@ -81,23 +116,7 @@ def _study_main(command: str, argv: list[str]) -> int:
     root.mkdir(parents=True, exist_ok=True)
     url = args.storage or f"sqlite:///{(root / 'study.db').resolve()}"
     if args.n_jobs > 1:
-        import subprocess
-
-        child, skip = [], False
-        for arg in argv:  # the same command for every worker, without --n-jobs K / --n-jobs=K
-            if skip or arg.startswith("--n-jobs="):
-                skip = False
-                continue
-            if arg == "--n-jobs":
-                skip = True
-                continue
-            child.append(arg)
-        if "--storage" not in child:
-            child += ["--storage", url]
-        if "--study" not in child:
-            child += ["--study", name]
-        procs = [subprocess.Popen([sys.executable, __file__, command, *child]) for _ in range(args.n_jobs)]
-        return max(p.wait() for p in procs)
+        return _spawn_workers(command, argv, url, name, args.n_jobs)
     storage = make_storage(url, args.heartbeat, args.grace)
     study, created = open_study(storage, name, enqueue, prune=command == "sweep")
     print(f"{'created' if created else 'joined'} study {name!r} on {url.split('@')[-1]}", flush=True)

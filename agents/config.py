@@ -21,132 +21,77 @@ Shape (one file per experiment; hyperparameters as Stable-Baselines3 takes them,
 from __future__ import annotations
 
 import copy
-import inspect
-import math
+import typing
+from dataclasses import MISSING, dataclass, field, fields
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 import yaml
 
-from swimmer_env.env import REWARDS, SizeChangingSwimmerEnv
-from swimmer_env.params import PARAM_NAMES
+from swimmer_env.core import REWARDS
+from swimmer_env.env import SizeChangingSwimmerEnv
+from swimmer_env.params import SwimmerParams
 
-ALGORITHMS = ("ppo", "sac")
-VEC_ENVS = ("dummy", "native")
-ACTIVATIONS = ("tanh", "relu", "elu", "leaky_relu")
-TOP_LEVEL = {
-    "algo": str,
-    "env": dict,
-    "n_envs": int,
-    "n_timesteps": int,
-    "seeds": list,
-    "normalize": (bool, dict),
-    "policy": str,
-    "policy_kwargs": dict,
-    "hyperparams": dict,
-    "eval": dict,
-    "checkpoint_freq": int,
-    "vec_env": str,
-}
-REQUIRED = ("algo", "env", "n_timesteps")
-DEFAULTS: dict[str, Any] = {
-    "n_envs": 1,
-    "seeds": [0],
-    "normalize": False,
-    "policy": "MlpPolicy",
-    "policy_kwargs": {},
-    "hyperparams": {},
-    "eval": {"freq": 10000, "episodes": 5},
-    "checkpoint_freq": 50000,
-    "vec_env": "native",
-}
-NORMALIZE_KEYS = {"norm_obs": bool, "norm_reward": bool, "gamma": float, "clip_obs": float, "clip_reward": float}
-EVAL_KEYS = {"freq": int, "episodes": int}
-POLICY_KWARGS = {
-    "net_arch": (list, dict),
-    "activation_fn": str,
-    "log_std_init": float,
-    "ortho_init": bool,
-    "squash_output": bool,
-    "use_sde": bool,
-}
-ENV_KWARG_TYPES: dict[str, Any] = {
-    "reward": str,
-    "energy_cost_weight": float,
-    "steps_per_period": int,
-    "substeps": int,
-    "b0": float,
-    "exit_area": float,
-    "drag_coefficient": float,
-    "friction_factor": float,
-    "stiffness": float,
-    "psi_max": float,
-    "hull": bool,
-    "body_length": float,
-    "natural_frequency_rad_s": float,
-    "max_episode_steps": int,
-}
+from .schema import RANGES, Field, SchemaError, check, field_schema
+
+# the project's own ranges, beside SB3's documented ones
+RANGES.update(
+    {
+        "n_envs": (1, None, False, False),
+        "n_timesteps": (1, None, False, False),
+        "checkpoint_freq": (1, None, False, False),
+        "freq": (1, None, False, False),
+        "episodes": (1, None, False, False),
+        "max_episode_steps": (1, None, False, False),
+    }
+)
+ACTIVATIONS = ("tanh", "relu", "elu", "leaky_relu", "gelu", "silu")
+ENV_IDS = (
+    "SizeChangingSwimmer-v0",
+    "swimmer_env:SizeChangingSwimmer-v0",
+)  # policy_kwargs.activation_fn: torch.nn names
+
+
+@dataclass
+class EvalSchedule:
+    """``eval``: evaluate every ``freq`` total env steps on ``episodes`` episodes."""
+
+    freq: int = 10000
+    episodes: int = 5
+
+
+@dataclass
+class Experiment:
+    """The top level of a config file (its keys and their types are this dataclass's fields)."""
+
+    algo: Literal["ppo", "sac"]
+    env: dict
+    n_timesteps: int
+    n_envs: int = 1
+    seeds: list = field(default_factory=lambda: [0])
+    normalize: bool | dict = False
+    policy: Literal["MlpPolicy"] = "MlpPolicy"
+    policy_kwargs: dict = field(default_factory=dict)
+    hyperparams: dict = field(default_factory=dict)
+    eval: dict = field(default_factory=dict)
+    checkpoint_freq: int = 50000
+    vec_env: Literal["native", "dummy"] = "native"
+
+
+REQUIRED = tuple(f.name for f in fields(Experiment) if f.default is MISSING and f.default_factory is MISSING)
 
 
 class ConfigError(ValueError):
-    """A bad config: the message is one line naming the file, the key and what is allowed."""
+    """A bad config: the message is one line ``FILE: KEY: what was wrong; what is allowed``."""
 
-    def __init__(self, source: str, key: str, problem: str) -> None:
-        super().__init__(f"{source}: {key}: {problem}")
-
-
-def _type_name(expected: Any) -> str:
-    if isinstance(expected, tuple):
-        return " or ".join(t.__name__ for t in expected)
-    return expected.__name__
-
-
-def _check_type(source: str, key: str, value: Any, expected: Any) -> Any:
-    """Check (and for float/int widen) a value; bool is not accepted as a number."""
-    types = expected if isinstance(expected, tuple) else (expected,)
-    if float in types and isinstance(value, int) and not isinstance(value, bool):
-        value = float(value)
-    ok = any(isinstance(value, t) and not (t in (int, float) and isinstance(value, bool)) for t in types)
-    if not ok:
-        raise ConfigError(source, key, f"expected {_type_name(expected)}, got {type(value).__name__} {value!r}")
-    if isinstance(value, float) and not math.isfinite(value):
-        raise ConfigError(source, key, f"must be finite, got {value!r}")
-    return value
-
-
-def _check_keys(source: str, prefix: str, mapping: dict, allowed: Any) -> None:
-    unknown = sorted(set(mapping) - set(allowed))
-    if unknown:
-        raise ConfigError(source, f"{prefix}{unknown[0]}", f"unknown key; allowed: {', '.join(sorted(allowed))}")
+    def __init__(self, source: str, key: str, problem: str, allowed: str | None = None) -> None:
+        super().__init__(f"{source}: {key}: {problem}" + (f"; allowed: {allowed}" if allowed else ""))
 
 
 def algorithm_class(name: str):
     from stable_baselines3 import PPO, SAC
 
     return {"ppo": PPO, "sac": SAC}[name]
-
-
-def _hyperparam_types(algo: str) -> dict[str, Any]:
-    """Keyword -> expected type, from the SB3 class signature's defaults."""
-    cls = algorithm_class(algo)
-    skip = {"policy", "env", "policy_kwargs", "tensorboard_log", "verbose", "seed", "device", "_init_setup_model"}
-    types: dict[str, Any] = {}
-    for name, parameter in inspect.signature(cls.__init__).parameters.items():
-        if name in skip or name == "self":
-            continue
-        default = parameter.default
-        if isinstance(default, bool):
-            types[name] = bool
-        elif isinstance(default, (int, float)) or name in ("learning_rate", "clip_range", "clip_range_vf"):
-            types[name] = (float, str) if name in ("learning_rate", "clip_range", "ent_coef") else (int, float)
-        elif name in ("train_freq",):
-            types[name] = (int, list)
-        elif name in ("target_kl", "clip_range_vf", "target_entropy", "max_grad_norm"):
-            types[name] = (float, str)
-        else:
-            types[name] = object
-    types["ent_coef"] = (float, str)
-    return types
 
 
 def parse_schedule(value: Any) -> Any:
@@ -161,96 +106,125 @@ def parse_schedule(value: Any) -> Any:
     return value
 
 
-def validate(raw: Any, source: str) -> dict[str, Any]:
-    """Return a complete, validated config (defaults filled in) or raise ConfigError."""
-    if not isinstance(raw, dict):
-        raise ConfigError(source, "<top>", f"expected a mapping of keys, got {type(raw).__name__}")
-    _check_keys(source, "", raw, TOP_LEVEL)
-    for key in REQUIRED:
-        if key not in raw:
-            raise ConfigError(source, key, "missing (required keys: " + ", ".join(REQUIRED) + ")")
-    config = copy.deepcopy(DEFAULTS)
-    config.update(copy.deepcopy(raw))
-    for key, expected in TOP_LEVEL.items():
-        config[key] = _check_type(source, key, config[key], expected)
-    if config["algo"] not in ALGORITHMS:
-        raise ConfigError(source, "algo", f"unknown algorithm {config['algo']!r}; allowed: {', '.join(ALGORITHMS)}")
-    if config["vec_env"] not in VEC_ENVS:
-        raise ConfigError(source, "vec_env", f"{config['vec_env']!r} not allowed; allowed: {', '.join(VEC_ENVS)}")
-    for key in ("n_envs", "n_timesteps", "checkpoint_freq"):
-        if config[key] < 1:
-            raise ConfigError(source, key, f"must be >= 1, got {config[key]}")
-    seeds = config["seeds"]
-    if not seeds or not all(isinstance(s, int) and not isinstance(s, bool) and s >= 0 for s in seeds):
-        raise ConfigError(source, "seeds", f"expected a non-empty list of integers >= 0, got {seeds!r}")
+# --- schemas, each read from the code the section feeds ---------------------------------------------
+def _dataclass_schema(cls: type) -> dict[str, Field]:
+    hints = typing.get_type_hints(cls)
+    return {f.name: Field(hints[f.name], f.name) for f in fields(cls)}
 
-    env = config["env"]
-    _check_keys(source, "env.", env, {"id", "kwargs"})
-    env.setdefault("id", "SizeChangingSwimmer-v0")
-    env.setdefault("kwargs", {})
-    _check_type(source, "env.id", env["id"], str)
-    if env["id"] not in ("SizeChangingSwimmer-v0", "swimmer_env:SizeChangingSwimmer-v0"):
-        raise ConfigError(source, "env.id", f"unknown env {env['id']!r}; allowed: SizeChangingSwimmer-v0")
-    kwargs = _check_type(source, "env.kwargs", env["kwargs"], dict)
-    allowed_env = set(inspect.signature(SizeChangingSwimmerEnv.__init__).parameters) - {
-        "self",
-        "param_overrides",
-        "params",
-        "render_mode",
-    }
-    allowed_env |= set(PARAM_NAMES) | {"max_episode_steps"}
-    _check_keys(source, "env.kwargs.", kwargs, allowed_env)
-    for name, value in list(kwargs.items()):
-        kwargs[name] = _check_type(source, f"env.kwargs.{name}", value, ENV_KWARG_TYPES[name])
-    if "reward" in kwargs and kwargs["reward"] not in REWARDS:
-        raise ConfigError(
-            source, "env.kwargs.reward", f"{kwargs['reward']!r} not allowed; allowed: {', '.join(REWARDS)}"
-        )
-    try:  # the env's own validation (parameter ranges etc.), as one line
-        SizeChangingSwimmerEnv(**{k: v for k, v in kwargs.items() if k != "max_episode_steps"})
-    except (ValueError, TypeError) as error:
-        raise ConfigError(source, "env.kwargs", str(error)) from None
 
-    normalize = config["normalize"]
-    if isinstance(normalize, dict):
-        _check_keys(source, "normalize.", normalize, NORMALIZE_KEYS)
-        for name, value in normalize.items():
-            normalize[name] = _check_type(source, f"normalize.{name}", value, NORMALIZE_KEYS[name])
-    elif normalize:
-        config["normalize"] = {"norm_obs": True, "norm_reward": True}
+def env_schema() -> dict[str, Field]:
+    schema = field_schema(SizeChangingSwimmerEnv.__init__, skip={"render_mode", "params"})
+    schema.update(_dataclass_schema(SwimmerParams))
+    schema["max_episode_steps"] = Field(int, "max_episode_steps")
+    schema["reward"] = Field(Literal[REWARDS], "reward")
+    return schema
 
-    _check_keys(source, "eval.", config["eval"], EVAL_KEYS)
-    config["eval"] = {**DEFAULTS["eval"], **config["eval"]}
-    for name, value in config["eval"].items():
-        _check_type(source, f"eval.{name}", value, int)
-        if value < 1:
-            raise ConfigError(source, f"eval.{name}", f"must be >= 1, got {value}")
 
-    _check_keys(source, "policy_kwargs.", config["policy_kwargs"], POLICY_KWARGS)
-    for name, value in config["policy_kwargs"].items():
-        _check_type(source, f"policy_kwargs.{name}", value, POLICY_KWARGS[name])
-    if config["policy_kwargs"].get("activation_fn", "tanh") not in ACTIVATIONS:
+def hyperparam_schema(algo: str) -> dict[str, Field]:
+    skip = {"policy", "env", "policy_kwargs", "tensorboard_log", "verbose", "seed", "device", "_init_setup_model"}
+    return field_schema(algorithm_class(algo).__init__, skip=skip)
+
+
+def policy_schema(algo: str) -> dict[str, Field]:
+    policy = algorithm_class(algo).policy_aliases["MlpPolicy"]
+    schema = field_schema(policy.__init__, skip={"observation_space", "action_space", "lr_schedule", "use_sde"})
+    schema["activation_fn"] = Field(Literal[ACTIVATIONS], "activation_fn")
+    return schema
+
+
+def normalize_schema() -> dict[str, Field]:
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    return field_schema(VecNormalize.__init__, skip={"venv", "training", "norm_obs_keys"})
+
+
+def _section(source: str, prefix: str, mapping: Any, schema: dict[str, Field]) -> dict[str, Any]:
+    """Check every key of one mapping against its schema; returns the converted values."""
+    if not isinstance(mapping, dict):
         raise ConfigError(
             source,
-            "policy_kwargs.activation_fn",
-            f"{config['policy_kwargs']['activation_fn']!r}; allowed: {', '.join(ACTIVATIONS)}",
+            prefix.rstrip(".") or "<top>",
+            f"expected a mapping, got {type(mapping).__name__} {mapping!r}",
+            "a mapping of keys",
         )
-    if config["policy"] != "MlpPolicy":
-        raise ConfigError(source, "policy", f"{config['policy']!r} not allowed; allowed: MlpPolicy")
+    unknown = sorted(set(mapping) - set(schema))
+    if unknown:
+        raise ConfigError(source, f"{prefix}{unknown[0]}", "unknown key", ", ".join(sorted(schema)))
+    out = {}
+    for key, value in mapping.items():
+        try:
+            out[key] = check(f"{prefix}{key}", value, schema[key])
+        except SchemaError as error:
+            raise ConfigError(source, error.key, error.problem, error.allowed) from None
+    return out
 
-    types = _hyperparam_types(config["algo"])
-    _check_keys(source, "hyperparams.", config["hyperparams"], types)
-    for name, value in config["hyperparams"].items():
-        expected = types[name]
-        if expected is not object:
-            _check_type(source, f"hyperparams.{name}", value, expected)
-        if isinstance(value, str) and name in ("learning_rate", "clip_range"):
-            try:
-                parse_schedule(value)(1.0) if value.startswith("lin_") else float("x")
-            except ValueError:
-                raise ConfigError(
-                    source, f"hyperparams.{name}", f"{value!r}: expected a number or 'lin_<number>'"
-                ) from None
+
+def _env(source: str, env: Any) -> dict[str, Any]:
+    env = _section(source, "env.", env, {"id": Field(Literal[ENV_IDS], "id"), "kwargs": Field(dict, "kwargs")})
+    env.setdefault("id", ENV_IDS[0])
+    env["kwargs"] = _section(source, "env.kwargs.", env.get("kwargs", {}), env_schema())
+    try:  # the env's own validation (parameter ranges and their relations), as one line
+        SizeChangingSwimmerEnv(**{k: v for k, v in env["kwargs"].items() if k != "max_episode_steps"})
+    except (ValueError, TypeError) as error:
+        raise ConfigError(source, "env.kwargs", str(error)) from None
+    return env
+
+
+def _seeds(source: str, seeds: list) -> list[int]:
+    if not seeds or not all(isinstance(s, int) and not isinstance(s, bool) and s >= 0 for s in seeds):
+        raise ConfigError(source, "seeds", f"got {seeds!r}", "a non-empty list of integers >= 0")
+    return seeds
+
+
+def _hyperparams(source: str, config: dict[str, Any]) -> dict[str, Any]:
+    hyper = _section(source, "hyperparams.", config["hyperparams"], hyperparam_schema(config["algo"]))
+    unit = hyper.get("train_freq")
+    if isinstance(unit, tuple):
+        from stable_baselines3.common.type_aliases import TrainFrequencyUnit
+
+        units = [u.value for u in TrainFrequencyUnit]
+        if unit[1] not in units or unit[0] < 1:
+            raise ConfigError(source, "hyperparams.train_freq", f"got {list(unit)!r}", f"[n >= 1, one of {units}]")
+        hyper["train_freq"] = list(unit)  # YAML-friendly; training turns it into SB3's tuple
+    if config["algo"] == "ppo" and hyper.get("n_steps", 2048) * config["n_envs"] < 2:
+        raise ConfigError(
+            source, "hyperparams.n_steps", "n_steps x n_envs = 1", "n_steps x n_envs > 1 (PPO normalizes advantages)"
+        )
+    return hyper
+
+
+def validate(raw: Any, source: str) -> dict[str, Any]:
+    """A complete, validated config (defaults filled in), or ConfigError naming the file and key."""
+    if not isinstance(raw, dict):
+        raise ConfigError(
+            source,
+            "<top>",
+            f"expected a mapping of keys, got {type(raw).__name__}",
+            ", ".join(f.name for f in fields(Experiment)),
+        )
+    for key in REQUIRED:
+        if key not in raw:
+            raise ConfigError(source, key, "missing", "required keys: " + ", ".join(REQUIRED))
+    config = _section(source, "", copy.deepcopy(raw), _dataclass_schema(Experiment))
+    defaults = {
+        f.name: f.default if f.default is not MISSING else f.default_factory()
+        for f in fields(Experiment)
+        if f.name not in REQUIRED
+    }
+    config = {**defaults, **config}
+    config["seeds"] = _seeds(source, config["seeds"])
+    config["env"] = _env(source, config["env"])
+    normalize = config["normalize"]
+    if isinstance(normalize, dict):
+        config["normalize"] = _section(source, "normalize.", normalize, normalize_schema())
+    elif normalize:
+        config["normalize"] = {"norm_obs": True, "norm_reward": True}
+    config["eval"] = {
+        **vars(EvalSchedule()),
+        **_section(source, "eval.", config["eval"], _dataclass_schema(EvalSchedule)),
+    }
+    config["policy_kwargs"] = _section(source, "policy_kwargs.", config["policy_kwargs"], policy_schema(config["algo"]))
+    config["hyperparams"] = _hyperparams(source, config)
     return config
 
 

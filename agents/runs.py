@@ -78,6 +78,16 @@ class TrainedRun:
         normalized = (obs - self.obs_mean) / np.sqrt(self.obs_var + self.epsilon)
         return np.clip(normalized, -self.clip_obs, self.clip_obs).astype(np.float32)
 
+    @property
+    def env_kwargs(self) -> dict[str, Any]:
+        """The env keywords the run was trained with (without the time limit)."""
+        return {k: v for k, v in self.config["env"]["kwargs"].items() if k != "max_episode_steps"}
+
+    def actions(self, swimmers) -> np.ndarray:
+        """The deterministic policy as a batched gait of ``swimmer_env.runner``."""
+        actions, _ = self.predict(swimmers.observations, deterministic=True)
+        return np.asarray(actions, dtype=np.float64).reshape(-1)
+
     def predict(self, observation, state=None, episode_start=None, deterministic=True):
         """SB3 ``predict`` on raw observations (normalized here with the frozen statistics)."""
         return self.model.predict(

@@ -22,7 +22,14 @@ def _policy_kwargs(config: dict[str, Any]) -> dict[str, Any]:
     import torch.nn as nn
 
     kwargs = dict(config["policy_kwargs"])
-    activations = {"tanh": nn.Tanh, "relu": nn.ReLU, "elu": nn.ELU, "leaky_relu": nn.LeakyReLU}
+    activations = {
+        "tanh": nn.Tanh,
+        "relu": nn.ReLU,
+        "elu": nn.ELU,
+        "leaky_relu": nn.LeakyReLU,
+        "gelu": nn.GELU,
+        "silu": nn.SiLU,
+    }
     if "activation_fn" in kwargs:
         kwargs["activation_fn"] = activations[kwargs["activation_fn"]]
     return kwargs
@@ -40,33 +47,28 @@ def _hyperparams(config: dict[str, Any]) -> dict[str, Any]:
     return params
 
 
-def train(
-    config: dict[str, Any],
-    run_dir: Path,
-    seed: int,
-    total_timesteps: int,
-    progress: bool = False,
-    verbose: int = 0,
-    resume: bool = False,
-    after_eval: Any = None,
-) -> TrainResult:
-    """Train (or with ``resume`` continue) the run in ``run_dir``; ``after_eval`` is an SB3 callback
-    run after every periodic evaluation (the Optuna pruning hook). KeyboardInterrupt saves and returns
-    status 130; ``optuna.TrialPruned`` raised by the hook saves and propagates."""
-    import torch
-    from stable_baselines3.common.callbacks import CallbackList, CheckpointCallback, EvalCallback
+def build_model(config: dict[str, Any], venv, seed: int, tensorboard_log: str | None, verbose: int = 0):
+    """The SB3 model a validated config asks for, on ``venv``."""
+    from agents.config import algorithm_class
+
+    return algorithm_class(config["algo"])(
+        config["policy"],
+        venv,
+        seed=seed,
+        device="cpu",
+        verbose=verbose,
+        tensorboard_log=tensorboard_log,
+        policy_kwargs=_policy_kwargs(config),
+        **_hyperparams(config),
+    )
+
+
+def _environments(config: dict[str, Any], run_dir: Path, seed: int, resume: bool):
+    """The training VecEnv (normalized as the config says, statistics restored on resume) and the
+    evaluation VecEnv (frozen normalization)."""
     from stable_baselines3.common.vec_env import VecNormalize
 
-    from agents.config import algorithm_class
-    from agents.runs import MODEL_FILE, VECNORMALIZE_FILE, make_vec_env_from_config, save_config
-
-    torch.set_num_threads(1)
-    run_dir.mkdir(parents=True, exist_ok=True)
-    (run_dir / "monitor").mkdir(exist_ok=True)
-    config = dict(config)
-    config["seeds"] = [seed] + [s for s in config["seeds"] if s != seed] if not resume else config["seeds"]
-    config["n_timesteps"] = total_timesteps if not resume else config["n_timesteps"]
-    save_config(config, run_dir / "config.yaml")
+    from agents.runs import VECNORMALIZE_FILE, make_vec_env_from_config
 
     venv = make_vec_env_from_config(config, config["n_envs"], seed, str(run_dir / "monitor"))
     eval_env = make_vec_env_from_config(config, 1, seed + 10_000)
@@ -77,24 +79,25 @@ def train(
         else:
             venv = VecNormalize(venv, **normalize)
         eval_env = VecNormalize(eval_env, training=False, norm_obs=normalize.get("norm_obs", True), norm_reward=False)
+    return venv, eval_env
 
-    cls = algorithm_class(config["algo"])
-    if resume:
-        model = cls.load(run_dir / MODEL_FILE, env=venv, device="cpu", tensorboard_log=str(run_dir / "tb"))
-        buffer = run_dir / "replay_buffer.pkl"
-        if hasattr(model, "load_replay_buffer") and buffer.is_file():
-            model.load_replay_buffer(buffer)
-    else:
-        model = cls(
-            config["policy"],
-            venv,
-            seed=seed,
-            device="cpu",
-            verbose=verbose,
-            tensorboard_log=str(run_dir / "tb"),
-            policy_kwargs=_policy_kwargs(config),
-            **_hyperparams(config),
-        )
+
+def _load_for_resume(config: dict[str, Any], run_dir: Path, venv):
+    from agents.config import algorithm_class
+    from agents.runs import MODEL_FILE
+
+    model = algorithm_class(config["algo"]).load(
+        run_dir / MODEL_FILE, env=venv, device="cpu", tensorboard_log=str(run_dir / "tb")
+    )
+    buffer = run_dir / "replay_buffer.pkl"
+    if hasattr(model, "load_replay_buffer") and buffer.is_file():
+        model.load_replay_buffer(buffer)
+    return model
+
+
+def _callbacks(config: dict[str, Any], run_dir: Path, eval_env, after_eval: Any, verbose: int = 0):
+    from stable_baselines3.common.callbacks import CallbackList, CheckpointCallback, EvalCallback
+
     n_envs = config["n_envs"]
     eval_callback = EvalCallback(
         eval_env,
@@ -110,22 +113,56 @@ def train(
         save_freq=max(config["checkpoint_freq"] // n_envs, 1),
         save_path=str(run_dir / "checkpoints"),
         name_prefix="model",
-        save_vecnormalize=bool(normalize),
+        save_vecnormalize=bool(config["normalize"]),
     )
-    callbacks = CallbackList([eval_callback, checkpoints])
+    return eval_callback, CallbackList([eval_callback, checkpoints])
 
-    def save() -> None:
-        model.save(run_dir / MODEL_FILE)
-        if normalize:
-            venv.save(str(run_dir / VECNORMALIZE_FILE))
-        if hasattr(model, "save_replay_buffer"):
-            model.save_replay_buffer(run_dir / "replay_buffer.pkl")  # for --resume; not part of trained/
 
-    start = time.time()
-    status = 0
+def _save(model, venv, config: dict[str, Any], run_dir: Path) -> None:
+    from agents.runs import MODEL_FILE, VECNORMALIZE_FILE
+
+    model.save(run_dir / MODEL_FILE)
+    if config["normalize"]:
+        venv.save(str(run_dir / VECNORMALIZE_FILE))
+    if hasattr(model, "save_replay_buffer"):
+        model.save_replay_buffer(run_dir / "replay_buffer.pkl")  # for --resume; not part of trained/
+
+
+def train(
+    config: dict[str, Any],
+    run_dir: Path,
+    seed: int,
+    total_timesteps: int,
+    progress: bool = False,
+    verbose: int = 0,
+    resume: bool = False,
+    after_eval: Any = None,
+) -> TrainResult:
+    """Train (or with ``resume`` continue) the run in ``run_dir``; ``after_eval`` is an SB3 callback
+    run after every periodic evaluation (the Optuna pruning hook). KeyboardInterrupt saves and returns
+    status 130; ``optuna.TrialPruned`` raised by the hook saves and propagates."""
+    import torch
+
+    from agents.runs import MODEL_FILE, save_config
+
+    torch.set_num_threads(1)
+    (run_dir / "monitor").mkdir(parents=True, exist_ok=True)
+    config = dict(config)
+    if not resume:
+        config["seeds"] = [seed] + [s for s in config["seeds"] if s != seed]
+        config["n_timesteps"] = total_timesteps
+    save_config(config, run_dir / "config.yaml")
+    venv, eval_env = _environments(config, run_dir, seed, resume)
+    model = (
+        _load_for_resume(config, run_dir, venv)
+        if resume
+        else build_model(config, venv, seed, str(run_dir / "tb"), verbose)
+    )
+    eval_callback, callbacks = _callbacks(config, run_dir, eval_env, after_eval, verbose)
+    start, status = time.time(), 0
     try:
         model.learn(
-            total_timesteps=total_timesteps,
+            total_timesteps,
             callback=callbacks,
             progress_bar=progress,
             tb_log_name="run",
@@ -135,7 +172,7 @@ def train(
         print(f"\ninterrupted at {model.num_timesteps} steps: saving to {run_dir}", file=sys.stderr)
         status = 130
     finally:
-        save()
+        _save(model, venv, config, run_dir)
         (run_dir / "train_time.txt").write_text(
             f"wall_clock_s: {time.time() - start:.1f}\ntimesteps: {model.num_timesteps}\n"
         )

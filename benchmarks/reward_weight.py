@@ -19,20 +19,17 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from agents.baselines import CosinePolicy
-from agents.metrics import gait_metrics
-from agents.rollout import rollout_episodes
 from swimmer_env import SwimmerParams
-from swimmer_env.core import DEFAULT_ENERGY_COST_WEIGHT, DEFAULT_STEPS_PER_PERIOD, control_interval
+from swimmer_env.core import DEFAULT_ENERGY_COST_WEIGHT, DEFAULT_MAX_EPISODE_STEPS
+from swimmer_env.metrics import measure
 
 WEIGHT_FRACTION = 0.5
 
 
 def cosine_cost_of_transport(seeds=(0, 1, 2)) -> float:
-    params = SwimmerParams()
-    dt = control_interval(params, DEFAULT_STEPS_PER_PERIOD)
-    trajs = rollout_episodes(CosinePolicy(dt=dt), seeds)
-    cots = [gait_metrics(t, params, dt, DEFAULT_STEPS_PER_PERIOD).cost_of_transport for t in trajs]
-    return sum(cots) / len(cots)
+    """The resonant cosine's cost of transport, averaged over env-seeded episodes (the batched runner)."""
+    metrics = measure(CosinePolicy(), SwimmerParams(), list(seeds), DEFAULT_MAX_EPISODE_STEPS)
+    return float(metrics.cost_of_transport.mean())
 
 
 def derived_weight() -> float:

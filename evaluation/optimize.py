@@ -24,34 +24,29 @@ from typing import Any
 import numpy as np
 from scipy.optimize import differential_evolution, minimize
 
+from agents.baselines import BangBangPolicy, FourierGait
+from swimmer_env.core import DEFAULT_STEPS_PER_PERIOD
+from swimmer_env.metrics import SteadyMetrics, measure
 from swimmer_env.params import SwimmerParams
-
-from .batchrun import SteadyMeans, bang_bang_gait, run_gait_batch
 
 RATIO_BOUNDS = (0.25, 2.5)
 COEFFICIENT_BOUND = 3.0
 
 
-def objective_values(means: SteadyMeans, weight: float) -> np.ndarray:
-    value = means.mean_speed - weight * means.power_in_positive
-    return np.where(means.valid, value, -np.inf)
+def objective_values(metrics: SteadyMetrics, weight: float) -> np.ndarray:
+    value = metrics.mean_speed - weight * metrics.mean_positive_power_in
+    return np.where(metrics.valid, value, -np.inf)
 
 
-def fourier_actions(z: np.ndarray, t: np.ndarray, omega_n: float) -> np.ndarray:
-    """z (N, 2K+2) = [ratio, a0, a1..aK, b1..bK]; t (N,) -> psi / psi_max (N,)."""
-    harmonics = (z.shape[1] - 2) // 2
-    phase = z[:, 0] * omega_n * t
-    value = z[:, 1].copy()
-    for k in range(1, harmonics + 1):
-        value += z[:, 1 + k] * np.cos(k * phase) + z[:, 1 + harmonics + k] * np.sin(k * phase)
-    return np.clip(value, -1.0, 1.0)
+def measure_gaits(gait, params: SwimmerParams, n: int, periods: int, seed: int) -> SteadyMetrics:
+    """n swimmers from the env's seeded rest state ``reset(seed=seed)``, the env's control rate, for
+    ``periods`` natural periods, measured over the steady window."""
+    return measure(gait, params, [seed] * n, periods * DEFAULT_STEPS_PER_PERIOD)
 
 
-def evaluate_fourier(z: np.ndarray, params: SwimmerParams, periods: int, seed: int) -> SteadyMeans:
+def evaluate_fourier(z: np.ndarray, params: SwimmerParams, periods: int, seed: int) -> SteadyMetrics:
     z = np.atleast_2d(z)
-    return run_gait_batch(
-        params, len(z), lambda batch, step: fourier_actions(z, batch.time, params.natural_frequency), periods, seed
-    )
+    return measure_gaits(FourierGait(z), params, len(z), periods, seed)
 
 
 @dataclass
@@ -63,6 +58,49 @@ class FourierResult:
     polish: dict[str, Any] = field(default_factory=dict)
     evaluations: int = 0
     wall_clock_s: float = 0.0
+
+
+def _restarts(batch_loss, bounds, restarts: int, maxiter: int, popsize: int, seed: int, coefficient_bound: float):
+    """Differential evolution from several seeds, each population evaluated as one batch of swimmers and
+    started from a cosine at omega_n (x0) among random members."""
+    runs = []
+    for r in range(restarts):
+        x0 = np.zeros(len(bounds))
+        x0[0], x0[2] = 1.0, min(1.0, coefficient_bound)
+        result = differential_evolution(
+            batch_loss,
+            bounds,
+            vectorized=True,
+            updating="deferred",
+            maxiter=maxiter,
+            popsize=popsize,
+            seed=seed + 1000 * (r + 1),
+            polish=False,
+            x0=x0,
+            tol=1e-4,
+        )
+        runs.append(
+            {
+                "restart": r,
+                "objective": float(-result.fun),
+                "x": result.x.tolist(),
+                "generations": int(result.nit),
+                "converged": bool(result.success),
+            }
+        )
+    return runs
+
+
+def _polish(batch_loss, bounds, x: list[float], iterations: int):
+    low, high = [b[0] for b in bounds], [b[1] for b in bounds]
+
+    def scalar_loss(z: np.ndarray) -> float:
+        return float(batch_loss(np.clip(z, low, high)[:, None])[0])
+
+    polished = minimize(
+        scalar_loss, np.array(x), method="Nelder-Mead", options={"maxiter": iterations, "xatol": 1e-4, "fatol": 1e-7}
+    )
+    return np.clip(polished.x, low, high), polished
 
 
 def optimize_fourier(
@@ -89,73 +127,33 @@ def optimize_fourier(
         values = objective_values(evaluate_fourier(z, params, periods, seed), weight)
         return -np.where(np.isfinite(values), values, -1e3)
 
-    runs = []
-    for r in range(restarts):
-        # start the population from a cosine at omega_n (and random members): x0 is one member
-        x0 = np.zeros(len(bounds))
-        x0[0], x0[2] = 1.0, min(1.0, coefficient_bound)
-        result = differential_evolution(
-            batch_loss,
-            bounds,
-            vectorized=True,
-            updating="deferred",
-            maxiter=maxiter,
-            popsize=popsize,
-            seed=seed + 1000 * (r + 1),
-            polish=False,
-            x0=x0,
-            tol=1e-4,
-        )
-        runs.append(
-            {
-                "restart": r,
-                "objective": float(-result.fun),
-                "x": result.x.tolist(),
-                "generations": int(result.nit),
-                "converged": bool(result.success),
-            }
-        )
+    runs = _restarts(batch_loss, bounds, restarts, maxiter, popsize, seed, coefficient_bound)
     best_run = max(runs, key=lambda run: run["objective"])
-
-    def scalar_loss(z: np.ndarray) -> float:
-        z = np.clip(z, [b[0] for b in bounds], [b[1] for b in bounds])
-        return float(batch_loss(z[:, None])[0])
-
-    polished = minimize(
-        scalar_loss,
-        np.array(best_run["x"]),
-        method="Nelder-Mead",
-        options={"maxiter": polish_iterations, "xatol": 1e-4, "fatol": 1e-7},
-    )
-    best = np.clip(polished.x, [b[0] for b in bounds], [b[1] for b in bounds])
-    means = evaluate_fourier(best, params, periods, seed)
-    summary = _means_dict(means, 0)
+    best, polished = _polish(batch_loss, bounds, best_run["x"], polish_iterations)
+    metrics = evaluate_fourier(best, params, periods, seed)
     objectives = np.array([run["objective"] for run in runs])
+    spread = float(objectives.max() - objectives.min())
     return FourierResult(
         best=best,
-        objective=float(objective_values(means, weight)[0]),
-        means=summary,
+        objective=float(objective_values(metrics, weight)[0]),
+        means=_means_dict(metrics, 0),
         restarts=runs,
         polish={
             "before": best_run["objective"],
             "after": float(-polished.fun),
             "iterations": int(polished.nit),
-            "restart_spread": float(objectives.max() - objectives.min()),
-            "restart_relative_spread": float((objectives.max() - objectives.min()) / max(abs(objectives.max()), 1e-12)),
+            "restart_spread": spread,
+            "restart_relative_spread": float(spread / max(abs(objectives.max()), 1e-12)),
         },
         evaluations=count["n"],
         wall_clock_s=time.perf_counter() - start,
     )
 
 
-def _means_dict(means: SteadyMeans, i: int) -> dict[str, float]:
-    return {
-        "mean_speed": float(means.mean_speed[i]),
-        "cost_of_transport": float(means.cost_of_transport[i]),
-        "efficiency_eta": float(means.efficiency_eta[i]),
-        "mean_positive_power_in": float(means.power_in_positive[i]),
-        "deformation_amplitude": float(means.deformation_amplitude[i]),
-    }
+def _means_dict(metrics: SteadyMetrics, i: int) -> dict[str, float]:
+    row = metrics.row(i)
+    keys = ("mean_speed", "cost_of_transport", "efficiency_eta", "mean_positive_power_in", "deformation_amplitude")
+    return {key: float(row[key]) for key in keys}
 
 
 def sweep_bang_bang(
@@ -175,15 +173,15 @@ def sweep_bang_bang(
     P, C, A = np.meshgrid(phase_grid, centre_grid, amplitude_grid, indexing="ij")
     phase, centre, amplitude = P.ravel(), C.ravel(), A.ravel()
     start = time.perf_counter()
-    means = run_gait_batch(params, len(phase), bang_bang_gait(amplitude, phase, centre), periods, seed)
-    values = objective_values(means, weight)
+    metrics = measure_gaits(BangBangPolicy(amplitude, phase, centre), params, len(phase), periods, seed)
+    values = objective_values(metrics, weight)
     best = int(np.nanargmax(np.where(np.isfinite(values), values, -np.inf)))
     return {
         "weight": weight,
         "phase": phase,
         "centre": centre,
         "amplitude": amplitude,
-        "means": means,
+        "means": metrics,
         "objective": values,
         "best_index": best,
         "best": {
@@ -191,7 +189,7 @@ def sweep_bang_bang(
             "centre": float(centre[best]),
             "amplitude": float(amplitude[best]),
             "objective": float(values[best]),
-            **_means_dict(means, best),
+            **_means_dict(metrics, best),
         },
         "phase_resolution": float(2 * math.pi / phases),
         "wall_clock_s": time.perf_counter() - start,

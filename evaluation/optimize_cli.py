@@ -9,11 +9,12 @@ from typing import Any
 
 import numpy as np
 
-from swimmer_env.env import DEFAULT_ENERGY_COST_WEIGHT
+from agents.baselines import BangBangPolicy, FourierGait
+from swimmer_env.core import DEFAULT_ENERGY_COST_WEIGHT, DEFAULT_STEPS_PER_PERIOD
 from swimmer_env.params import SwimmerParams
+from swimmer_env.runner import run_gait
 
-from .batchrun import bang_bang_gait, run_gait_batch
-from .optimize import fourier_actions, optimize_fourier, sweep_bang_bang
+from .optimize import optimize_fourier, sweep_bang_bang
 from .pareto import (
     bang_bang_family,
     cosine_family,
@@ -27,17 +28,12 @@ from .plotting import plt, save
 
 def _gait_trace(kind: str, spec: dict[str, Any], periods: int = 32) -> dict[str, np.ndarray]:
     """psi and b over a run of the best gait (the shared batch runner with one swimmer, recorded)."""
-    params = SwimmerParams()
     if kind == "bangbang":
-        gait = bang_bang_gait(np.array([spec["amplitude"]]), spec["phase"], spec["centre"])
+        gait = BangBangPolicy(spec["amplitude"], spec["phase"], spec["centre"])
     else:
-        z = np.array([spec["x"]])
-
-        def gait(batch, step):
-            return fourier_actions(z, batch.time, params.natural_frequency)
-
-    trace = run_gait_batch(params, 1, gait, periods, record=True).trace
-    return {key: values[:, 0] for key, values in trace.items()}
+        gait = FourierGait(spec["x"])
+    run = run_gait(gait, SwimmerParams(), 0, periods * DEFAULT_STEPS_PER_PERIOD, record="all")
+    return {key: run[key][:, 0] / (SwimmerParams().psi_max if key == "psi" else 1.0) for key in ("t", "psi", "b")}
 
 
 def run_optimize_command(args) -> int:
@@ -116,27 +112,31 @@ def run_pareto_command(args) -> int:
         "direct optimizer": optimizer_family(weights, **opt),
     }
     if args.runs:
-        families["learned (PPO)"] = learned_family(args.runs)
+        families.update(learned_family(args.runs))
     report = run_pareto(args.out, families)
-    summary = {}
-    if "learned (PPO)" in report["fronts"]:
-        learned = report["families"]["learned (PPO)"]
-        cos_front = report["fronts"]["cosine"]
-        ok, missing = dominates_front(
-            (np.array([r["mean_speed"] for r in learned]), np.array([r["cost_of_transport"] for r in learned])),
-            (np.array([r["mean_speed"] for r in cos_front]), np.array([r["cost_of_transport"] for r in cos_front])),
-        )
-        summary["learned_front_dominates_cosine_front"] = ok
-        summary["cosine_front_points_not_covered"] = missing
-    best_direct = max(
-        max(r["mean_speed"] for r in report["families"][k]) for k in ("bang-bang (phased)", "direct optimizer")
-    )
-    summary["best_direct_speed"] = best_direct
-    if "learned (PPO)" in report["families"]:
-        best_learned = max(r["mean_speed"] for r in report["families"]["learned (PPO)"])
-        summary["best_learned_speed"] = best_learned
-        summary["learned_over_direct"] = best_learned / best_direct
+    summary = pareto_summary(report)
     (args.out / "pareto_summary.json").write_text(json.dumps(summary, indent=2))
     print(json.dumps(summary, indent=2))
     print(f"wrote {args.out}/pareto.png, pareto.json, pareto.md")
     return 0
+
+
+def _points(rows: list[dict[str, Any]]) -> tuple[np.ndarray, np.ndarray]:
+    return np.array([r["mean_speed"] for r in rows]), np.array([r["cost_of_transport"] for r in rows])
+
+
+def pareto_summary(report: dict[str, Any]) -> dict[str, Any]:
+    """Does the learned front (every learned family together) dominate the cosine front, and how close
+    does the best learned speed come to the best direct one."""
+    learned = [r for name, rows in report["families"].items() if name.startswith("learned") for r in rows]
+    summary: dict[str, Any] = {}
+    if learned:
+        ok, missing = dominates_front(_points(learned), _points(report["fronts"]["cosine"]))
+        summary["learned_front_dominates_cosine_front"] = ok
+        summary["cosine_front_points_not_covered"] = missing
+    direct = ("bang-bang (phased)", "direct optimizer")
+    summary["best_direct_speed"] = max(max(r["mean_speed"] for r in report["families"][k]) for k in direct)
+    if learned:
+        summary["best_learned_speed"] = max(r["mean_speed"] for r in learned)
+        summary["learned_over_direct"] = summary["best_learned_speed"] / summary["best_direct_speed"]
+    return summary

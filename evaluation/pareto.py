@@ -10,10 +10,10 @@ from typing import Any
 
 import numpy as np
 
+from agents.baselines import CosinePolicy
 from swimmer_env.params import SwimmerParams
 
-from .batchrun import cosine_gait, run_gait_batch
-from .optimize import optimize_fourier, sweep_bang_bang
+from .optimize import measure_gaits, optimize_fourier, sweep_bang_bang
 from .plotting import plt, save
 
 
@@ -55,7 +55,7 @@ def cosine_family(amplitudes: np.ndarray, ratios: np.ndarray, periods: int = 32)
     params = SwimmerParams()
     A, R = np.meshgrid(amplitudes, ratios, indexing="ij")
     a, r = A.ravel(), R.ravel()
-    means = run_gait_batch(params, len(a), cosine_gait(r, a, np.full(len(a), params.natural_frequency)), periods)
+    means = measure_gaits(CosinePolicy(r, a), params, len(a), periods, 0)
     return [
         {
             "amplitude": float(a[i]),
@@ -107,28 +107,28 @@ def optimizer_family(
     return rows
 
 
-def learned_family(run_dirs: list[Path], episodes: int = 3) -> list[dict[str, Any]]:
+def learned_family(run_dirs: list[Path], episodes: int = 3) -> dict[str, list[dict[str, Any]]]:
+    """Each run's steady metrics on its own vehicle (the mean over ``episodes`` seeds), grouped in one
+    family per algorithm: ``learned (PPO)``, ``learned (SAC)``."""
     from agents.runs import load_run
 
-    from .compare import evaluate_policy_on_seeds
+    from .compare import Vehicle
 
-    rows = []
+    families: dict[str, list[dict[str, Any]]] = {}
     for path in run_dirs:
         run = load_run(path)
-        metrics, _ = evaluate_policy_on_seeds(
-            run, list(range(1000, 1000 + episodes)), dict(run.config["env"]["kwargs"])
-        )
-        rows.append(
+        metrics, _ = Vehicle.from_env_kwargs(run.env_kwargs).measure(run, list(range(1000, 1000 + episodes)), "window")
+        families.setdefault(f"learned ({run.config['algo'].upper()})", []).append(
             {
                 "run": str(path),
                 "reward": run.config["env"]["kwargs"].get("reward", "speed"),
                 "energy_cost_weight": run.config["env"]["kwargs"].get("energy_cost_weight"),
-                "mean_speed": float(np.mean([m.mean_speed for m in metrics])),
-                "cost_of_transport": float(np.mean([m.cost_of_transport for m in metrics])),
-                "efficiency_eta": float(np.mean([m.efficiency_eta for m in metrics])),
+                "mean_speed": float(np.mean(metrics.mean_speed)),
+                "cost_of_transport": float(np.mean(metrics.cost_of_transport)),
+                "efficiency_eta": float(np.mean(metrics.efficiency_eta)),
             }
         )
-    return rows
+    return families
 
 
 MARKERS = {
@@ -136,6 +136,7 @@ MARKERS = {
     "bang-bang (phased)": ("s", "C2"),
     "direct optimizer": ("D", "C3"),
     "learned (PPO)": ("^", "C1"),
+    "learned (SAC)": ("v", "C4"),
 }
 
 

@@ -12,17 +12,7 @@ import yaml
 from .plotting import plt, save
 
 
-def report_study(storage: str, name: str, out: Path, top: int = 10) -> dict:
-    import optuna
-
-    warnings.filterwarnings("ignore", category=optuna.exceptions.ExperimentalWarning)
-    study = optuna.load_study(study_name=name, storage=storage)
-    out.mkdir(parents=True, exist_ok=True)
-    trials = study.get_trials(deepcopy=False)
-    states: dict[str, int] = {}
-    for t in trials:
-        states[t.state.name] = states.get(t.state.name, 0) + 1
-    complete = sorted((t for t in trials if t.state.name == "COMPLETE"), key=lambda t: t.value, reverse=True)
+def _trials_table(study, name: str, trials, complete, states: dict[str, int], top: int) -> str:
     lines = [
         f"# Study `{name}`",
         "",
@@ -35,8 +25,10 @@ def report_study(storage: str, name: str, out: Path, top: int = 10) -> dict:
     for rank, t in enumerate(complete[:top], 1):
         params = ", ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}" for k, v in t.params.items())
         lines.append(f"| {rank} | {t.number} | {t.value:.2f} | {params} | {t.user_attrs.get('run_dir', '')} |")
-    (out / "trials.md").write_text("\n".join(lines) + "\n")
+    return "\n".join(lines) + "\n"
 
+
+def _plot_history(path: Path, name: str, trials) -> None:
     fig, ax = plt.subplots(figsize=(7, 4))
     numbers = [t.number for t in trials if t.state.name == "COMPLETE"]
     values = [t.value for t in trials if t.state.name == "COMPLETE"]
@@ -48,30 +40,52 @@ def report_study(storage: str, name: str, out: Path, top: int = 10) -> dict:
     ax.plot(numbers, best, "-", label="best so far")
     ax.set(xlabel="trial number", ylabel="mean evaluation return", title=f"Optimization history: {name}")
     ax.legend()
-    save(fig, out / "history.png")
+    save(fig, path)
+
+
+def _plot_importances(path: Path, name: str, study, complete) -> dict:
+    import optuna
 
     fig, ax = plt.subplots(figsize=(7, 4))
-    importances = {}
+    importances, note = {}, "importances need >= 2 completed trials with varied parameters"
     if len(complete) >= 2 and complete[0].params:
         try:
             importances = optuna.importance.get_param_importances(study)
         except (RuntimeError, ValueError) as error:  # e.g. parameters that never varied
-            ax.text(0.5, 0.5, f"importances unavailable: {error}", ha="center", transform=ax.transAxes, fontsize=8)
+            note = f"importances unavailable: {error}"
     if importances:
         names = list(importances)[::-1]
         ax.barh(names, [importances[n] for n in names])
-    elif not ax.texts:
-        ax.text(
-            0.5,
-            0.5,
-            "importances need >= 2 completed trials with varied parameters",
-            ha="center",
-            transform=ax.transAxes,
-            fontsize=8,
-        )
+    else:
+        ax.text(0.5, 0.5, note, ha="center", transform=ax.transAxes, fontsize=8)
     ax.set(xlabel="importance (fANOVA)", title=f"Parameter importances: {name}")
-    save(fig, out / "importances.png")
+    save(fig, path)
+    return importances
 
+
+def _best_config(out: Path, best) -> None:
+    run_dir = best.user_attrs.get("run_dir")
+    config_path = Path(run_dir) / "config.yaml" if run_dir else None
+    if config_path and config_path.is_file():
+        (out / "best_config.yaml").write_text(config_path.read_text())
+    else:
+        (out / "best_config.yaml").write_text(yaml.safe_dump({"params": best.params}))
+
+
+def report_study(storage: str, name: str, out: Path, top: int = 10) -> dict:
+    import optuna
+
+    warnings.filterwarnings("ignore", category=optuna.exceptions.ExperimentalWarning)
+    study = optuna.load_study(study_name=name, storage=storage)
+    out.mkdir(parents=True, exist_ok=True)
+    trials = study.get_trials(deepcopy=False)
+    states: dict[str, int] = {}
+    for t in trials:
+        states[t.state.name] = states.get(t.state.name, 0) + 1
+    complete = sorted((t for t in trials if t.state.name == "COMPLETE"), key=lambda t: t.value, reverse=True)
+    (out / "trials.md").write_text(_trials_table(study, name, trials, complete, states, top))
+    _plot_history(out / "history.png", name, trials)
+    importances = _plot_importances(out / "importances.png", name, study, complete)
     summary = {
         "study": name,
         "states": states,
@@ -79,12 +93,7 @@ def report_study(storage: str, name: str, out: Path, top: int = 10) -> dict:
         "importances": importances,
     }
     if complete:
-        run_dir = complete[0].user_attrs.get("run_dir")
-        config_path = Path(run_dir) / "config.yaml" if run_dir else None
-        if config_path and config_path.is_file():
-            (out / "best_config.yaml").write_text(config_path.read_text())
-        else:
-            (out / "best_config.yaml").write_text(yaml.safe_dump({"params": complete[0].params}))
+        _best_config(out, complete[0])
         summary["best_trial"] = complete[0].number
         summary["best_params"] = complete[0].params
     (out / "study.json").write_text(json.dumps(summary, indent=2, default=str))

@@ -19,9 +19,11 @@ from typing import Any
 
 import numpy as np
 
+from agents.baselines import BangBangPolicy, CosinePolicy
+from swimmer_env.core import DEFAULT_STEPS_PER_PERIOD
+from swimmer_env.metrics import SteadyMetrics, measure
 from swimmer_env.params import SwimmerParams
 
-from .batchrun import bang_bang_gait, cosine_gait, run_gait_batch
 from .plotting import plt, save
 
 GAIT_KEYS = ("frequency_ratio", "amplitude")
@@ -63,6 +65,62 @@ def parse_grid(text: str) -> tuple[str, np.ndarray]:
     return name, values
 
 
+def _grid_points(grids: list[tuple[str, np.ndarray]], gait: str, hull: bool):
+    """Every grid point's parameters and gait parameters (frequency_ratio, amplitude)."""
+    names = [g[0] for g in grids]
+    if len(set(names)) != len(names):
+        raise ValueError("each --grid name may appear once")
+    if gait not in ("cosine", "bangbang") and not Path(gait).is_dir():
+        raise ValueError(f"--gait {gait!r}: expected cosine, bangbang or a run directory")
+    if "frequency_ratio" in names and gait != "cosine":
+        raise ValueError("frequency_ratio only applies to --gait cosine")
+    points = [dict(zip(names, point, strict=True)) for point in itertools.product(*[g[1] for g in grids])]
+    param_list, ratio, amplitude = [], np.ones(len(points)), np.ones(len(points))
+    for k, point in enumerate(points):
+        values = dict(point)
+        ratio[k] = values.pop("frequency_ratio", 1.0)
+        amplitude[k] = values.pop("amplitude", 1.0)
+        try:
+            param_list.append(SwimmerParams(hull=hull, **values))
+        except ValueError as error:
+            raise ValueError(f"grid point {point}: {error}") from None
+    if not np.all((amplitude >= 0) & (amplitude <= 1)):
+        raise ValueError("amplitude must be in [0, 1]")
+    return points, param_list, ratio, amplitude
+
+
+def _gait(gait: str, ratio: np.ndarray, amplitude: np.ndarray):
+    if gait == "cosine":
+        return CosinePolicy(ratio, amplitude)
+    if gait == "bangbang":
+        return BangBangPolicy(amplitude)
+    from agents.runs import load_run
+
+    return load_run(gait)
+
+
+def _rows(points: list[dict], params: list[SwimmerParams], metrics: SteadyMetrics) -> list[dict[str, Any]]:
+    rows = []
+    for k, point in enumerate(points):
+        row = {name: float(v) for name, v in point.items()}
+        m = metrics.row(k)
+        row.update(
+            {
+                key: _clean(m[key])
+                for key in (
+                    "mean_speed",
+                    "mean_speed_body_lengths_per_s",
+                    "cost_of_transport",
+                    "efficiency_eta",
+                    "deformation_amplitude",
+                )
+            }
+        )
+        row["valid"] = bool(m["valid"])
+        rows.append(row)
+    return rows
+
+
 def run_sweep(
     grids: list[tuple[str, np.ndarray]],
     gait: str,
@@ -71,56 +129,16 @@ def run_sweep(
     out: Path | None = None,
     hull: bool = True,
 ) -> dict[str, Any]:
-    names = [g[0] for g in grids]
-    if len(set(names)) != len(names):
-        raise ValueError("each --grid name may appear once")
-    if gait not in ("cosine", "bangbang") and not Path(gait).is_dir():
-        raise ValueError(f"--gait {gait!r}: expected cosine, bangbang or a run directory")
-    if "frequency_ratio" in names and gait != "cosine":
-        raise ValueError("frequency_ratio only applies to --gait cosine")
-    points = list(itertools.product(*[g[1] for g in grids]))
+    points, param_list, ratio, amplitude = _grid_points(grids, gait, hull)
     n = len(points)
-    param_list, gait_ratio, gait_amplitude = [], np.ones(n), np.ones(n)
-    for k, point in enumerate(points):
-        values = dict(zip(names, point, strict=True))
-        gait_ratio[k] = values.pop("frequency_ratio", 1.0)
-        gait_amplitude[k] = values.pop("amplitude", 1.0)
-        try:
-            param_list.append(SwimmerParams(hull=hull, **values))
-        except ValueError as error:
-            raise ValueError(f"grid point {dict(zip(names, point, strict=True))}: {error}") from None
-    if not np.all((gait_amplitude >= 0) & (gait_amplitude <= 1)):
-        raise ValueError("amplitude must be in [0, 1]")
-    omega_n = np.array([p.natural_frequency for p in param_list])
-    if gait == "cosine":
-        gait_fn = cosine_gait(gait_ratio, gait_amplitude, omega_n)
-    elif gait == "bangbang":
-        gait_fn = bang_bang_gait(gait_amplitude)
-    else:
-        from agents.runs import load_run
-
-        policy = load_run(gait)
-
-        def gait_fn(batch, step):
-            return policy.predict(batch.observations(), deterministic=True)[0]
-
     start = time.perf_counter()
-    means = run_gait_batch(param_list, n, gait_fn, periods, seed)
+    # the reference time unit's control rate for every point (their omega_n may differ)
+    dt = 2 * np.pi / DEFAULT_STEPS_PER_PERIOD
+    metrics = measure(
+        _gait(gait, ratio, amplitude), param_list, [seed] * n, periods * DEFAULT_STEPS_PER_PERIOD, control_interval=dt
+    )
     elapsed = time.perf_counter() - start
-    speed, cot, eta, valid = means.mean_speed, means.cost_of_transport, means.efficiency_eta, means.valid
-    scale = np.array([p.natural_frequency_rad_s for p in param_list])
-    rows = []
-    for k, point in enumerate(points):
-        row = dict(zip(names, (float(v) for v in point), strict=True))
-        row.update(
-            mean_speed=_clean(speed[k]),
-            mean_speed_body_lengths_per_s=_clean(speed[k] * scale[k]),
-            cost_of_transport=_clean(cot[k]),
-            efficiency_eta=_clean(eta[k]),
-            deformation_amplitude=_clean(means.deformation_amplitude[k]),
-            valid=bool(valid[k]),
-        )
-        rows.append(row)
+    rows = _rows(points, param_list, metrics)
     result = {
         "gait": gait,
         "hull": hull,
@@ -132,14 +150,18 @@ def run_sweep(
         "rows": rows,
     }
     if out is not None:
-        out.mkdir(parents=True, exist_ok=True)
-        (out / "sweep.json").write_text(json.dumps(result, indent=2))
-        with (out / "sweep.csv").open("w", newline="") as f:
-            writer = csv.DictWriter(f, fieldnames=list(rows[0]))
-            writer.writeheader()
-            writer.writerows(rows)
-        _plot(out, grids, rows, gait)
+        _write(out, grids, rows, gait, result)
     return result
+
+
+def _write(out: Path, grids, rows, gait: str, result: dict[str, Any]) -> None:
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "sweep.json").write_text(json.dumps(result, indent=2))
+    with (out / "sweep.csv").open("w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(rows[0]))
+        writer.writeheader()
+        writer.writerows(rows)
+    _plot(out, grids, rows, gait)
 
 
 def _clean(value: float) -> float | None:

@@ -207,13 +207,19 @@ class SwimmerCore:
         steps_per_period: int = DEFAULT_STEPS_PER_PERIOD,
         substeps: int = DEFAULT_SUBSTEPS,
         params: SwimmerParams | Sequence[SwimmerParams] | None = None,
+        control_interval: float | None = None,
         **param_overrides: Any,
     ) -> None:
+        """``control_interval`` (for analyses, not the env) replaces 2 pi / omega_n / steps_per_period."""
         param_list = resolve_param_list(params, param_overrides)
         check_reward_settings(reward, energy_cost_weight)
         self.reward = reward
         self.energy_cost_weight = float(energy_cost_weight)
-        self.dt = shared_control_interval(param_list, steps_per_period)
+        if control_interval is None:
+            self.dt = shared_control_interval(param_list, steps_per_period)
+        else:  # an analysis's own time step (swimmers may then differ in omega_n)
+            shared_control_interval(param_list[:1], steps_per_period)  # validates steps_per_period
+            self.dt = float(control_interval)
         self.steps_per_period = int(steps_per_period)
         self.batch = SwimmerBatch(param_list if len(param_list) > 1 else param_list[0], num_swimmers, self.dt, substeps)
         self.params = self.batch.params  # one SwimmerParams per swimmer
@@ -232,6 +238,14 @@ class SwimmerCore:
         """One control step with actions already checked and clipped, shape (N,)."""
         quantities = self.batch.step(clipped, skip)
         return StepOutput(self.batch, quantities, clipped * self.batch.psi_max, self.reward, self.energy_cost_weight)
+
+    def step_excitation(self, excitation: np.ndarray, skip: np.ndarray | None = None) -> StepOutput:
+        """One control step under the continuous psi(t) of the (N, 4) ``excitation`` rows (offset,
+        amplitude, frequency, phase in psi units); ``psi`` reports its value at the start of the step."""
+        t = self.batch.time
+        psi = excitation[:, 0] + excitation[:, 1] * np.cos(excitation[:, 2] * t + excitation[:, 3])
+        quantities = self.batch.step_excitation(excitation, skip)
+        return StepOutput(self.batch, quantities, psi, self.reward, self.energy_cost_weight)
 
     def observations(self) -> np.ndarray:
         return self.batch.observations()

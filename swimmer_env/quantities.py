@@ -40,10 +40,10 @@ KERNEL_MEANS: tuple[StepQuantity, ...] = (
     StepQuantity("mean_speed", "mean", "L omega_n", "displacement / elapsed time (the speed reward)", in_info=False),
     StepQuantity("power_in", "mean", POWER, "psi bdot: power put into the deformation by the excitation"),
     StepQuantity("power_in_positive", "mean", POWER, "(psi bdot)^+: positive input power (no recovery)"),
-    StepQuantity("power_tow", "mean", POWER, "(1/2) C_D pi b0^2 |u| u^2: power to tow the resting body (eq. 17)"),
+    StepQuantity("power_tow", "mean", POWER, "(1/2) C_D pi b0^2 abs(u) u^2: power to tow the resting body (eq. 17)"),
     StepQuantity("thrust_jet", "mean", FORCE, "jet thrust tau = ((8/3) pi b bdot)^2 / a_e while deflating (eq. 6)"),
     StepQuantity("force_added_mass", "mean", FORCE, "-2 pi b^2 bdot u: added-mass-variation force (eq. 5)"),
-    StepQuantity("force_drag", "mean", FORCE, "-(1/2) C_D pi b^2 |u| u: quasi-steady drag (eq. 3)"),
+    StepQuantity("force_drag", "mean", FORCE, "-(1/2) C_D pi b^2 abs(u) u: quasi-steady drag (eq. 3)"),
     StepQuantity("elapsed", "mean", "1/omega_n", "time actually advanced (less than dt on termination)", in_info=False),
 )
 MEAN_COLUMN: dict[str, int] = {q.name: i for i, q in enumerate(KERNEL_MEANS)}

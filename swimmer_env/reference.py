@@ -32,6 +32,45 @@ def reference_rhs(
     return np.array([u, du, bdot, ddb])
 
 
+def _events(params: SwimmerParams, psi: Callable[[float], float], y: np.ndarray, t0: float, on_hull: bool) -> list:
+    """The terminal events of the smooth piece that starts at (t0, y): lift-off on the hull; off it,
+    the jet switch (bdot = 0, so the solver never steps across the kink) and hull contact."""
+    if on_hull:
+
+        def lift(t, yy, *_):
+            value = psi(t)
+            return value if value != 0.0 else -1e-300  # zero push keeps the membrane on the hull
+
+        lift.terminal, lift.direction = True, 1
+        return [lift]
+    # the sign of bdot on this piece; at bdot = 0 the sign of the acceleration
+    sign = np.sign(y[3]) or np.sign(psi(t0) - params.stiffness * (y[2] - params.b0)) or 1.0
+
+    def switch(t, yy, *_, sign=sign, t0=t0):
+        return yy[3] if abs(t - t0) > 1e-14 else sign * 1e-300
+
+    switch.terminal, switch.direction = True, -sign
+    if not params.hull:
+        return [switch]
+
+    def contact(t, yy, *_):
+        return yy[2] - params.b0
+
+    contact.terminal, contact.direction = True, -1
+    return [switch, contact]
+
+
+def _apply_event(kind: str, y: np.ndarray, t: float, params: SwimmerParams, psi, on_hull: bool) -> bool:
+    """Apply the event that ended a piece to y; returns the new contact state."""
+    if kind == "switch":
+        y[3] = 0.0
+        return on_hull
+    if kind == "contact":
+        y[2], y[3] = params.b0, 0.0
+        return psi(t) <= 0
+    return False  # lift-off
+
+
 def reference_solve(
     params: SwimmerParams,
     y0: np.ndarray,
@@ -47,8 +86,7 @@ def reference_solve(
     Returns (final [x, u, b, bdot], on_hull)."""
     t0, t1 = t_span
     y = np.asarray(y0, dtype=float).copy()
-    hull = params.hull
-    if hull and not on_hull and y[2] <= params.b0 and y[3] <= 0:
+    if params.hull and not on_hull and y[2] <= params.b0 and y[3] <= 0:
         y[2], y[3] = params.b0, 0.0
         on_hull = psi(t0) <= 0
     elif on_hull and psi(t0) > 0:
@@ -56,30 +94,7 @@ def reference_solve(
     for _ in range(max_events):
         if t0 >= t1:
             break
-        if on_hull:
-
-            def lift(t, yy, *_):
-                value = psi(t)
-                return value if value != 0.0 else -1e-300  # zero push keeps the membrane on the hull
-
-            lift.terminal, lift.direction = True, 1
-            events = [lift]
-        else:
-            # the sign of bdot on this piece; at bdot = 0 the sign of the acceleration
-            sign = np.sign(y[3]) or np.sign(psi(t0) - params.stiffness * (y[2] - params.b0)) or 1.0
-
-            def switch(t, yy, *_, sign=sign, t0=t0):
-                return yy[3] if abs(t - t0) > 1e-14 else sign * 1e-300
-
-            switch.terminal, switch.direction = True, -sign
-            events = [switch]
-            if hull:
-
-                def contact(t, yy, *_):
-                    return yy[2] - params.b0
-
-                contact.terminal, contact.direction = True, -1
-                events.append(contact)
+        events = _events(params, psi, y, t0, on_hull)
         sol = solve_ivp(
             reference_rhs,
             (t0, t1),
@@ -91,18 +106,10 @@ def reference_solve(
             args=(params, psi, on_hull),
         )
         y = sol.y[:, -1].copy()
-        t_stop = sol.t[-1]
         if sol.status == 1:  # an event
-            fired = [i for i, te in enumerate(sol.t_events) if len(te)]
-            kind = events[fired[0]].__name__
-            if kind == "switch":
-                y[3] = 0.0
-            elif kind == "contact":
-                y[2], y[3] = params.b0, 0.0
-                on_hull = psi(t_stop) <= 0
-            else:
-                on_hull = False
-        t0 = t_stop
+            fired = next(i for i, te in enumerate(sol.t_events) if len(te))
+            on_hull = _apply_event(events[fired].__name__, y, sol.t[-1], params, psi, on_hull)
+        t0 = sol.t[-1]
     return y, on_hull
 
 

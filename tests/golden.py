@@ -58,15 +58,22 @@ def _episode(kwargs: dict, options: dict | None, seed: int) -> dict[str, np.ndar
 
 
 def _continuous_cosine() -> dict[str, np.ndarray]:
-    """The kernel's continuous excitation psi(t) (the reproduction's path), hull on and off."""
+    """The kernel's continuous excitation psi(t) (the reproduction's path), hull on and off, sampled
+    every 0.25 time units with 2 sub-steps, from the exact inflated start (start sample first)."""
+    from agents.baselines import CosinePolicy
     from swimmer_env import SwimmerParams
-    from swimmer_env.simulate import simulate
+    from swimmer_env.runner import run_gait
 
     params = [SwimmerParams(), SwimmerParams(hull=False)]
     start = np.array([[0.0, 0.0, p.inflated_minor_axis, 0.0] for p in params])
-    excitation = np.array([[0.0, p.psi_max, 1.1, 0.0] for p in params])
-    run = simulate(params, start, excitation, 40.0, 0.25, 2)
-    return {"x": run.x, "u": run.u, "b": run.b, "bdot": run.bdot, "on_hull": run.on_hull, "means": run.means}
+    gait = CosinePolicy(frequency_ratio=1.1, continuous=True)
+    run = run_gait(gait, params, 0, 160, control_interval=0.25, substeps=2, initial_state=start, record="all")
+    out = {}
+    for name, column in (("x", 0), ("u", 1), ("b", 2), ("bdot", 3)):
+        out[name] = np.concatenate([start[:, column][:, None], run[name].T], axis=1)
+    out["on_hull"] = np.concatenate([np.zeros((2, 1), bool), run["on_hull"].T], axis=1)
+    out["means"] = run.means_array()
+    return out
 
 
 def record() -> dict[str, np.ndarray]:

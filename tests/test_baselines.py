@@ -4,10 +4,10 @@ import gymnasium as gym
 import numpy as np
 import pytest
 
-from agents.baselines import BangBangPolicy, CosinePolicy, ZeroPolicy
-from agents.metrics import gait_metrics
-from agents.rollout import rollout_episodes
+from agents.baselines import BangBangPolicy, CosinePolicy, FourierGait, ZeroPolicy
 from swimmer_env import SwimmerParams
+from swimmer_env.metrics import measure
+from swimmer_env.runner import Swimmers, run_gait
 
 PSI_MAX = SwimmerParams().psi_max
 DT = 2 * math.pi / 16
@@ -72,12 +72,54 @@ def test_zero_policy_and_shapes():
 
 def test_bang_bang_swims_faster_than_cosine_at_natural_frequency():
     params = SwimmerParams()
-    speeds = {}
-    for name, policy in {"cosine": CosinePolicy(), "bangbang": BangBangPolicy()}.items():
-        traj = rollout_episodes(policy, [0])[0]
-        speeds[name] = gait_metrics(traj, params, DT, 16).mean_speed
+    speeds = {
+        name: measure(g, params, [0], 512).mean_speed[0]
+        for name, g in {"cosine": CosinePolicy(), "bangbang": BangBangPolicy()}.items()
+    }
     # measured: 3.04 vs 2.06 (1.48x): bang-bang puts psi_max into every stroke, the cosine only at its peaks
     assert speeds["bangbang"] > 1.3 * speeds["cosine"]
+
+
+def _env_episode(policy, seed: int, steps: int, **env_kwargs):
+    """The same gait through gymnasium.make and SB3's predict: (obs after each step, infos)."""
+    env = gym.make("SizeChangingSwimmer-v0", max_episode_steps=steps, **env_kwargs)
+    obs, _ = env.reset(seed=seed)
+    state, start, rows, infos = None, np.array([True]), [], []
+    for _ in range(steps):
+        action, state = policy.predict(obs, state=state, episode_start=start)
+        obs, _, _, _, info = env.step(action)
+        start = np.array([False])
+        rows.append(obs)
+        infos.append(info)
+    return np.array(rows), infos
+
+
+@pytest.mark.parametrize("gait", ["cosine", "bangbang", "zero"])
+def test_runner_equals_the_env_driven_by_predict(gait):
+    """Each gait is written once: its batched ``actions`` in the runner and its SB3 ``predict`` in the
+    env give the same episode (to float32 rounding of the action)."""
+    policy = {"cosine": CosinePolicy(1.3, 0.8), "bangbang": BangBangPolicy(), "zero": ZeroPolicy()}[gait]
+    run = run_gait(policy, SwimmerParams(), [5], 64, record="all")
+    obs, infos = _env_episode(policy, 5, 64)
+    np.testing.assert_allclose(run["b"][:, 0], obs[:, 1], rtol=1e-6)
+    np.testing.assert_allclose(run["psi"][:, 0], [i["psi"] for i in infos], atol=FLOAT32_PSI)
+    np.testing.assert_allclose(run["x"][:, 0], [i["x"] for i in infos], rtol=1e-5, atol=1e-9)
+
+
+def test_runner_with_steps_per_period_other_than_16():
+    run = run_gait(CosinePolicy(), SwimmerParams(), [2], 96, steps_per_period=24, record="all")
+    _, infos = _env_episode(CosinePolicy(dt=2 * math.pi / 24), 2, 96, steps_per_period=24)
+    assert run.dt == pytest.approx(2 * math.pi / 24) and run.window == slice(48, 96)
+    np.testing.assert_allclose(run["x"][:, 0], [i["x"] for i in infos], rtol=1e-5, atol=1e-9)
+
+
+def test_fourier_gait_with_one_harmonic_is_the_cosine():
+    t = np.linspace(0, 10, 7)
+    view = Swimmers.from_observations(np.zeros((7, 3), np.float32), t, 0.2, 1.0)
+    fourier = FourierGait([1.2, 0.0, 0.7, 0.0]).actions(view)
+    np.testing.assert_allclose(fourier, CosinePolicy(1.2, 0.7).actions(view), rtol=1e-14)
+    with pytest.raises(ValueError, match="2K"):
+        FourierGait([1.0, 0.0, 1.0])
 
 
 def test_bad_baseline_arguments():

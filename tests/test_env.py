@@ -57,6 +57,7 @@ def test_sb3_checker_passes_without_warnings():
         sb3_checker.check_env(gym.make("SizeChangingSwimmer-v0"), warn=True)
 
 
+@pytest.mark.slow
 def test_make_without_prior_import_and_without_torch():
     code = (
         "import sys; sys.modules['torch'] = None; sys.modules['stable_baselines3'] = None\n"

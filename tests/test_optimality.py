@@ -8,8 +8,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from evaluation.batchrun import cosine_gait, run_gait_batch
-from evaluation.optimize import optimize_fourier, sweep_bang_bang
+from agents.baselines import BangBangPolicy, CosinePolicy
+from evaluation.optimize import measure_gaits, optimize_fourier, sweep_bang_bang
 from evaluation.pareto import dominates_front, pareto_front
 from swimmer_env import SwimmerParams
 
@@ -35,7 +35,7 @@ def test_optimizer_finds_resonance_of_the_linear_oscillator():
     # the exhaustive answer for a pure cosine of the same amplitude, on a fine grid of ratios
     ratios = np.linspace(0.8, 1.2, 81)
     amplitude = np.full(ratios.shape, bound * np.sqrt(2))
-    grid = run_gait_batch(params, len(ratios), cosine_gait(ratios, amplitude, np.ones_like(ratios)), periods=8)
+    grid = measure_gaits(CosinePolicy(ratios, amplitude), params, len(ratios), periods=8, seed=0)
     best_grid_ratio = ratios[np.nanargmax(grid.mean_speed)]
     assert abs(best_grid_ratio - 1.0) < 0.06
     assert abs(result.best[0] - best_grid_ratio) < 0.03, (result.best, best_grid_ratio)
@@ -47,15 +47,18 @@ def test_optimizer_finds_resonance_of_the_linear_oscillator():
 
 
 def test_phase_zero_bang_bang_is_the_plain_bang_bang():
-    from agents.baselines import BangBangPolicy
-    from agents.metrics import gait_metrics
-    from agents.rollout import rollout_episodes
+    import gymnasium as gym
 
     grid = sweep_bang_bang(0.0, phases=4, periods=8)
     i = int(np.flatnonzero(np.isclose(grid["phase"], 0.0))[0])
-    traj = rollout_episodes(BangBangPolicy(), [0], max_episode_steps=8 * 16)[0]
-    env_speed = gait_metrics(traj, SwimmerParams(), 2 * np.pi / 16, 16).mean_speed
-    assert grid["means"].mean_speed[i] == pytest.approx(env_speed, rel=1e-6)
+    # the plain bang-bang through the env and SB3's predict, measured over the same window
+    env = gym.make("SizeChangingSwimmer-v0")
+    obs, _ = env.reset(seed=0)
+    speeds = []
+    for _ in range(8 * 16):
+        obs, reward, *_ = env.step(BangBangPolicy().predict(obs)[0])
+        speeds.append(reward)
+    assert grid["means"].mean_speed[i] == pytest.approx(np.mean(speeds[64:]), rel=1e-6)
 
 
 def test_pareto_filter_on_hand_made_points():
@@ -69,6 +72,7 @@ def test_pareto_filter_on_hand_made_points():
     assert ok and not missing
 
 
+@pytest.mark.slow
 def test_optimize_and_pareto_commands_end_to_end(tmp_path):
     out = tmp_path / "opt"
     r = subprocess.run(

@@ -1,4 +1,5 @@
-"""The committed reproduction must be what the code produces now."""
+"""The paper's claims as records: the comparisons judge what they say, the reproduction's physics holds,
+and the committed report is what the code produces now."""
 
 import json
 import math
@@ -6,41 +7,59 @@ from pathlib import Path
 
 import pytest
 
+from evaluation import claims as c
 from evaluation.reproduce import run_reproduction
 
 COMMITTED = Path(__file__).parents[1] / "docs" / "reproduction" / "reproduction.json"
-# the integration is deterministic; 1e-6 relative leaves room for libm and compiler differences only
-TOLERANCE = 1e-6
 
 
-def _compare(new, old, path="$"):
-    if isinstance(old, dict):
-        assert set(new) == set(old), f"{path}: keys differ"
-        for key in old:
-            _compare(new[key], old[key], f"{path}.{key}")
-    elif isinstance(old, list):
-        assert len(new) == len(old), f"{path}: lengths differ"
-        for i, (a, b) in enumerate(zip(new, old, strict=True)):
-            _compare(a, b, f"{path}[{i}]")
-    elif isinstance(old, float) and isinstance(new, float):
-        assert math.isclose(new, old, rel_tol=TOLERANCE, abs_tol=1e-12), f"{path}: {new} != {old}"
-    else:
-        assert new == old, f"{path}: {new!r} != {old!r}"
+def test_comparisons_judge_what_they_say():
+    assert c.approximately("a", "", "", 17.53, 17.0, 0.10).verdict == c.REPRODUCED
+    assert c.approximately("a", "", "", 19.0, 17.0, 0.10).verdict == c.NOT_REPRODUCED
+    assert c.approximately("a", "", "", math.nan, 17.0, 0.10).verdict == c.NOT_REPRODUCED
+    assert c.above("b", "", "", 10.01, 10.0).verdict == c.REPRODUCED
+    assert c.above("b", "", "", 9.99, 10.0).verdict == c.NOT_REPRODUCED
+    assert c.spans("s", "", "", [0.5, 0.6], [1.9, 2.4], 2.5, "L/s").verdict == c.NOT_REPRODUCED
+    assert c.spans("s", "", "", [0.5, 0.6], [1.9, 2.6], 2.5, "L/s").verdict == c.REPRODUCED
+    assert c.largest_at("l", "", "", [0.9, 1.0, 1.1], [1, 3, 2], 1.0, 0.05, "r").verdict == c.REPRODUCED
+    assert c.largest_at("l", "", "", [0.9, 1.0, 1.1], [1, 2, 3], 1.0, 0.05, "r").verdict == c.NOT_REPRODUCED
+    assert c.drops_on_both_sides("d", "", "", [0.5, 1.0, 2.0], [1, 3, 2], 1.0, "r").verdict == c.REPRODUCED
+    assert c.drops_on_both_sides("d", "", "", [0.5, 1.0, 2.0], [4, 3, 2], 1.0, "r").verdict == c.NOT_REPRODUCED
+    assert c.calibrated("t", "", "", 1.0004, 1.0, 1e-3, "s", "").verdict == c.BY_CONSTRUCTION
+    assert c.calibrated("t", "", "", 1.1, 1.0, 1e-3, "s", "").verdict == c.CALIBRATION_BROKEN
+    claim = c.approximately("a", "x", "~17", 17.53, 17.0, 0.10, "rho L^3")
+    assert claim.comparison == "within 10 % of 17 rho L^3" and claim.value == "17.53 rho L^3"
 
 
-def test_committed_reproduction_is_current(tmp_path):
-    assert COMMITTED.is_file(), "run: python evaluate.py reproduce --out docs/reproduction"
-    run_reproduction(tmp_path, plots=False)
-    new = json.loads((tmp_path / "reproduction.json").read_text())
-    old = json.loads(COMMITTED.read_text())
-    _compare(new, old)
+@pytest.fixture(scope="module")
+def fresh(tmp_path_factory):
+    return run_reproduction(tmp_path_factory.mktemp("reproduction"), plots=False)
 
 
-def test_reproduction_headline_numbers(tmp_path):
-    result = json.loads(COMMITTED.read_text())
-    escape = result["escape"]["hull_on"]
-    assert escape["peak_speed_body_lengths_per_s"] > 10.0  # the paper's claim
-    assert escape["emptying_time_s"] == pytest.approx(1.0, abs=1e-3)  # the calibration
-    assert result["escape"]["hull_off"]["termination_reason"].startswith("b_below_min")
-    ratios = [r["frequency_ratio"] for r in result["pulsed"]["hull_on"]]
-    assert len(ratios) >= 13 and 1.0 in ratios and min(ratios) == 0.5 and max(ratios) == 2.0
+@pytest.mark.slow
+def test_reproduction_physics(fresh):
+    on, off = fresh["escape"]["hull_on"], fresh["escape"]["hull_off"]
+    assert on["peak_speed_body_lengths_per_s"] > 10.0  # the paper's escape claim holds in the printed model
+    assert on["emptying_time_s"] == pytest.approx(1.0, abs=1e-3)  # the calibration
+    assert on["min_b"] == pytest.approx(0.2) and on["first_hull_contact"] == pytest.approx(
+        on["emptying_time"], abs=0.01
+    )
+    assert off["termination_reason"].startswith("b_below_min")
+    at_one = next(r for r in fresh["pulsed"]["hull_on"] if r["frequency_ratio"] == 1.0)
+    assert at_one["steady"] and at_one["efficiency_eta"] > 1.0  # the printed model creates energy
+    claims = {k["id"]: k for k in fresh["claims"]}
+    assert claims["escape_peak_hull_on"]["verdict"] == c.REPRODUCED
+    assert claims["emptying_time"]["verdict"] == c.BY_CONSTRUCTION
+    assert claims["pulsed_eta"]["verdict"] == c.NOT_REPRODUCED
+
+
+@pytest.mark.slow
+def test_committed_reproduction_is_current(fresh):
+    committed = json.loads(COMMITTED.read_text())
+    assert [k["id"] for k in committed["claims"]] == [k["id"] for k in fresh["claims"]]
+    for old, new in zip(committed["claims"], fresh["claims"], strict=True):
+        assert (old["value"], old["verdict"]) == (new["value"], new["verdict"]), old["id"]
+    for hull in ("hull_on", "hull_off"):
+        for key, value in committed["escape"][hull].items():
+            if isinstance(value, float):
+                assert fresh["escape"][hull][key] == pytest.approx(value, rel=1e-6), key

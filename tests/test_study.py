@@ -104,6 +104,7 @@ def _states(study):
     return [t.state.name for t in study.get_trials(deepcopy=False)]
 
 
+@pytest.mark.slow
 def test_sqlite_sweep_and_seeds(tmp_path):
     url = f"sqlite:///{tmp_path / 'study.db'}"
     proc = _worker("sweep", "s", url, tmp_path, "--trials", "3")
@@ -130,6 +131,7 @@ def test_sqlite_sweep_and_seeds(tmp_path):
     assert (report / "history.png").stat().st_size > 5000 and (report / "importances.png").stat().st_size > 5000
 
 
+@pytest.mark.slow
 def test_two_workers_share_one_postgres_study(tmp_path):
     url = postgres_url()
     name = f"two-workers-{uuid.uuid4().hex[:8]}"
@@ -162,6 +164,7 @@ def _wait_for_running(name: str, url: str, timeout: float = 300) -> None:
     raise AssertionError(f"no trial of {name} started within {timeout} s")
 
 
+@pytest.mark.slow
 def test_killed_worker_trial_is_retried_and_the_study_finishes(tmp_path):
     url = postgres_url()
     name = f"killed-{uuid.uuid4().hex[:8]}"
@@ -186,6 +189,7 @@ def test_killed_worker_trial_is_retried_and_the_study_finishes(tmp_path):
     assert retried, "the failed trial should have been retried"
 
 
+@pytest.mark.slow
 def test_workers_do_not_propose_the_same_parameters(tmp_path):
     from agents.study import make_storage, open_study
 

@@ -3,14 +3,12 @@ import subprocess
 import sys
 from pathlib import Path
 
+import gymnasium as gym
 import numpy as np
 import pytest
 
 from agents.baselines import CosinePolicy
-from agents.metrics import gait_metrics
-from agents.rollout import rollout_episodes
 from evaluation.sweep import parse_grid, run_sweep
-from swimmer_env import SwimmerParams
 
 ROOT = Path(__file__).parents[1]
 
@@ -26,13 +24,18 @@ def test_parse_grid():
 
 def test_sweep_point_equals_the_environment_with_the_cosine_policy():
     result = run_sweep([("frequency_ratio", np.array([1.0, 1.5]))], "cosine", periods=32)
-    params = SwimmerParams()
     for row in result["rows"]:
-        traj = rollout_episodes(CosinePolicy(row["frequency_ratio"]), [0], max_episode_steps=32 * 16)[0]
-        metrics = gait_metrics(traj, params, 2 * np.pi / 16, 16)
+        policy, env = CosinePolicy(row["frequency_ratio"]), gym.make("SizeChangingSwimmer-v0")
+        obs, _ = env.reset(seed=0)
+        state, speed, positive = None, [], []
+        for _ in range(32 * 16):
+            action, state = policy.predict(obs, state)
+            obs, _, _, _, info = env.step(action)
+            speed.append(info["reward_forward"])
+            positive.append(info["power_in_positive"])
         # same model, start, gait and steady window; the env's actions are float32 (1e-8 relative)
-        assert row["mean_speed"] == pytest.approx(metrics.mean_speed, rel=1e-6)
-        assert row["cost_of_transport"] == pytest.approx(metrics.cost_of_transport, rel=1e-6)
+        assert row["mean_speed"] == pytest.approx(np.mean(speed[256:]), rel=1e-6)
+        assert row["cost_of_transport"] == pytest.approx(np.mean(positive[256:]) / np.mean(speed[256:]), rel=1e-6)
 
 
 def test_sweep_rejects_impossible_designs():
@@ -42,6 +45,7 @@ def test_sweep_rejects_impossible_designs():
         run_sweep([("frequency_ratio", np.array([1.0]))], "bangbang", periods=4)
 
 
+@pytest.mark.slow
 def test_sweep_cli_end_to_end(tmp_path):
     out = tmp_path / "sweep"
     cmd = [

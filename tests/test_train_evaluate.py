@@ -12,7 +12,9 @@ import yaml
 
 pytest.importorskip("stable_baselines3")
 
-from agents.runs import load_run
+from agents.runs import load_run  # noqa: E402
+
+pytestmark = pytest.mark.slow  # trains agents in subprocesses
 
 ROOT = Path(__file__).parents[1]
 
@@ -85,7 +87,7 @@ def test_ppo_round_trip_and_resume(tmp_path):
     assert result.returncode == 0, result.stderr[-3000:]
     report = json.loads((compare_dir / "compare.json").read_text())
     names = [p["name"] for p in report["policies"]]
-    assert names[0] == "cosine at omega_n" and "bang-bang" in names and "zero" in names and "ppo" in names
+    assert names[0] == "cosine at omega_n" and "bang-bang" in names and "zero" in names and "ppo (PPO)" in names
     for policy in report["policies"]:
         assert {"mean_speed", "cost_of_transport", "efficiency_eta", "dominant_frequency_ratio"} <= set(policy)
     for png in ("speed_vs_time.png", "gait.png", "phase_portrait.png", "summary.png"):

@@ -1,0 +1,202 @@
+"""The one batched runner: N swimmers driven by a gait at the control rate, over ``SwimmerCore``.
+
+Every analysis (compare, pareto, sweep, optimize, reproduce, the reward-weight derivation, the
+benchmarks) runs its swimmers through :func:`run_gait`, and measures them with
+``swimmer_env.metrics.steady_metrics``. A gait is any object with
+
+* ``actions(swimmers) -> (N,)`` psi / psi_max, held over the step (clipped to [-1, 1]); or, when its
+  attribute ``continuous`` is true,
+* ``excitation(swimmers) -> (N, 4)`` rows (offset, amplitude, frequency, phase) of a psi(t) in psi units
+  that the kernel evaluates continuously (the paper's cosine, no hold).
+
+``swimmers`` is a :class:`Swimmers`: what a gait may look at, at the start of the step.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any, Protocol
+
+import numpy as np
+from gymnasium.utils import seeding
+
+from . import integrate as kernel
+from .batch import DEFAULT_RESET_NOISE
+from .core import DEFAULT_STEPS_PER_PERIOD, DEFAULT_SUBSTEPS, StepOutput, SwimmerCore
+from .params import SwimmerParams
+from .quantities import INFO_QUANTITIES, KERNEL_MEANS
+
+
+@dataclass
+class Swimmers:
+    """What a gait sees of N swimmers at the start of a control step (arrays of shape (N,))."""
+
+    observations: np.ndarray  # (N, 3) float32 [u, b, bdot], as the env returns them
+    b: np.ndarray  # minor semi-axis (float64 state, or the observation)
+    bdot: np.ndarray
+    time: np.ndarray  # time since the swimmer's reset
+    b0: np.ndarray
+    natural_frequency: np.ndarray
+    psi_max: np.ndarray
+
+    @classmethod
+    def from_observations(
+        cls, observations: np.ndarray, time: np.ndarray, b0: float, natural_frequency: float, psi_max: float = 1.0
+    ) -> Swimmers:
+        """From raw observations alone (SB3's ``predict``): b and bdot are the observed values."""
+        obs = np.asarray(observations)
+        n = len(obs)
+        b, bdot = obs[:, 1].astype(np.float64), obs[:, 2].astype(np.float64)
+        full = (np.full(n, b0, float), np.full(n, natural_frequency, float), np.full(n, psi_max, float))
+        return cls(obs, b, bdot, np.asarray(time, float), *full)
+
+
+class Gait(Protocol):
+    def actions(self, swimmers: Swimmers) -> np.ndarray: ...
+
+
+# what a run records at each step: the state at the end of the step, then every quantity of the table
+RECORDED = ("u", "b", "bdot", "on_hull", *(q.name for q in INFO_QUANTITIES), "mean_speed", "elapsed")
+BOOLEAN = ("on_hull", "hull_contact")
+
+
+def steady_window(steps: int, period_steps: int) -> slice:
+    """The steady window, one rule for every report: the last whole periods (of ``period_steps``
+    steps) that fit in the second half of the run."""
+    periods = (steps // 2) // period_steps
+    if periods < 1:
+        raise ValueError(f"a run of {steps} steps has no whole period of {period_steps} steps in its second half")
+    return slice(steps - periods * period_steps, steps)
+
+
+@dataclass
+class Run:
+    """What :func:`run_gait` recorded: ``records[name]`` of shape (recorded steps, N) for the steps from
+    ``first_step`` on (the whole run, or only the steady window): the state u, b, bdot and the contact
+    flag ``on_hull`` at the end of each step, and every quantity of the table of step quantities."""
+
+    records: dict[str, np.ndarray]
+    first_step: int
+    steps: int
+    period_steps: int
+    dt: float
+    params: list[SwimmerParams]
+    start_state: np.ndarray  # (N, 4) x, u, b, bdot at the start
+    status: np.ndarray  # (N,) final integrate.STATUS_*
+    stopped_at: np.ndarray  # (N,) time at which the swimmer left the valid range (inf if it did not)
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        return self.records[name]
+
+    @property
+    def valid(self) -> np.ndarray:
+        return self.status == kernel.STATUS_VALID
+
+    @property
+    def window(self) -> slice:
+        """The steady window as a slice of the recorded rows."""
+        window = steady_window(self.steps, self.period_steps)
+        return slice(window.start - self.first_step, window.stop - self.first_step)
+
+    def means_array(self) -> np.ndarray:
+        """(N, recorded steps, N_MEANS): the kernel's means in its column order."""
+        return np.stack([self.records[q.name].T for q in KERNEL_MEANS], axis=2)
+
+
+def _swimmers(core: SwimmerCore, natural_frequency: np.ndarray, b0: np.ndarray) -> Swimmers:
+    batch = core.batch
+    state = batch.state
+    return Swimmers(
+        batch.observations(),
+        state[:, kernel.B],
+        state[:, kernel.BDOT],
+        batch.time,
+        b0,
+        natural_frequency,
+        batch.psi_max,
+    )
+
+
+def _step(core: SwimmerCore, gait: Any, swimmers: Swimmers) -> StepOutput:
+    if getattr(gait, "continuous", False):
+        return core.step_excitation(np.asarray(gait.excitation(swimmers), dtype=np.float64))
+    actions = np.asarray(gait.actions(swimmers), dtype=np.float64).reshape(core.num_swimmers)
+    return core.step_clipped(np.clip(actions, -1.0, 1.0))
+
+
+def _record(records: dict[str, np.ndarray], row: int, core: SwimmerCore, out: StepOutput) -> None:
+    state = core.batch.state
+    records["u"][row], records["b"][row], records["bdot"][row] = (
+        state[:, kernel.U],
+        state[:, kernel.B],
+        state[:, kernel.BDOT],
+    )
+    records["on_hull"][row] = core.batch.contact
+    for q in INFO_QUANTITIES:
+        records[q.name][row] = out.values(q)
+    records["mean_speed"][row] = out.quantities.mean_speed
+    records["elapsed"][row] = out.quantities.elapsed
+
+
+def run_gait(
+    gait: Any,
+    params: SwimmerParams | Sequence[SwimmerParams],
+    seeds: int | Sequence[int],
+    steps: int,
+    *,
+    num_swimmers: int | None = None,
+    steps_per_period: int = DEFAULT_STEPS_PER_PERIOD,
+    control_interval: float | None = None,
+    period_steps: int | None = None,
+    substeps: int = DEFAULT_SUBSTEPS,
+    start: str = "rest",
+    noise: float = DEFAULT_RESET_NOISE,
+    initial_state: np.ndarray | None = None,
+    record: str = "window",
+) -> Run:
+    """Drive N swimmers with ``gait`` for ``steps`` control steps from the env's seeded start.
+
+    N is ``num_swimmers``, or the length of ``params`` or of ``seeds`` (one seed for all, or one per
+    swimmer: swimmer i starts as ``gymnasium.make(...).reset(seed=seeds[i], options={"start": start,
+    "noise": noise})`` would). ``initial_state`` (N, 4) replaces that start exactly. The control interval
+    is 2 pi / omega_n / steps_per_period unless ``control_interval`` is given; the steady window counts
+    periods of ``period_steps`` steps (default ``steps_per_period``). ``record="window"`` keeps only the
+    steady window's rows, ``"all"`` every step's."""
+    n = num_swimmers or (len(params) if isinstance(params, (list, tuple)) else None)
+    n = n or (1 if isinstance(seeds, (int, np.integer)) else len(seeds))
+    seed_list = [int(seeds)] * n if isinstance(seeds, (int, np.integer)) else [int(s) for s in seeds]
+    if len(seed_list) != n:
+        raise ValueError(f"{len(seed_list)} seeds for {n} swimmers")
+    core = SwimmerCore(
+        n, steps_per_period=steps_per_period, substeps=substeps, params=params, control_interval=control_interval
+    )
+    core.reset(slice(None), [seeding.np_random(s)[0] for s in seed_list], {"start": start, "noise": noise})
+    if initial_state is not None:
+        core.batch.state[:] = np.asarray(initial_state, dtype=float).reshape(n, 4)
+    period_steps = period_steps or steps_per_period
+    first = 0 if record == "all" else steady_window(steps, period_steps).start
+    records = {name: np.zeros((steps - first, n), dtype=bool if name in BOOLEAN else float) for name in RECORDED}
+    start_state = core.batch.state.copy()
+    stopped_at = np.full(n, math.inf)
+    natural_frequency = np.array([p.natural_frequency for p in core.params])
+    b0 = core.batch.b0
+    for k in range(steps):
+        was_valid = core.batch.status == kernel.STATUS_VALID
+        out = _step(core, gait, _swimmers(core, natural_frequency, b0))
+        newly = was_valid & out.terminated
+        stopped_at[newly] = core.batch.time[newly]
+        if k >= first:
+            _record(records, k - first, core, out)
+    return Run(
+        records,
+        first,
+        steps,
+        period_steps,
+        core.dt,
+        list(core.params),
+        start_state,
+        core.batch.status.copy(),
+        stopped_at,
+    )
