@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 
 from agents.baselines import BangBangPolicy, CosinePolicy, ZeroPolicy
-from swimmer_env.core import DEFAULT_STEPS_PER_PERIOD, DEFAULT_SUBSTEPS
+from swimmer_env.core import DEFAULT_STEPS_PER_PERIOD
 from swimmer_env.metrics import SteadyMetrics, steady_metrics
 from swimmer_env.params import PARAM_NAMES, SwimmerParams
 from swimmer_env.runner import Run, run_gait
@@ -46,14 +46,12 @@ class Vehicle:
 
     params: SwimmerParams
     steps_per_period: int = DEFAULT_STEPS_PER_PERIOD
-    substeps: int = DEFAULT_SUBSTEPS
+    substeps: int | None = None  # None: the env's default for the model
 
     @classmethod
     def from_env_kwargs(cls, kwargs: dict[str, Any]) -> Vehicle:
         params = SwimmerParams(**{k: v for k, v in kwargs.items() if k in PARAM_NAMES})
-        return cls(
-            params, kwargs.get("steps_per_period", DEFAULT_STEPS_PER_PERIOD), kwargs.get("substeps", DEFAULT_SUBSTEPS)
-        )
+        return cls(params, kwargs.get("steps_per_period", DEFAULT_STEPS_PER_PERIOD), kwargs.get("substeps"))
 
     def label(self) -> str:
         default = Vehicle(SwimmerParams())

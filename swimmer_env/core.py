@@ -24,6 +24,16 @@ REWARDS = ("speed", "efficiency")
 DEFAULT_ENERGY_COST_WEIGHT = 270.0
 DEFAULT_STEPS_PER_PERIOD = 16
 DEFAULT_SUBSTEPS = 8
+# With the jet back-pressure on, the outflow relaxes to its Bernoulli rate about 16 times per time unit
+# near the inflated start; 16 sub-steps keep one control step within 1e-6 of solve_ivp there.
+BACK_PRESSURE_SUBSTEPS = 16
+
+
+def default_substeps(params: Sequence[SwimmerParams]) -> int:
+    """RK4 sub-steps per control step when none are given: 8, or 16 with the jet back-pressure."""
+    return BACK_PRESSURE_SUBSTEPS if any(p.jet_back_pressure for p in params) else DEFAULT_SUBSTEPS
+
+
 DEFAULT_MAX_EPISODE_STEPS = 32 * DEFAULT_STEPS_PER_PERIOD  # 32 natural periods
 RESET_OPTIONS = ("start", "noise")
 
@@ -126,7 +136,7 @@ def reset_info() -> dict[str, Any]:
     return {q.name: False if q.source == "flag" else 0.0 for q in INFO_QUANTITIES if q.at_reset}
 
 
-_INFO_MEANS = tuple((q.name, MEAN_COLUMN[q.name]) for q in INFO_QUANTITIES if q.source == "mean")
+_INFO_MEANS = tuple((q.name, MEAN_COLUMN[q.name]) for q in INFO_QUANTITIES if q.name in MEAN_COLUMN)
 
 
 # --- one step -----------------------------------------------------------------------------------
@@ -144,8 +154,8 @@ class StepOutput:
         self.reward_energy = weight * quantities.means[:, MEAN_COLUMN["power_in_positive"]]
         self.reward = self.reward_forward - self.reward_energy if reward_kind == "efficiency" else self.reward_forward
         self.terminated = quantities.status != kernel.STATUS_VALID
-        # every quantity of the table that is not a kernel mean, by its source
-        self._others = {q.name: self._source(q) for q in INFO_QUANTITIES if q.source != "mean"}
+        # every quantity of the table that is not a kernel column, by its source
+        self._others = {q.name: self._source(q) for q in INFO_QUANTITIES if q.name not in MEAN_COLUMN}
 
     def _source(self, q: StepQuantity) -> np.ndarray:
         if q.source == "end":
@@ -158,7 +168,7 @@ class StepOutput:
 
     def values(self, q: StepQuantity) -> np.ndarray:
         """The (N,) values of one quantity of the table (views: copy what you keep)."""
-        if q.source == "mean":
+        if q.name in MEAN_COLUMN:
             return self.quantities.means[:, MEAN_COLUMN[q.name]]
         return self._others[q.name]
 
@@ -185,7 +195,7 @@ class StepOutput:
                 continue
             values = self.values(q)
             resting = False if q.source == "flag" else 0.0
-            infos[q.name] = values.copy() if q.source == "end" else np.where(stepped, values, resting)
+            infos[q.name] = np.where(stepped, values, resting)  # the reset swimmers: their reset info
             infos[f"_{q.name}"] = everyone.copy() if q.at_reset else stepped.copy()
         ended = self.terminated & stepped
         if ended.any():
@@ -205,7 +215,7 @@ class SwimmerCore:
         reward: str = "speed",
         energy_cost_weight: float = DEFAULT_ENERGY_COST_WEIGHT,
         steps_per_period: int = DEFAULT_STEPS_PER_PERIOD,
-        substeps: int = DEFAULT_SUBSTEPS,
+        substeps: int | None = None,
         params: SwimmerParams | Sequence[SwimmerParams] | None = None,
         control_interval: float | None = None,
         **param_overrides: Any,
@@ -221,6 +231,7 @@ class SwimmerCore:
             shared_control_interval(param_list[:1], steps_per_period)  # validates steps_per_period
             self.dt = float(control_interval)
         self.steps_per_period = int(steps_per_period)
+        substeps = default_substeps(param_list) if substeps is None else substeps
         self.batch = SwimmerBatch(param_list if len(param_list) > 1 else param_list[0], num_swimmers, self.dt, substeps)
         self.params = self.batch.params  # one SwimmerParams per swimmer
         self.num_swimmers = self.batch.num_swimmers

@@ -104,7 +104,7 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
     | `reward`             | `"speed"`        | `"speed"` or `"efficiency"`                                   |
     | `energy_cost_weight` | 270.0            | weight of the mean positive input power (efficiency reward)    |
     | `steps_per_period`   | 16               | control steps per natural period; dt = 2 pi / omega_n / this   |
-    | `substeps`           | 8                | RK4 sub-steps per control step                                 |
+    | `substeps`           | `None`           | RK4 sub-steps per control step (None: 8; 16 with the jet back-pressure) |
     | `params`             | `None`           | a `SwimmerParams`; or pass its fields as keywords:             |
     | `b0`                 | 0.2              | resting minor semi-axis B0 / L                                 |
     | `exit_area`          | 0.05             | nozzle area A_e / L^2, < pi b0^2                               |
@@ -130,7 +130,7 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
         reward: str = "speed",
         energy_cost_weight: float = DEFAULT_ENERGY_COST_WEIGHT,
         steps_per_period: int = DEFAULT_STEPS_PER_PERIOD,
-        substeps: int = DEFAULT_SUBSTEPS,
+        substeps: int | None = None,
         params: SwimmerParams | None = None,
         **param_overrides: Any,
     ) -> None:

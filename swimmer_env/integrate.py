@@ -38,6 +38,7 @@ import numpy as np
 from numba import njit, prange
 
 from .dynamics import (
+    PI,
     added_mass_force,
     deformation_acceleration,
     drag_force,
@@ -64,8 +65,11 @@ X, U, B, BDOT = 0, 1, 2, 3
     P_MAX_MINOR_AXIS,
     P_MAX_DEFORMATION_RATE,
     P_MAX_SPEED,
-) = range(11)
-N_PARAMS = 11
+    P_JET_BACK_PRESSURE,  # 1: the jet's pressure pushes the wall outward while deflating
+    P_ADDED_MASS_SUCTION,  # 1: (1/2) dm_a/db u^2 on the wall
+    P_REFILL_MOMENTUM,  # kappa: the fraction of refill water brought to the body's speed
+) = range(14)
+N_PARAMS = 14
 # excitation columns
 E_OFFSET, E_AMPLITUDE, E_FREQUENCY, E_PHASE = range(4)
 # means columns come from the table of step quantities: the mean speed (from x), the time integrals the
@@ -78,15 +82,29 @@ M_POWER_TOW = MEAN_COLUMN["power_tow"]
 M_THRUST_JET = MEAN_COLUMN["thrust_jet"]
 M_FORCE_ADDED_MASS = MEAN_COLUMN["force_added_mass"]
 M_FORCE_DRAG = MEAN_COLUMN["force_drag"]
+M_POWER_DRAG = MEAN_COLUMN["power_drag"]
+M_POWER_FRICTION = MEAN_COLUMN["power_friction"]
+M_POWER_JET = MEAN_COLUMN["power_jet"]
+M_POWER_REFILL = MEAN_COLUMN["power_refill"]
+M_POWER_INFLOW = MEAN_COLUMN["power_inflow"]
+M_ENERGY_HULL = MEAN_COLUMN["energy_hull"]
 M_ELAPSED = MEAN_COLUMN["elapsed"]
+M_ENERGY = MEAN_COLUMN["energy"]
+M_ENERGY_RESIDUAL = MEAN_COLUMN["energy_residual"]
 N_MEANS = len(MEAN_COLUMN)
-N_INTEGRALS = N_MEANS - 2
+N_INTEGRALS = M_ELAPSED - 1  # columns 1 .. M_ELAPSED - 1 are time integrals (I_* = M_* - 1)
 I_WORK_IN = M_POWER_IN - 1  # int psi bdot dt
 I_POSITIVE_WORK_IN = M_POSITIVE_POWER_IN - 1  # int (psi bdot)^+ dt
 I_TOWING_WORK = M_POWER_TOW - 1  # int P_tow dt
 I_JET_IMPULSE = M_THRUST_JET - 1  # int tau dt
 I_ADDED_MASS_IMPULSE = M_FORCE_ADDED_MASS - 1  # int -2 pi b^2 bdot u dt
 I_DRAG_IMPULSE = M_FORCE_DRAG - 1  # int drag dt
+I_DRAG_WORK = M_POWER_DRAG - 1
+I_FRICTION_WORK = M_POWER_FRICTION - 1
+I_JET_ENERGY = M_POWER_JET - 1
+I_REFILL_ENERGY = M_POWER_REFILL - 1
+I_INFLOW_ENERGY = M_POWER_INFLOW - 1
+I_HULL_ENERGY = M_ENERGY_HULL - 1  # a sum over the hull contacts (its integrand is 0), not divided by dt
 N_Y = 4 + N_INTEGRALS  # integrated vector: state then integrals
 
 STATUS_VALID = 0
@@ -122,12 +140,42 @@ def params_row(params: SwimmerParams) -> np.ndarray:
     row[P_MAX_MINOR_AXIS] = params.max_minor_axis
     row[P_MAX_DEFORMATION_RATE] = params.max_deformation_rate
     row[P_MAX_SPEED] = params.max_speed
+    row[P_JET_BACK_PRESSURE] = 1.0 if params.jet_back_pressure else 0.0
+    row[P_ADDED_MASS_SUCTION] = 1.0 if params.added_mass_suction else 0.0
+    row[P_REFILL_MOMENTUM] = params.refill_momentum
     return row
 
 
 @njit(cache=True, error_model="numpy")
 def _psi(t, e):
     return excitation(t, e[E_OFFSET], e[E_AMPLITUDE], e[E_FREQUENCY], e[E_PHASE])
+
+
+# The helpers called from _rhs take scalars only: a call with array arguments in the right-hand side
+# (four times per RK4 step) costs about two thirds of the kernel's throughput.
+@njit(cache=True, error_model="numpy")
+def _wall_force(u, b, mdot, direction, suction, back_pressure, inverse_exit_area):
+    """Forces on the wall beyond psi in the energy-consistent variant: the added-mass suction
+    (1/2) dm_a/db u^2 = pi b^2 u^2 and, while deflating, the jet back-pressure (1/2) u_j^2 dV/db."""
+    force = 0.0
+    if suction != 0.0:
+        force += PI * b * b * u * u
+    if back_pressure != 0.0 and direction < 0.0:
+        jet_speed = -mdot * inverse_exit_area
+        force += 0.5 * jet_speed * jet_speed * (8.0 / 3.0) * PI * b
+    return force
+
+
+@njit(cache=True, error_model="numpy")
+def _energy_channels(u, bdot, mdot, direction, f_drag, kappa, friction_factor, inverse_exit_area):
+    """The energy audit's channels: (drag, friction, jet kinetic energy, refill mixing, inflow) powers."""
+    drag = -f_drag * u
+    friction = 0.5 * friction_factor * direction * bdot * bdot * bdot
+    if direction < 0.0:
+        relative = -mdot * inverse_exit_area - u  # u_j - u
+        return drag, friction, -0.5 * mdot * relative * relative, 0.0, 0.0
+    moving = (1.0 - kappa) * u
+    return drag, friction, 0.0, 0.5 * kappa * kappa * mdot * u * u, 0.5 * mdot * moving * moving
 
 
 @njit(cache=True, error_model="numpy")
@@ -137,25 +185,27 @@ def _rhs(t, y, out, direction, on_hull, p, e):
     b = y[B]
     bdot = 0.0 if on_hull else y[BDOT]
     psi = _psi(t, e)
+    mdot = (8.0 / 3.0) * PI * b * bdot  # dV/dt, the internal volume rate
     jet = jet_thrust(b, bdot, p[P_INVERSE_EXIT_AREA], direction < 0.0)
     f_added_mass = added_mass_force(b, bdot, u)
     f_drag = drag_force(b, u, p[P_DRAG_COEFFICIENT])
+    force = jet + f_added_mass + f_drag
+    kappa = p[P_REFILL_MOMENTUM]
+    if kappa != 0.0 and direction > 0.0:
+        force += -kappa * mdot * u  # refill water brought to the body's speed
     out[X] = u
-    out[U] = (jet + f_added_mass + f_drag) / translation_inertia(b)
+    out[U] = force / translation_inertia(b)
     if on_hull:
         out[B] = 0.0
         out[BDOT] = 0.0
     else:
+        drive = psi
+        suction, back_pressure = p[P_ADDED_MASS_SUCTION], p[P_JET_BACK_PRESSURE]
+        if suction != 0.0 or back_pressure != 0.0:
+            drive = psi + _wall_force(u, b, mdot, direction, suction, back_pressure, p[P_INVERSE_EXIT_AREA])
         out[B] = bdot
         out[BDOT] = deformation_acceleration(
-            b,
-            bdot,
-            psi,
-            p[P_B0],
-            p[P_FRICTION_FACTOR],
-            p[P_STIFFNESS],
-            p[P_DEFORMATION_INERTIA],
-            direction,
+            b, bdot, drive, p[P_B0], p[P_FRICTION_FACTOR], p[P_STIFFNESS], p[P_DEFORMATION_INERTIA], direction
         )
     power_in = psi * bdot
     out[4 + I_WORK_IN] = power_in
@@ -165,6 +215,40 @@ def _rhs(t, y, out, direction, on_hull, p, e):
     out[4 + I_JET_IMPULSE] = jet
     out[4 + I_ADDED_MASS_IMPULSE] = f_added_mass
     out[4 + I_DRAG_IMPULSE] = f_drag
+    channels = _energy_channels(u, bdot, mdot, direction, f_drag, kappa, p[P_FRICTION_FACTOR], p[P_INVERSE_EXIT_AREA])
+    out[4 + I_DRAG_WORK], out[4 + I_FRICTION_WORK], out[4 + I_JET_ENERGY] = channels[0], channels[1], channels[2]
+    out[4 + I_REFILL_ENERGY], out[4 + I_INFLOW_ENERGY], out[4 + I_HULL_ENERGY] = channels[3], channels[4], 0.0
+
+
+@njit(cache=True, error_model="numpy")
+def mechanical_energy(y, p):
+    """E = (1/2) (m_f + m_a) u^2 + (1/2) m_b bdot^2 + (1/2) k_s (b - b0)^2."""
+    b = y[B]
+    stretch = b - p[P_B0]
+    return 0.5 * (
+        translation_inertia(b) * y[U] * y[U]
+        + p[P_DEFORMATION_INERTIA] * y[BDOT] * y[BDOT]
+        + p[P_STIFFNESS] * stretch * stretch
+    )
+
+
+@njit(cache=True, error_model="numpy")
+def _net_push(t, y, p, e):
+    """The outward force on a wall at rest (bdot = 0): psi, the suction if on, minus the spring.
+    On the hull (b = b0) the membrane lifts off when it turns positive."""
+    value = _psi(t, e)
+    if p[P_ADDED_MASS_SUCTION] != 0.0:
+        value = value + PI * y[B] * y[B] * y[U] * y[U]
+    return value - p[P_STIFFNESS] * (y[B] - p[P_B0])
+
+
+@njit(cache=True, error_model="numpy")
+def _land(y, p):
+    """Put the membrane on the hull (b = b0, bdot = 0), counting the energy the inelastic contact removes."""
+    before = mechanical_energy(y, p)
+    y[B] = p[P_B0]
+    y[BDOT] = 0.0
+    y[4 + I_HULL_ENERGY] += before - mechanical_energy(y, p)
 
 
 # rows of the per-swimmer work buffer (views of them are taken once per swimmer and passed down
@@ -175,19 +259,20 @@ N_WORK_ROWS = 10
 
 @njit(cache=True, error_model="numpy")
 def _rk4(t, y, h, direction, on_hull, p, e, out, k1, k2, k3, k4, tmp):
-    """One classical RK4 step of size h from (t, y) into out."""
-    n = N_Y  # a compile-time constant, so the loops below unroll
+    """One classical RK4 step of size h from (t, y) into out. The integrands never read the
+    integrals, so the stages need only the state (the first 4 components); the integrals are
+    combined at the end with the same weights (compile-time lengths, so the loops unroll)."""
     _rhs(t, y, k1, direction, on_hull, p, e)
-    for i in range(n):
+    for i in range(4):
         tmp[i] = y[i] + 0.5 * h * k1[i]
     _rhs(t + 0.5 * h, tmp, k2, direction, on_hull, p, e)
-    for i in range(n):
+    for i in range(4):
         tmp[i] = y[i] + 0.5 * h * k2[i]
     _rhs(t + 0.5 * h, tmp, k3, direction, on_hull, p, e)
-    for i in range(n):
+    for i in range(4):
         tmp[i] = y[i] + h * k3[i]
     _rhs(t + h, tmp, k4, direction, on_hull, p, e)
-    for i in range(n):
+    for i in range(N_Y):
         out[i] = y[i] + (h / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
 
 
@@ -200,8 +285,7 @@ def _direction(t, y, on_hull, p, e):
         return -1.0
     if y[BDOT] > 0.0:
         return 1.0
-    acc = _psi(t, e) - p[P_STIFFNESS] * (y[B] - p[P_B0])
-    return -1.0 if acc < 0.0 else 1.0
+    return -1.0 if _net_push(t, y, p, e) < 0.0 else 1.0
 
 
 @njit(cache=True, error_model="numpy")
@@ -210,7 +294,7 @@ def _event_value(kind, t, y, p, e):
         return y[BDOT]
     if kind == EVENT_HULL:
         return y[B] - p[P_B0]
-    return _psi(t, e)  # EVENT_LIFT_OFF
+    return _net_push(t, y, p, e)  # EVENT_LIFT_OFF (b = b0 on the hull)
 
 
 @njit(cache=True, error_model="numpy")
@@ -222,7 +306,10 @@ def _event_slope(kind, t, h, y, direction, on_hull, p, e, deriv):
     if kind == EVENT_HULL:
         return deriv[B] * h
     dt = 1e-7 * h
-    return (_psi(t + dt, e) - _psi(t - dt, e)) / (2 * dt) * h
+    slope = (_psi(t + dt, e) - _psi(t - dt, e)) / (2 * dt)
+    if p[P_ADDED_MASS_SUCTION] != 0.0:  # d/dt (pi b0^2 u^2) on the hull
+        slope += 2.0 * PI * y[B] * y[B] * y[U] * deriv[U]
+    return slope * h
 
 
 @njit(cache=True, error_model="numpy")
@@ -279,11 +366,10 @@ def _settle_on_hull(t, y, on_hull, p, e):
     if p[P_HULL] == 0.0:
         return False
     if on_hull:
-        return _psi(t, e) <= 0.0
+        return _net_push(t, y, p, e) <= 0.0
     if y[B] <= p[P_B0] and y[BDOT] <= 0.0:
-        y[B] = p[P_B0]
-        y[BDOT] = 0.0
-        return _psi(t, e) <= 0.0
+        _land(y, p)
+        return _net_push(t, y, p, e) <= 0.0
     return False
 
 
@@ -292,7 +378,7 @@ def _take_event(t, y, remaining, direction, on_hull, p, e, out, full, candidate,
     """Locate the first event on the piece, move y there and apply it; returns (on_hull, t, lifted,
     hit the hull). Called only when one is ahead."""
     if on_hull:
-        g0, g1 = _psi(t, e), _psi(t + remaining, e)
+        g0, g1 = _net_push(t, y, p, e), _net_push(t + remaining, full, p, e)
         theta = _locate(
             EVENT_LIFT_OFF, t, y, remaining, g0, g1, direction, on_hull, p, e, out, k1, k2, k3, k4, tmp, deriv
         )
@@ -319,9 +405,8 @@ def _take_event(t, y, remaining, direction, on_hull, p, e, out, full, candidate,
         y[BDOT] = 0.0
         return on_hull, t, False, False
     if kind == EVENT_HULL:
-        y[B] = p[P_B0]
-        y[BDOT] = 0.0
-        return _psi(t, e) <= 0.0, t, False, True
+        _land(y, p)
+        return _net_push(t, y, p, e) <= 0.0, t, False, True
     return False, t, True, False  # lift-off
 
 
@@ -350,7 +435,7 @@ def _advance_one(y, on_hull, t, duration, n_substeps, p, e, w):
             direction = _direction(t, y, on_hull, p, e)
             _rk4(t, y, remaining, direction, on_hull, p, e, full, k1, k2, k3, k4, tmp)
             if on_hull:  # an event ahead: lift-off on the hull, a jet switch or hull contact off it
-                event = _psi(t + remaining, e) > 0.0
+                event = _net_push(t + remaining, full, p, e) > 0.0
             else:
                 event = direction * full[BDOT] < 0.0 or (p[P_HULL] != 0.0 and full[B] < p[P_B0])
             if not event:
@@ -376,6 +461,24 @@ def _advance_one(y, on_hull, t, duration, n_substeps, p, e, w):
     return on_hull, t, t - t_start, touched, STATUS_VALID
 
 
+@njit(cache=True, error_model="numpy")
+def _audit(row, energy_start, y, p):
+    """E at the end of the call and the audit residual: the change of E minus the work balance
+    int (psi bdot - drag - friction - jet - refill + inflow) dt minus the hull's losses."""
+    energy = mechanical_energy(y, p)
+    balance = (
+        y[4 + I_WORK_IN]
+        - y[4 + I_DRAG_WORK]
+        - y[4 + I_FRICTION_WORK]
+        - y[4 + I_JET_ENERGY]
+        - y[4 + I_REFILL_ENERGY]
+        + y[4 + I_INFLOW_ENERGY]
+        - y[4 + I_HULL_ENERGY]
+    )
+    row[M_ENERGY] = energy
+    row[M_ENERGY_RESIDUAL] = energy - energy_start - balance
+
+
 CHUNK = 64  # swimmers per work-buffer allocation (and per parallel task)
 
 
@@ -395,6 +498,7 @@ def _advance_impl(state, contact, time, params, excitation_table, duration, n_su
                 y[j] = state[k, j]
             for j in range(4, N_Y):
                 y[j] = 0.0
+            energy_start = mechanical_energy(y, params[k])
             on_hull, t, dt, hit, st = _advance_one(
                 y, contact[k], time[k], duration, n_substeps, params[k], excitation_table[k], work
             )
@@ -402,7 +506,9 @@ def _advance_impl(state, contact, time, params, excitation_table, duration, n_su
                 means[k, M_SPEED] = (y[X] - state[k, X]) / dt
                 for j in range(N_INTEGRALS):
                     means[k, 1 + j] = y[4 + j] / dt
+                means[k, M_ENERGY_HULL] = y[4 + I_HULL_ENERGY]
             means[k, M_ELAPSED] = dt
+            _audit(means[k], energy_start, y, params[k])
             for j in range(4):
                 state[k, j] = y[j]
             contact[k] = on_hull

@@ -7,6 +7,7 @@ from this table (``python -m swimmer_env.quantities`` prints the README's list).
 
 Sources:
 * ``mean``: a time mean over the step, integrated by the kernel (``column`` in its means array);
+* ``total``: a sum over the step (an energy), from the kernel;
 * ``end``: the value at the end of the step;
 * ``applied``: the excitation held over the step, after clipping;
 * ``flag``: a boolean over the step;
@@ -34,8 +35,9 @@ class StepQuantity:
     at_reset: bool = False  # in the reset info too (as 0 / False)
 
 
-# The kernel's means, in column order: the mean speed, the time integrals it accumulates divided by the
-# elapsed time, then the elapsed time itself.
+# The kernel's output columns, in order: the mean speed, the time integrals it accumulates (divided by
+# the elapsed time, except the hull's energy, a sum), the elapsed time, then E at the end and the
+# audit residual over the step.
 KERNEL_MEANS: tuple[StepQuantity, ...] = (
     StepQuantity("mean_speed", "mean", "L omega_n", "displacement / elapsed time (the speed reward)", in_info=False),
     StepQuantity("power_in", "mean", POWER, "psi bdot: power put into the deformation by the excitation"),
@@ -44,7 +46,24 @@ KERNEL_MEANS: tuple[StepQuantity, ...] = (
     StepQuantity("thrust_jet", "mean", FORCE, "jet thrust tau = ((8/3) pi b bdot)^2 / a_e while deflating (eq. 6)"),
     StepQuantity("force_added_mass", "mean", FORCE, "-2 pi b^2 bdot u: added-mass-variation force (eq. 5)"),
     StepQuantity("force_drag", "mean", FORCE, "-(1/2) C_D pi b^2 abs(u) u: quasi-steady drag (eq. 3)"),
+    StepQuantity("power_drag", "mean", POWER, "loss to drag, (1/2) C_D pi b^2 abs(u) u^2"),
+    StepQuantity("power_friction", "mean", POWER, "loss to internal friction, (1/2) C_F abs(bdot) bdot^2"),
+    StepQuantity(
+        "power_jet", "mean", POWER, "kinetic energy left in the jet, (1/2) abs(mdot) (u_j - u)^2 while deflating"
+    ),
+    StepQuantity("power_refill", "mean", POWER, "refill mixing, (1/2) kappa^2 mdot u^2 while inflating"),
+    StepQuantity("power_inflow", "mean", POWER, "energy of refill water already moving, (1/2) mdot ((1 - kappa) u)^2"),
+    StepQuantity("energy_hull", "total", "rho L^5 omega_n^2", "energy removed by inelastic hull contacts in the step"),
     StepQuantity("elapsed", "mean", "1/omega_n", "time actually advanced (less than dt on termination)", in_info=False),
+    StepQuantity(
+        "energy", "end", "rho L^5 omega_n^2", "E = (1/2) m_u u^2 + (1/2) m_b bdot^2 + (1/2) k_s (b - b0)^2 at the end"
+    ),
+    StepQuantity(
+        "energy_residual",
+        "total",
+        "rho L^5 omega_n^2",
+        "audit residual: change of E minus the step's balance (round-off when consistent, energy created if printed)",
+    ),
 )
 MEAN_COLUMN: dict[str, int] = {q.name: i for i, q in enumerate(KERNEL_MEANS)}
 N_MEANS = len(KERNEL_MEANS)

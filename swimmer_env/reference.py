@@ -16,20 +16,36 @@ from .params import SwimmerParams
 def reference_rhs(
     t: float, y: np.ndarray, params: SwimmerParams, psi: Callable[[float], float], on_hull: bool
 ) -> np.ndarray:
-    """d/dt [x, u, b, bdot] of paper eqs. 1, 2, 6, 12, 15 (bdot frozen at 0 on the hull)."""
+    """d/dt [x, u, b, bdot] of paper eqs. 1, 2, 6, 12, 15 (bdot frozen at 0 on the hull), with the
+    energy-consistent variant's terms where ``params`` switches them on: the jet back-pressure
+    (1/2) u_j^2 dV/db and the added-mass suction pi b^2 u^2 on the wall, and -kappa mdot u on the body
+    while refilling."""
     _x, u, b, bdot = y
     if on_hull:
         bdot = 0.0
     m_u = 2.0 / 3.0 * math.pi * b**2 * (2.0 + b)
     c_u = math.pi * b**2 * (2.0 * bdot + 0.5 * params.drag_coefficient * abs(u))
-    alpha = 1.0 / params.exit_area if bdot < 0 else 0.0
-    tau = alpha * (8.0 / 3.0 * math.pi * b * bdot) ** 2
-    du = (tau - c_u * u) / m_u
+    mdot = 8.0 / 3.0 * math.pi * b * bdot  # dV/dt
+    deflating = bdot < 0
+    tau = mdot**2 / params.exit_area if deflating else 0.0
+    refill = params.refill_momentum * mdot * u if bdot > 0 else 0.0
+    du = (tau - c_u * u - refill) / m_u
     if on_hull:
         return np.array([u, du, 0.0, 0.0])
+    wall = psi(t)
+    if params.added_mass_suction:
+        wall += math.pi * b**2 * u**2
+    if params.jet_back_pressure and deflating:
+        wall += 0.5 * (mdot / params.exit_area) ** 2 * 8.0 / 3.0 * math.pi * b
     c_b = 0.5 * params.friction_factor * abs(bdot)
-    ddb = (psi(t) - c_b * bdot - params.stiffness * (b - params.b0)) / params.deformation_inertia
+    ddb = (wall - c_b * bdot - params.stiffness * (b - params.b0)) / params.deformation_inertia
     return np.array([u, du, bdot, ddb])
+
+
+def net_push(t: float, y: np.ndarray, params: SwimmerParams, psi: Callable[[float], float]) -> float:
+    """The outward force on a wall at rest: psi, the suction if on, minus the spring."""
+    suction = math.pi * y[2] ** 2 * y[1] ** 2 if params.added_mass_suction else 0.0
+    return psi(t) + suction - params.stiffness * (y[2] - params.b0)
 
 
 def _events(params: SwimmerParams, psi: Callable[[float], float], y: np.ndarray, t0: float, on_hull: bool) -> list:
@@ -38,13 +54,13 @@ def _events(params: SwimmerParams, psi: Callable[[float], float], y: np.ndarray,
     if on_hull:
 
         def lift(t, yy, *_):
-            value = psi(t)
+            value = net_push(t, yy, params, psi)
             return value if value != 0.0 else -1e-300  # zero push keeps the membrane on the hull
 
         lift.terminal, lift.direction = True, 1
         return [lift]
     # the sign of bdot on this piece; at bdot = 0 the sign of the acceleration
-    sign = np.sign(y[3]) or np.sign(psi(t0) - params.stiffness * (y[2] - params.b0)) or 1.0
+    sign = np.sign(y[3]) or np.sign(net_push(t0, y, params, psi)) or 1.0
 
     def switch(t, yy, *_, sign=sign, t0=t0):
         return yy[3] if abs(t - t0) > 1e-14 else sign * 1e-300
@@ -67,7 +83,7 @@ def _apply_event(kind: str, y: np.ndarray, t: float, params: SwimmerParams, psi,
         return on_hull
     if kind == "contact":
         y[2], y[3] = params.b0, 0.0
-        return psi(t) <= 0
+        return net_push(t, y, params, psi) <= 0
     return False  # lift-off
 
 
@@ -88,8 +104,8 @@ def reference_solve(
     y = np.asarray(y0, dtype=float).copy()
     if params.hull and not on_hull and y[2] <= params.b0 and y[3] <= 0:
         y[2], y[3] = params.b0, 0.0
-        on_hull = psi(t0) <= 0
-    elif on_hull and psi(t0) > 0:
+        on_hull = net_push(t0, y, params, psi) <= 0
+    elif on_hull and net_push(t0, y, params, psi) > 0:
         on_hull = False
     for _ in range(max_events):
         if t0 >= t1:
@@ -113,24 +129,34 @@ def reference_solve(
     return y, on_hull
 
 
-def emptying_time(params: SwimmerParams | None = None) -> float:
-    """Time (nondimensional) from the inflated start (3.5x resting mass, psi = 0, at rest) to the
-    first return to the resting size b0 (with the hull: first contact)."""
+# The water expelled at the moment that calibrates the time unit: the printed model empties completely
+# (its first hull contact); the consistent model approaches b0 only asymptotically (the back-pressure
+# slows the last of the outflow and the suction holds the wall off the hull while the body moves), so
+# its emptying is taken at 99 % of the excess internal water expelled.
+EMPTYING_FRACTION = {"printed": 1.0, "consistent": 0.99}
+
+
+def emptying_time(params: SwimmerParams | None = None, fraction: float | None = None) -> float:
+    """Time (nondimensional) from the inflated start (3.5x resting mass, psi = 0, at rest) until
+    ``fraction`` of the excess internal water is expelled (default: the model's EMPTYING_FRACTION;
+    1 is the first return to the resting size b0, with the hull the first contact)."""
     params = params or SwimmerParams()
+    fraction = EMPTYING_FRACTION[params.model] if fraction is None else fraction
     y0 = np.array([0.0, 0.0, params.inflated_minor_axis, 0.0])
+    excess = params.inflated_minor_axis**2 - params.b0**2
 
-    def at_rest_size(t, y, *_):
-        return y[2] - params.b0
+    def expelled(t, y, *_):
+        return y[2] ** 2 - params.b0**2 - (1.0 - fraction) * excess
 
-    at_rest_size.terminal, at_rest_size.direction = True, -1
+    expelled.terminal, expelled.direction = True, -1
     sol = solve_ivp(
         reference_rhs,
-        (0.0, 20.0 * params.natural_period),
+        (0.0, 40.0 * params.natural_period),
         y0,
         method="DOP853",
         rtol=1e-12,
         atol=1e-14,
-        events=[at_rest_size],
+        events=[expelled],
         args=(params, lambda t: 0.0, False),
     )
     return float(sol.t_events[0][0])

@@ -24,7 +24,7 @@ from gymnasium.utils import seeding
 
 from . import integrate as kernel
 from .batch import DEFAULT_RESET_NOISE
-from .core import DEFAULT_STEPS_PER_PERIOD, DEFAULT_SUBSTEPS, StepOutput, SwimmerCore
+from .core import DEFAULT_STEPS_PER_PERIOD, StepOutput, SwimmerCore
 from .params import SwimmerParams
 from .quantities import INFO_QUANTITIES, KERNEL_MEANS
 
@@ -150,7 +150,7 @@ def run_gait(
     steps_per_period: int = DEFAULT_STEPS_PER_PERIOD,
     control_interval: float | None = None,
     period_steps: int | None = None,
-    substeps: int = DEFAULT_SUBSTEPS,
+    substeps: int | None = None,
     start: str = "rest",
     noise: float = DEFAULT_RESET_NOISE,
     initial_state: np.ndarray | None = None,

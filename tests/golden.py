@@ -30,6 +30,17 @@ INFO_KEYS = (
     "reward_forward",
     "reward_energy",
 )
+# the kernel's means columns when the recording was made (later columns are new quantities)
+V0_MEANS = (
+    "mean_speed",
+    "power_in",
+    "power_in_positive",
+    "power_tow",
+    "thrust_jet",
+    "force_added_mass",
+    "force_drag",
+    "elapsed",
+)
 CASES = {
     "hull_on_rest": ({}, None),
     "hull_off_inflated": ({"hull": False}, {"start": "inflated"}),
@@ -72,7 +83,7 @@ def _continuous_cosine() -> dict[str, np.ndarray]:
     for name, column in (("x", 0), ("u", 1), ("b", 2), ("bdot", 3)):
         out[name] = np.concatenate([start[:, column][:, None], run[name].T], axis=1)
     out["on_hull"] = np.concatenate([np.zeros((2, 1), bool), run["on_hull"].T], axis=1)
-    out["means"] = run.means_array()
+    out["means"] = np.stack([run[name].T for name in V0_MEANS], axis=2)
     return out
 
 

@@ -12,7 +12,7 @@ import yaml
 
 pytest.importorskip("stable_baselines3")
 
-from agents.runs import load_run  # noqa: E402
+from agents.runs import load_run
 
 pytestmark = pytest.mark.slow  # trains agents in subprocesses
 

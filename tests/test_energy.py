@@ -1,0 +1,191 @@
+"""The energy-consistent variant (``model="consistent"``) and the energy audit, against independent
+references: scipy's solve_ivp with the variant's terms, the audit's closure over whole episodes, its
+convergence order, and eta <= 1."""
+
+import math
+import warnings
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from agents.baselines import CosinePolicy, FourierGait
+from swimmer_env import integrate as kernel
+from swimmer_env.core import default_substeps
+from swimmer_env.params import SwimmerParams
+from swimmer_env.reference import calibrated_natural_frequency, reference_solve
+from swimmer_env.runner import run_gait
+
+from .helpers import kernel_run
+
+DT = 2 * math.pi / 16
+CONSISTENT = SwimmerParams(model="consistent")
+PSI = CONSISTENT.psi_max
+TERMS = {
+    "consistent": {"model": "consistent"},
+    "jet back-pressure alone": {"jet_back_pressure": True},
+    "added-mass suction alone": {"added_mass_suction": True},
+    "refill momentum alone": {"refill_momentum": 1.0},
+    "refill momentum, kappa 0.5": {"model": "consistent", "refill_momentum": 0.5},
+}
+STATES = [
+    # (name, y0, psi, on_hull)
+    ("inflated release", [0.0, 0.0, CONSISTENT.inflated_minor_axis, 0.0], 0.0, False),
+    ("deflating towards the hull, moving", [0.0, 1.5, 0.212, -0.03], -PSI, False),
+    ("inflating while moving (refill)", [0.0, 1.2, 0.21, 0.03], PSI, False),
+    ("on the hull, moving: suction lifts it", [0.0, 1.5, 0.2, 0.0], -0.05 * PSI, True),
+    ("jet switch mid-step", [0.0, 1.0, 0.23, 0.01], -PSI, False),
+]
+
+
+@pytest.mark.parametrize("hull", [True, False], ids=["hull on", "hull off"])
+@pytest.mark.parametrize("terms", TERMS, ids=list(TERMS))
+@pytest.mark.parametrize(("name", "y0", "psi", "on_hull"), STATES, ids=[s[0] for s in STATES])
+def test_one_control_step_matches_solve_ivp(terms, hull, name, y0, psi, on_hull):
+    params = SwimmerParams(hull=hull, **TERMS[terms])
+    on_hull = on_hull and hull
+    y, contact, status, _, _ = kernel_run(params, y0, DT, default_substeps([params]), (psi, 0, 0, 0), on_hull)
+    ref, ref_contact = reference_solve(params, np.array(y0, float), (0.0, DT), psi=lambda t: psi, on_hull=on_hull)
+    assert status == kernel.STATUS_VALID and contact == ref_contact
+    assert abs(y[2] - ref[2]) <= 1e-6 and abs(y[3] - ref[3]) <= 1e-6
+    assert abs(y[1] - ref[1]) <= 1e-5 * max(abs(ref[1]), 1e-3)
+
+
+def test_suction_lifts_the_membrane_off_the_hull_against_an_inward_psi():
+    # psi + pi b0^2 u^2 > 0: the moving body's outer flow pulls the wall out, though psi pushes in
+    y, contact, *_ = kernel_run(CONSISTENT, [0.0, 1.5, 0.2, 0.0], DT, 8, (-0.05 * PSI, 0, 0, 0), True)
+    assert not contact and y[2] > 0.2
+    y, contact, *_ = kernel_run(SwimmerParams(), [0.0, 1.5, 0.2, 0.0], DT, 8, (-0.05 * PSI, 0, 0, 0), True)
+    assert contact and y[2] == 0.2  # the printed model stays on the hull
+
+
+def _random_gait(seed: int, n: int) -> FourierGait:
+    rng = np.random.default_rng(seed)
+    z = np.column_stack([rng.uniform(0.5, 2.0, n), rng.uniform(-0.5, 0.5, (n, 7))])
+    return FourierGait(z)
+
+
+@pytest.mark.parametrize("hull", [True, False], ids=["hull on", "hull off"])
+@pytest.mark.parametrize("kappa", [0.0, 0.5, 1.0])
+def test_the_audit_closes_over_whole_episodes(hull, kappa):
+    """Sum of the step residuals over 32 natural periods of random gaits, against int |psi bdot|: to
+    1e-8 at 32 sub-steps a control step (at the default 8, to what fourth order predicts: 256x more)."""
+    params = SwimmerParams(model="consistent", refill_momentum=kappa, hull=hull)
+    run = run_gait(_random_gait(1, 6), params, list(range(6)), 512, substeps=32, record="all")
+    assert run.valid.all()
+    residual = np.abs(run["energy_residual"].sum(axis=0))
+    # int |psi bdot| dt >= |int psi bdot dt| per step; the step means are what the kernel gives
+    work = np.abs(run["power_in"]).sum(axis=0) * run.dt
+    assert np.all(residual <= 1e-8 * work), residual / work
+
+
+def test_the_audit_residual_converges_at_fourth_order():
+    gait, params = _random_gait(2, 1), SwimmerParams(model="consistent", hull=True)
+    residuals = [
+        abs(run_gait(gait, params, [0], 128, substeps=s, record="all")["energy_residual"].sum()) for s in (4, 8, 16)
+    ]
+    ratios = [residuals[0] / residuals[1], residuals[1] / residuals[2]]
+    assert all(10.0 < r < 24.0 for r in ratios), (residuals, ratios)
+
+
+def test_the_printed_model_creates_energy():
+    """The same audit on the printed model leaves a residual with the sign of energy created: the jet's
+    kinetic energy and the added-mass thrust's work, never paid for by the deformation."""
+    run = run_gait(CosinePolicy(), SwimmerParams(), [0], 512, record="all")
+    created = run["energy_residual"].sum()
+    assert created > 0.1 * np.abs(run["power_in"]).sum() * run.dt  # more than a tenth of the input work
+    steady = run.window
+    assert run["power_tow"][steady].mean() > run["power_in"][steady].mean()  # eta > 1
+
+
+params_strategy = st.fixed_dictionaries(
+    {
+        "b0": st.floats(0.15, 0.3),
+        "exit_fraction": st.floats(0.1, 0.6),
+        "drag_coefficient": st.floats(0.01, 0.5),
+        "friction_factor": st.floats(0.0, 1.0),
+        "stiffness_factor": st.floats(0.5, 2.0),
+    }
+)
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(d=params_strategy, gait_seed=st.integers(0, 10_000))
+def test_eta_is_at_most_one_under_consistent_physics(d, gait_seed):
+    """Hull on, kappa = 1: over the steady window, mean P_tow <= mean P_in - (change of E) / window,
+    for every gait (random Fourier gaits, 4 at a time) and parameter set."""
+    exit_area = d["exit_fraction"] * math.pi * d["b0"] ** 2
+    probe = SwimmerParams(b0=d["b0"], exit_area=exit_area)
+    params = SwimmerParams(
+        model="consistent",
+        b0=d["b0"],
+        exit_area=exit_area,
+        drag_coefficient=d["drag_coefficient"],
+        friction_factor=d["friction_factor"],
+        stiffness=d["stiffness_factor"] * probe.deformation_inertia,
+    )
+    run = run_gait(_random_gait(gait_seed, 4), params, list(range(4)), 256, record="all")
+    window = run.window
+    duration = (window.stop - window.start) * run.dt
+    change = run["energy"][window.stop - 1] - run["energy"][window.start - 1]  # E over the window
+    tow, power_in = run["power_tow"][window].mean(axis=0), run["power_in"][window].mean(axis=0)
+    # int P_in = change of E + every loss >= change of E + int P_drag >= change of E + int P_tow (b >= b0)
+    assert np.all(~run.valid | (tow <= power_in - change / duration + 1e-9)), (tow, power_in, change)
+
+
+def test_consistent_model_hull_off_stays_in_range_under_resonant_forcing():
+    """The printed model leaves the valid range within two periods of forcing at omega_n with the hull
+    off; the jet back-pressure damps the consistent shell so that it stays in range for 32 periods."""
+    printed = run_gait(CosinePolicy(), SwimmerParams(hull=False), [0], 512)
+    consistent = run_gait(CosinePolicy(), SwimmerParams(model="consistent", hull=False), [0], 512, record="all")
+    assert not printed.valid[0] and printed.stopped_at[0] < 2 * 2 * math.pi
+    assert consistent.valid[0]
+    b = consistent["b"][:, 0]
+    assert b.min() > SwimmerParams().min_minor_axis + 0.02 and b.max() < 0.5
+
+
+def test_the_consistent_calibration_is_its_own_emptying_time():
+    assert calibrated_natural_frequency(CONSISTENT) == pytest.approx(CONSISTENT.natural_frequency_rad_s, rel=2e-5)
+
+
+def test_model_parameters_and_errors():
+    assert CONSISTENT.jet_back_pressure and CONSISTENT.added_mass_suction and CONSISTENT.refill_momentum == 1.0
+    assert CONSISTENT.energy_consistent and not SwimmerParams().energy_consistent
+    one = SwimmerParams(jet_back_pressure=True)
+    assert one.model == "printed" and not one.added_mass_suction and one.refill_momentum == 0.0
+    for bad in (
+        {"model": "exact"},
+        {"refill_momentum": 1.5},
+        {"refill_momentum": float("nan")},
+        {"jet_back_pressure": 1},
+    ):
+        with pytest.raises(ValueError, match="SwimmerParams"):
+            SwimmerParams(**bad)
+    with pytest.raises(ValueError, match=r"refill_momentum=1.5 is invalid: allowed a number in \[0, 1\]"):
+        gym.make("SizeChangingSwimmer-v0", refill_momentum=1.5)
+
+
+def test_consistent_env_passes_both_checkers_and_reports_the_audit():
+    from gymnasium.utils.env_checker import check_env
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        env = gym.make("SizeChangingSwimmer-v0", model="consistent")
+        check_env(env.unwrapped)
+        sb3_checker = pytest.importorskip("stable_baselines3.common.env_checker")
+        sb3_checker.check_env(gym.make("SizeChangingSwimmer-v0", model="consistent"), warn=True)
+    env.reset(seed=0)
+    *_, info = env.step(np.ones(1, np.float32))
+    for key in (
+        "power_drag",
+        "power_friction",
+        "power_jet",
+        "power_refill",
+        "power_inflow",
+        "energy_hull",
+        "energy",
+        "energy_residual",
+    ):
+        assert key in info and math.isfinite(info[key])
