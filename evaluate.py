@@ -2,6 +2,7 @@
 """Evaluation entry point (works from any working directory).
 
 python evaluate.py reproduce --out docs/reproduction [--coarse]
+python evaluate.py energy --out docs/energy
 python evaluate.py compare RUN_DIR... [--episodes N] [--out DIR]
 python evaluate.py sweep --grid NAME=START:STOP:COUNT ... [--gait cosine|bangbang|RUN_DIR]
 python evaluate.py optimize | pareto | study ...
@@ -26,9 +27,24 @@ def reproduce(args: argparse.Namespace) -> int:
 
     ratios, periods = (COARSE_RATIOS, 20) if args.coarse else (DEFAULT_RATIOS, 40)
     result = run_reproduction(args.out, ratios, periods, plots=not args.no_plots)
-    for claim in result["claims"]:
-        print(f"- {claim['statement']}: paper {claim['reference']} | project {claim['value']} | {claim['verdict']}")
+    for model, record in result["models"].items():
+        for claim in record["claims"]:
+            print(
+                f"- [{model}] {claim['statement']}: paper {claim['reference']} | {claim['value']} | {claim['verdict']}"
+            )
     print(f"wrote {args.out}/reproduction.md, reproduction.json and plots")
+    return 0
+
+
+def energy(args: argparse.Namespace) -> int:
+    from evaluation.energy_report import run_energy
+
+    result = run_energy(args.out)
+    for row in result["audit_closure"]:
+        print(
+            f"- audit, {row['model']}, {row['substeps']} sub-steps: residual / int |psi bdot| = {row['relative_to_input']:.3g}"
+        )
+    print(f"wrote {args.out}/energy.json, power_channels.png and {args.out.with_suffix('.md')}")
     return 0
 
 
@@ -39,7 +55,7 @@ def sweep(args: argparse.Namespace) -> int:
         grids = [parse_grid(g) for g in args.grid]
         if args.periods < 2:
             raise ValueError("--periods must be >= 2")
-        result = run_sweep(grids, args.gait, args.periods, out=args.out, hull=not args.hull_off)
+        result = run_sweep(grids, args.gait, args.periods, out=args.out, hull=not args.hull_off, model=args.model)
     except (ValueError, FileNotFoundError) as error:
         return _error(str(error))
     rows = [r for r in result["rows"] if r["mean_speed"] is not None]
@@ -101,6 +117,10 @@ def _parser() -> argparse.ArgumentParser:
     rep.add_argument("--no-plots", action="store_true")
     rep.set_defaults(handler=reproduce)
 
+    ene = sub.add_parser("energy", help="the energy audit of both models and where the printed surplus comes from")
+    ene.add_argument("--out", type=Path, default=Path("docs/energy"), help="folder; the page goes to <out>.md")
+    ene.set_defaults(handler=energy)
+
     cmp_ = sub.add_parser("compare", help="compare trained runs with the baselines, on each run's vehicle")
     cmp_.add_argument("runs", nargs="*", type=Path, help="run directories (model.zip, config.yaml, vecnormalize.pkl)")
     cmp_.add_argument("--episodes", type=int, default=5, help="episodes (seeds) per policy")
@@ -116,6 +136,7 @@ def _parser() -> argparse.ArgumentParser:
     swp.add_argument("--gait", default="cosine", help="cosine | bangbang | RUN_DIR (a trained policy)")
     swp.add_argument("--periods", type=int, default=32, help="natural periods per run (measured over the second half)")
     swp.add_argument("--hull-off", action="store_true", help="the paper's free reading (no hull)")
+    _model_argument(swp)
     swp.add_argument("--out", type=Path, default=Path("runs/sweep"))
     swp.set_defaults(handler=sweep)
 
@@ -130,6 +151,12 @@ def _parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _model_argument(parser: argparse.ArgumentParser) -> None:
+    from swimmer_env.params import MODELS
+
+    parser.add_argument("--model", choices=list(MODELS), default="printed", help="the physics (default: printed)")
+
+
 def _optimize_parsers(sub) -> None:
     opt = sub.add_parser("optimize", help="direct optimization of the excitation (no RL)")
     opt.add_argument("--family", choices=["fourier", "bangbang", "all"], default="all")
@@ -142,6 +169,7 @@ def _optimize_parsers(sub) -> None:
     opt.add_argument("--phases", type=int, default=144, help="bang-bang phase grid points")
     opt.add_argument("--coarse", action="store_true", help="a quick preview (1 restart, few generations, coarse grid)")
     opt.add_argument("--out", type=Path, default=Path("runs/optimize"))
+    _model_argument(opt)
     opt.set_defaults(handler=optimize)
 
     par = sub.add_parser("pareto", help="speed against cost of transport of every gait family")
@@ -149,6 +177,7 @@ def _optimize_parsers(sub) -> None:
     par.add_argument("--weights", default="0,100,200,300,450,700", help="energy weights for the direct optimizer")
     par.add_argument("--coarse", action="store_true")
     par.add_argument("--out", type=Path, default=Path("runs/pareto"))
+    _model_argument(par)
     par.set_defaults(handler=pareto)
 
 

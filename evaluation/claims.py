@@ -122,3 +122,9 @@ def markdown_table(claims: Sequence[Claim]) -> str:
     for c in claims:
         lines.append(f"| {c.statement} | {c.reference} | {c.comparison} | {c.value} | {c.verdict} | {c.note} |")
     return "\n".join(lines)
+
+
+def below(id: str, statement: str, reference: str, value: float, bound: float, unit: str = "", note: str = "") -> Claim:
+    ok = math.isfinite(value) and value < bound
+    comparison = f"< {bound:g}{(' ' + unit) if unit else ''}"
+    return Claim(id, statement, reference, comparison, _fmt(value, unit), REPRODUCED if ok else NOT_REPRODUCED, note)

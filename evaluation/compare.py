@@ -42,31 +42,33 @@ METRIC_LABELS = OrderedDict(
 
 @dataclass(frozen=True)
 class Vehicle:
-    """What a policy is measured on: the model parameters and the control rate."""
+    """What a policy is measured on: the model parameters and the control rate (``spec``: the keywords
+    that made it, for its label)."""
 
     params: SwimmerParams
     steps_per_period: int = DEFAULT_STEPS_PER_PERIOD
     substeps: int | None = None  # None: the env's default for the model
+    spec: tuple = field(default=(), compare=False)
 
     @classmethod
     def from_env_kwargs(cls, kwargs: dict[str, Any]) -> Vehicle:
-        params = SwimmerParams(**{k: v for k, v in kwargs.items() if k in PARAM_NAMES})
-        return cls(params, kwargs.get("steps_per_period", DEFAULT_STEPS_PER_PERIOD), kwargs.get("substeps"))
+        given = {k: v for k, v in kwargs.items() if k in PARAM_NAMES}
+        spec = tuple(sorted(given.items()))
+        if "steps_per_period" in kwargs:
+            spec += (("steps_per_period", kwargs["steps_per_period"]),)
+        if kwargs.get("substeps") is not None:
+            spec += (("substeps", kwargs["substeps"]),)
+        return cls(
+            SwimmerParams(**given),
+            kwargs.get("steps_per_period", DEFAULT_STEPS_PER_PERIOD),
+            kwargs.get("substeps"),
+            spec,
+        )
 
     def label(self) -> str:
-        default = Vehicle(SwimmerParams())
-        changed = {
-            k: getattr(self.params, k) for k in PARAM_NAMES if getattr(self.params, k) != getattr(default.params, k)
-        }
-        if self.steps_per_period != default.steps_per_period:
-            changed["steps_per_period"] = self.steps_per_period
-        if self.substeps != default.substeps:
-            changed["substeps"] = self.substeps
-        return (
-            "default vehicle"
-            if not changed
-            else ", ".join(f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}" for k, v in changed.items())
-        )
+        if not self.spec:
+            return "default vehicle"
+        return ", ".join(f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}" for k, v in self.spec)
 
     def measure(self, gait: Any, seeds: list[int], record: str = "all") -> tuple[SteadyMetrics, Run]:
         """One episode per seed (one swimmer each, all in one batch)."""

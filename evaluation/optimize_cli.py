@@ -26,14 +26,14 @@ from .pareto import (
 from .plotting import plt, save
 
 
-def _gait_trace(kind: str, spec: dict[str, Any], periods: int = 32) -> dict[str, np.ndarray]:
+def _gait_trace(kind: str, spec: dict[str, Any], params: SwimmerParams, periods: int = 32) -> dict[str, np.ndarray]:
     """psi and b over a run of the best gait (the shared batch runner with one swimmer, recorded)."""
     if kind == "bangbang":
         gait = BangBangPolicy(spec["amplitude"], spec["phase"], spec["centre"])
     else:
         gait = FourierGait(spec["x"])
-    run = run_gait(gait, SwimmerParams(), 0, periods * DEFAULT_STEPS_PER_PERIOD, record="all")
-    return {key: run[key][:, 0] / (SwimmerParams().psi_max if key == "psi" else 1.0) for key in ("t", "psi", "b")}
+    run = run_gait(gait, params, 0, periods * DEFAULT_STEPS_PER_PERIOD, record="all")
+    return {key: run[key][:, 0] / (params.psi_max if key == "psi" else 1.0) for key in ("t", "psi", "b")}
 
 
 def run_optimize_command(args) -> int:
@@ -46,20 +46,21 @@ def run_optimize_command(args) -> int:
             return 2
     out: Path = args.out
     out.mkdir(parents=True, exist_ok=True)
-    report: dict[str, Any] = {"objective": args.objective, "weight": weight}
+    params = SwimmerParams(model=args.model)
+    report: dict[str, Any] = {"objective": args.objective, "weight": weight, "model": args.model}
     traces = {}
     if args.family in ("bangbang", "all"):
-        grid = sweep_bang_bang(weight, args.phases, centres=np.linspace(0.0, 0.1, 11))
+        grid = sweep_bang_bang(weight, args.phases, centres=np.linspace(0.0, 0.1, 11), params=params)
         report["bangbang"] = {
             "best": grid["best"],
             "phase_resolution": grid["phase_resolution"],
             "grid_points": len(grid["phase"]),
             "wall_clock_s": grid["wall_clock_s"],
         }
-        traces["bang-bang (phased)"] = _gait_trace("bangbang", grid["best"])
+        traces["bang-bang (phased)"] = _gait_trace("bangbang", grid["best"], params)
         print(f"bang-bang with phase: best {grid['best']} (phase grid {grid['phase_resolution']:.3f} rad)")
     if args.family in ("fourier", "all"):
-        result = optimize_fourier(weight, args.harmonics, args.restarts, args.maxiter, args.popsize)
+        result = optimize_fourier(weight, args.harmonics, args.restarts, args.maxiter, args.popsize, params=params)
         report["fourier"] = {
             "harmonics": args.harmonics,
             "best_x": result.best.tolist(),
@@ -71,7 +72,7 @@ def run_optimize_command(args) -> int:
             "evaluations": result.evaluations,
             "wall_clock_s": result.wall_clock_s,
         }
-        traces["open-loop Fourier"] = _gait_trace("fourier", {"x": result.best.tolist()})
+        traces["open-loop Fourier"] = _gait_trace("fourier", {"x": result.best.tolist()}, params)
         print(
             f"open-loop Fourier (K={args.harmonics}): objective {result.objective:.5f}, {result.means}, restarts {[round(r['objective'], 5) for r in result.restarts]}"
         )
@@ -106,10 +107,11 @@ def run_pareto_command(args) -> int:
         amplitudes, ratios = np.linspace(0.1, 1.0, 10), np.linspace(0.5, 2.0, 31)
         phases, centres, bb_amplitudes = 72, np.linspace(0.0, 0.02, 3), np.linspace(0.2, 1.0, 5)
         opt = {"harmonics": 3, "restarts": 2, "maxiter": 40, "popsize": 10}
+    params = SwimmerParams(model=args.model)
     families = {
-        "cosine": cosine_family(amplitudes, ratios),
-        "bang-bang (phased)": bang_bang_family(phases, centres, bb_amplitudes),
-        "direct optimizer": optimizer_family(weights, **opt),
+        "cosine": cosine_family(amplitudes, ratios, params=params),
+        "bang-bang (phased)": bang_bang_family(phases, centres, bb_amplitudes, params=params),
+        "direct optimizer": optimizer_family(weights, **opt, params=params),
     }
     if args.runs:
         families.update(learned_family(args.runs))

@@ -51,8 +51,10 @@ def dominates_front(
     return not missing, missing
 
 
-def cosine_family(amplitudes: np.ndarray, ratios: np.ndarray, periods: int = 32) -> list[dict[str, float]]:
-    params = SwimmerParams()
+def cosine_family(
+    amplitudes: np.ndarray, ratios: np.ndarray, periods: int = 32, params: SwimmerParams | None = None
+) -> list[dict[str, float]]:
+    params = params or SwimmerParams()
     A, R = np.meshgrid(amplitudes, ratios, indexing="ij")
     a, r = A.ravel(), R.ravel()
     means = measure_gaits(CosinePolicy(r, a), params, len(a), periods, 0)
@@ -69,9 +71,9 @@ def cosine_family(amplitudes: np.ndarray, ratios: np.ndarray, periods: int = 32)
 
 
 def bang_bang_family(
-    phases: int, centres: np.ndarray, amplitudes: np.ndarray, periods: int = 32
+    phases: int, centres: np.ndarray, amplitudes: np.ndarray, periods: int = 32, params: SwimmerParams | None = None
 ) -> list[dict[str, float]]:
-    grid = sweep_bang_bang(0.0, phases, centres, amplitudes, periods)
+    grid = sweep_bang_bang(0.0, phases, centres, amplitudes, periods, params=params)
     m = grid["means"]
     return [
         {
@@ -88,12 +90,24 @@ def bang_bang_family(
 
 
 def optimizer_family(
-    weights: list[float], harmonics: int, restarts: int, maxiter: int, popsize: int, periods: int = 32
+    weights: list[float],
+    harmonics: int,
+    restarts: int,
+    maxiter: int,
+    popsize: int,
+    periods: int = 32,
+    params: SwimmerParams | None = None,
 ) -> list[dict[str, Any]]:
     rows = []
     for w in weights:
         result = optimize_fourier(
-            weight=w, harmonics=harmonics, restarts=restarts, maxiter=maxiter, popsize=popsize, periods=periods
+            weight=w,
+            harmonics=harmonics,
+            restarts=restarts,
+            maxiter=maxiter,
+            popsize=popsize,
+            periods=periods,
+            params=params,
         )
         rows.append(
             {

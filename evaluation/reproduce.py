@@ -76,8 +76,8 @@ def escape(params: SwimmerParams) -> tuple[dict[str, Any], Run]:
         "peak_speed_body_lengths_per_s": params.speed_to_body_lengths_per_second(float(u[i_peak])),
         "peak_time": float(t[i_peak]),
         "peak_time_s": params.time_to_seconds(float(t[i_peak])),
-        "emptying_time": first_return,
-        "emptying_time_s": params.time_to_seconds(first_return),
+        "emptying_time": first_return if math.isfinite(first_return) else None,
+        "emptying_time_s": params.time_to_seconds(first_return) if math.isfinite(first_return) else None,
         "impulse_jet": float(np.sum(jet) * ESCAPE_SAMPLE),
         "impulse_added_mass": float(np.sum(added) * ESCAPE_SAMPLE),
         "impulse_drag": float(np.sum(drag) * ESCAPE_SAMPLE),
@@ -88,8 +88,18 @@ def escape(params: SwimmerParams) -> tuple[dict[str, Any], Run]:
         "left_valid_range_at_s": params.time_to_seconds(float(run.stopped_at[0])) if left else None,
         "termination_reason": kernel.STATUS_NAMES[int(run.status[0])] if left else None,
         "min_b": float(b[:n_valid].min()),
+        "peak_kinetic_energy_fraction": _peak_kinetic_fraction(params, u[:n_valid], b[:n_valid]),
+        "natural_frequency_rad_s": params.natural_frequency_rad_s,
     }
     return result, run
+
+
+def _peak_kinetic_fraction(params: SwimmerParams, u: np.ndarray, b: np.ndarray) -> float:
+    """Peak (1/2) m_u u^2 (body, internal water and added mass) over the elastic energy stored at the
+    inflated start, (1/2) k_s (b - b0)^2: a physical model gives less than 1."""
+    kinetic = 0.5 * (2.0 / 3.0) * np.pi * b**2 * (2.0 + b) * u**2
+    stored = 0.5 * params.stiffness * (params.inflated_minor_axis - params.b0) ** 2
+    return float(kinetic.max() / stored)
 
 
 def _first_crossing(t: np.ndarray, b: np.ndarray, level: float) -> float:
@@ -153,8 +163,22 @@ def pulsed(
     return [_pulsed_row(params, r, run) for r, run in runs.items()], runs
 
 
+MODELS = {"printed": {}, "consistent": {"model": "consistent"}}
+TERMS_ALONE = {
+    "printed": {},
+    "jet back-pressure alone": {"jet_back_pressure": True},
+    "added-mass suction alone": {"added_mass_suction": True},
+    "refill momentum alone": {"refill_momentum": 1.0},
+    "consistent (all three)": {"model": "consistent"},
+}
+
+
 def _model_record(params: SwimmerParams) -> dict[str, Any]:
     keys = (
+        "model",
+        "jet_back_pressure",
+        "added_mass_suction",
+        "refill_momentum",
         "b0",
         "exit_area",
         "drag_coefficient",
@@ -170,29 +194,67 @@ def _model_record(params: SwimmerParams) -> dict[str, Any]:
     return record
 
 
+def reproduce_model(overrides: dict[str, Any], ratios, periods: int) -> tuple[dict[str, Any], list, dict[str, Any]]:
+    """One model's escape (hull on and off) and pulsed sweeps, with its claims; also its runs."""
+    params, free = SwimmerParams(**overrides), SwimmerParams(hull=False, **overrides)
+    escape_hull, run_hull = escape(params)
+    escape_free, run_free = escape(free)
+    sweep_hull, runs_hull = pulsed(params, ratios, periods)
+    # hull off from the inflated start the printed model leaves the valid range within a period (the free
+    # swing below b_min); from rest it shows where forcing stays bounded and where resonance runs away
+    sweep_free, _ = pulsed(free, ratios, periods, start="rest")
+    claims = paper_claims(escape_hull, escape_free, sweep_hull, params.energy_consistent)
+    record = {
+        "model": _model_record(params),
+        "escape": {"hull_on": escape_hull, "hull_off": escape_free},
+        "pulsed": {"hull_on": sweep_hull, "hull_off": sweep_free},
+        "claims": [c.as_dict() for c in claims],
+    }
+    runs = {"params": params, "escape_hull": run_hull, "escape_free": run_free, "pulsed": runs_hull}
+    return record, claims, runs
+
+
+def terms_alone(ratios, periods: int) -> list[dict[str, Any]]:
+    """Each energy term alone, in a compact table: the escape and the pulsed sweep (hull on)."""
+    rows = []
+    for name, overrides in TERMS_ALONE.items():
+        params = SwimmerParams(**overrides)
+        esc, _ = escape(params)
+        sweep, _ = pulsed(params, ratios, periods)
+        steady = [r for r in sweep if r["valid"] and r["mean_speed"] is not None]
+        at_one = next(r for r in sweep if r["frequency_ratio"] == 1.0)
+        fastest = max(steady, key=lambda r: r["mean_speed"], default=None)
+        etas = [r["efficiency_eta"] for r in steady if r["efficiency_eta"] is not None]
+        left = [r["termination_reason"] for r in sweep if not r["valid"]]
+        rows.append(
+            {
+                "variant": name,
+                "natural_frequency_rad_s": params.natural_frequency_rad_s,
+                "escape_peak_speed_body_lengths_per_s": esc["peak_speed_body_lengths_per_s"],
+                "escape_peak_kinetic_energy_fraction": esc["peak_kinetic_energy_fraction"],
+                "pulsed_speed_at_omega_n_body_lengths_per_s": at_one["mean_speed_body_lengths_per_s"],
+                "pulsed_eta_at_omega_n": at_one["efficiency_eta"],
+                "fastest_frequency_ratio": fastest["frequency_ratio"] if fastest else None,
+                "highest_eta": max(etas, default=None),
+                "left_valid_range": f"{len(left)} of {len(sweep)} ratios: {left[0].split(':')[0]}" if left else None,
+            }
+        )
+    return rows
+
+
 def run_reproduction(
     out: Path, ratios=DEFAULT_RATIOS, periods: int = PULSED_PERIODS, plots: bool = True
 ) -> dict[str, Any]:
     from .reproduce_report import markdown, plot_escape, plot_pulsed
 
     out.mkdir(parents=True, exist_ok=True)
-    params, free = SwimmerParams(), SwimmerParams(hull=False)
-    escape_hull, run_hull = escape(params)
-    escape_free, run_free = escape(free)
-    sweep_hull, runs_hull = pulsed(params, ratios, periods)
-    # hull off from the inflated start leaves the valid range within a period at every ratio (the free
-    # swing below b_min); from rest it shows where forcing stays bounded and where resonance runs away
-    sweep_free, _ = pulsed(free, ratios, periods, start="rest")
-    claims = paper_claims(escape_hull, escape_free, sweep_hull)
-    result = {
-        "model": _model_record(params),
-        "escape": {"hull_on": escape_hull, "hull_off": escape_free},
-        "pulsed": {"hull_on": sweep_hull, "hull_off": sweep_free},
-        "claims": [c.as_dict() for c in claims],
-    }
+    records, claims, runs = {}, {}, {}
+    for name, overrides in MODELS.items():
+        records[name], claims[name], runs[name] = reproduce_model(overrides, ratios, periods)
+    result = {"models": records, "terms_alone": terms_alone(ratios, periods)}
     (out / "reproduction.json").write_text(json.dumps(result, indent=2, allow_nan=False, default=lambda v: None))
     (out / "reproduction.md").write_text(markdown(result, claims))
     if plots:
-        plot_escape(out / "escape.png", params, run_hull, run_free, escape_free)
-        plot_pulsed(out, params, runs_hull, sweep_hull, sweep_free)
+        plot_escape(out / "escape.png", runs, records)
+        plot_pulsed(out, runs, records)
     return result

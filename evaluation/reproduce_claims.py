@@ -11,13 +11,14 @@ import itertools
 import math
 from typing import Any
 
-from swimmer_env.params import DEFAULT_NATURAL_FREQUENCY_RAD_S, deformation_inertia_from_exit_location
+from swimmer_env.params import deformation_inertia_from_exit_location
 
-from .claims import Claim, above, approximately, calibrated, drops_on_both_sides, largest_at, spans
+from .claims import Claim, above, approximately, below, calibrated, drops_on_both_sides, largest_at, spans
 
 ROUNDED = 0.10  # "~17", "~100", "approaches 25 %"
 READ_OFF_A_FIGURE = 0.15  # "~4 L/s", "just above 90 %"
 EMPTYING_SECONDS = 1.0  # the paper's T ~ 1 s, on which the time unit is calibrated
+EXPERIMENT_KINETIC_FRACTION = 0.53  # Weymouth, Subramaniam & Triantafyllou 2015: over 53 % of the energy to the payload
 
 
 def _values(sweep: list[dict[str, Any]], key: str) -> tuple[list[float], list[float]]:
@@ -54,9 +55,10 @@ def inertia_claims() -> list[Claim]:
 
 def escape_claims(hull_on: dict[str, Any], hull_off: dict[str, Any]) -> list[Claim]:
     note_share = (
-        "the ratio 9 a_e u / (32 pi |bdot|) of eqs. 5-6 grows as the body speeds up; the hull stops the jet before "
-        "it grows further, while hull off the jet goes on past b0"
+        "the ratio 9 a_e u / (32 pi abs(bdot)) of eqs. 5-6 grows as the body speeds up; the hull stops the jet "
+        "before it grows further, while hull off the jet goes on past b0"
     )
+    share = "escape: peak added-mass-variation force / jet force"
     return [
         calibrated(
             "emptying_time",
@@ -66,7 +68,7 @@ def escape_claims(hull_on: dict[str, Any], hull_off: dict[str, Any]) -> list[Cla
             EMPTYING_SECONDS,
             1e-3,
             "s",
-            f"the time unit is calibrated on it (omega_n = {DEFAULT_NATURAL_FREQUENCY_RAD_S} rad/s); not a prediction",
+            f"the time unit is calibrated on it ({hull_on['natural_frequency_rad_s']} rad/s); not a prediction",
         ),
         above(
             "escape_peak_hull_on",
@@ -86,7 +88,7 @@ def escape_claims(hull_on: dict[str, Any], hull_off: dict[str, Any]) -> list[Cla
         ),
         approximately(
             "added_mass_share_hull_on",
-            "escape: peak added-mass-variation force / jet force, hull on",
+            share + ", hull on",
             "-> 25 %",
             hull_on["peak_added_mass_to_jet_force_ratio"],
             0.25,
@@ -96,13 +98,29 @@ def escape_claims(hull_on: dict[str, Any], hull_off: dict[str, Any]) -> list[Cla
         ),
         approximately(
             "added_mass_share_hull_off",
-            "escape: peak added-mass-variation force / jet force, hull off",
+            share + ", hull off",
             "-> 25 %",
             hull_off["peak_added_mass_to_jet_force_ratio"],
             0.25,
             ROUNDED,
             "",
             note_share,
+        ),
+        below(
+            "kinetic_fraction_bound",
+            "escape: peak kinetic energy / elastic energy stored at the start (hull on)",
+            "< 1 (energy is conserved)",
+            hull_on["peak_kinetic_energy_fraction"],
+            1.0,
+        ),
+        above(
+            "kinetic_fraction_experiment",
+            "escape: peak kinetic energy / elastic energy stored at the start (hull on)",
+            "> 0.53 (the robot's experiment)",
+            hull_on["peak_kinetic_energy_fraction"],
+            EXPERIMENT_KINETIC_FRACTION,
+            "",
+            "the experiment's available energy is not the model's elastic energy alone",
         ),
     ]
 
@@ -185,12 +203,19 @@ def pulsed_eta_claims(sweep: list[dict[str, Any]], note: str = ENERGY_NOTE) -> l
     ]
 
 
+CONSISTENT_ENERGY_NOTE = "all energy is paid for (the audit closes), so eta <= 1"
+
+
 def paper_claims(
-    escape_hull: dict[str, Any], escape_free: dict[str, Any], sweep_hull: list[dict[str, Any]]
+    escape_hull: dict[str, Any],
+    escape_free: dict[str, Any],
+    sweep_hull: list[dict[str, Any]],
+    energy_consistent: bool = False,
 ) -> list[Claim]:
+    energy_note = CONSISTENT_ENERGY_NOTE if energy_consistent else ENERGY_NOTE
     return (
         inertia_claims()
         + escape_claims(escape_hull, escape_free)
         + pulsed_speed_claims(sweep_hull)
-        + pulsed_eta_claims(sweep_hull)
+        + pulsed_eta_claims(sweep_hull, energy_note)
     )

@@ -28,7 +28,10 @@ from .plotting import plt, save
 
 GAIT_KEYS = ("frequency_ratio", "amplitude")
 PARAM_KEYS = tuple(
-    f.name for f in fields(SwimmerParams) if f.name not in ("hull", "body_length", "natural_frequency_rad_s")
+    f.name
+    for f in fields(SwimmerParams)
+    if f.name
+    not in ("hull", "body_length", "natural_frequency_rad_s", "model", "jet_back_pressure", "added_mass_suction")
 )
 UNITS = {
     "exit_area": "nozzle area A_e / L^2",
@@ -65,7 +68,7 @@ def parse_grid(text: str) -> tuple[str, np.ndarray]:
     return name, values
 
 
-def _grid_points(grids: list[tuple[str, np.ndarray]], gait: str, hull: bool):
+def _grid_points(grids: list[tuple[str, np.ndarray]], gait: str, hull: bool, model: str = "printed"):
     """Every grid point's parameters and gait parameters (frequency_ratio, amplitude)."""
     names = [g[0] for g in grids]
     if len(set(names)) != len(names):
@@ -81,7 +84,7 @@ def _grid_points(grids: list[tuple[str, np.ndarray]], gait: str, hull: bool):
         ratio[k] = values.pop("frequency_ratio", 1.0)
         amplitude[k] = values.pop("amplitude", 1.0)
         try:
-            param_list.append(SwimmerParams(hull=hull, **values))
+            param_list.append(SwimmerParams(hull=hull, model=model, **values))
         except ValueError as error:
             raise ValueError(f"grid point {point}: {error}") from None
     if not np.all((amplitude >= 0) & (amplitude <= 1)):
@@ -128,8 +131,9 @@ def run_sweep(
     seed: int = 0,
     out: Path | None = None,
     hull: bool = True,
+    model: str = "printed",
 ) -> dict[str, Any]:
-    points, param_list, ratio, amplitude = _grid_points(grids, gait, hull)
+    points, param_list, ratio, amplitude = _grid_points(grids, gait, hull, model)
     n = len(points)
     start = time.perf_counter()
     # the reference time unit's control rate for every point (their omega_n may differ)
@@ -142,6 +146,7 @@ def run_sweep(
     result = {
         "gait": gait,
         "hull": hull,
+        "model": model,
         "grid": {name: [float(v) for v in values] for name, values in grids},
         "periods": periods,
         "points": n,

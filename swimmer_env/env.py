@@ -43,6 +43,9 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
     size-changing swimmer": translation speed u and minor semi-axis b, coupled through the jet thrust and
     the added-mass variation, with the deformation driven by an excitation force psi (the action).
     A rigid hull at the resting size b0 (on by default) stops deflation, as in the experimental vehicle.
+    `model="consistent"` adds the three terms the printed equations leave out (the jet's back-pressure
+    and the added-mass suction on the wall, the momentum given to refill water), so that every joule is
+    accounted for; `info` carries the energy audit (loss channels, E, hull losses, residual) either way.
 
     All quantities are nondimensional: lengths in L, masses in rho L^3, time in 1/omega_n (the natural
     frequency of the deformation mode in water, 1 by default, so a natural period is 2 pi). For the
@@ -114,12 +117,17 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
     | `psi_max`            | 0.025 k_s        | excitation bound (the paper's amplitude)                      |
     | `hull`               | `True`           | rigid hull at b = b0                                           |
     | `body_length`        | 0.18             | L in metres (reporting only)                                  |
-    | `natural_frequency_rad_s` | 1.57125     | the time unit in rad/s (reporting only)                       |
+    | `natural_frequency_rad_s` | `None`      | the time unit in rad/s (reporting only; the model's calibration) |
+    | `model`              | `"printed"`      | `"printed"` or `"consistent"` (the energy-consistent variant)  |
+    | `jet_back_pressure`  | `None`           | the jet's pressure on the wall (None: as the model)            |
+    | `added_mass_suction` | `None`           | (1/2) dm_a/db u^2 on the wall (None: as the model)             |
+    | `refill_momentum`    | `None`           | kappa in [0, 1], refill water brought to speed (None: the model's) |
     | `render_mode`        | `None`           | `"rgb_array"`                                                  |
 
     ## Version History
 
-    * v0: initial version.
+    * v0: initial version; ``model="consistent"`` and the energy audit's info keys added (the printed
+      model's trajectories unchanged bit for bit).
     """
 
     metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array"], "render_fps": DEFAULT_STEPS_PER_PERIOD}

@@ -139,7 +139,8 @@ EMPTYING_FRACTION = {"printed": 1.0, "consistent": 0.99}
 def emptying_time(params: SwimmerParams | None = None, fraction: float | None = None) -> float:
     """Time (nondimensional) from the inflated start (3.5x resting mass, psi = 0, at rest) until
     ``fraction`` of the excess internal water is expelled (default: the model's EMPTYING_FRACTION;
-    1 is the first return to the resting size b0, with the hull the first contact)."""
+    1 is the first return to the resting size b0, with the hull the first contact); NaN when that much
+    is not expelled within 40 natural periods."""
     params = params or SwimmerParams()
     fraction = EMPTYING_FRACTION[params.model] if fraction is None else fraction
     y0 = np.array([0.0, 0.0, params.inflated_minor_axis, 0.0])
@@ -159,7 +160,7 @@ def emptying_time(params: SwimmerParams | None = None, fraction: float | None = 
         events=[expelled],
         args=(params, lambda t: 0.0, False),
     )
-    return float(sol.t_events[0][0])
+    return float(sol.t_events[0][0]) if len(sol.t_events[0]) else math.nan  # nan: never empties that far
 
 
 def calibrated_natural_frequency(params: SwimmerParams | None = None, emptying_seconds: float = 1.0) -> float:

@@ -38,16 +38,26 @@ def fresh(tmp_path_factory):
 
 @pytest.mark.slow
 def test_reproduction_physics(fresh):
-    on, off = fresh["escape"]["hull_on"], fresh["escape"]["hull_off"]
+    printed, consistent = fresh["models"]["printed"], fresh["models"]["consistent"]
+    on, off = printed["escape"]["hull_on"], printed["escape"]["hull_off"]
     assert on["peak_speed_body_lengths_per_s"] > 10.0  # the paper's escape claim holds in the printed model
     assert on["emptying_time_s"] == pytest.approx(1.0, abs=1e-3)  # the calibration
+    assert consistent["escape"]["hull_on"]["emptying_time_s"] == pytest.approx(1.0, abs=1e-3)  # its own
     assert on["min_b"] == pytest.approx(0.2) and on["first_hull_contact"] == pytest.approx(
         on["emptying_time"], abs=0.01
     )
     assert off["termination_reason"].startswith("b_below_min")
-    at_one = next(r for r in fresh["pulsed"]["hull_on"] if r["frequency_ratio"] == 1.0)
-    assert at_one["steady"] and at_one["efficiency_eta"] > 1.0  # the printed model creates energy
-    claims = {k["id"]: k for k in fresh["claims"]}
+    # the printed model creates energy; the consistent one does not
+    assert on["peak_kinetic_energy_fraction"] > 1.0 > consistent["escape"]["hull_on"]["peak_kinetic_energy_fraction"]
+    at_one = {
+        m: next(r for r in fresh["models"][m]["pulsed"]["hull_on"] if r["frequency_ratio"] == 1.0)
+        for m in ("printed", "consistent")
+    }
+    assert at_one["printed"]["steady"] and at_one["printed"]["efficiency_eta"] > 1.0
+    assert all(r["efficiency_eta"] is None or r["efficiency_eta"] <= 1.0 for r in consistent["pulsed"]["hull_on"])
+    # the consistent shell stays in range without the hull under every forcing of the sweep
+    assert all(r["valid"] for r in consistent["pulsed"]["hull_off"])
+    claims = {k["id"]: k for k in printed["claims"]}
     assert claims["escape_peak_hull_on"]["verdict"] == c.REPRODUCED
     assert claims["emptying_time"]["verdict"] == c.BY_CONSTRUCTION
     assert claims["pulsed_eta"]["verdict"] == c.NOT_REPRODUCED
@@ -56,10 +66,12 @@ def test_reproduction_physics(fresh):
 @pytest.mark.slow
 def test_committed_reproduction_is_current(fresh):
     committed = json.loads(COMMITTED.read_text())
-    assert [k["id"] for k in committed["claims"]] == [k["id"] for k in fresh["claims"]]
-    for old, new in zip(committed["claims"], fresh["claims"], strict=True):
-        assert (old["value"], old["verdict"]) == (new["value"], new["verdict"]), old["id"]
-    for hull in ("hull_on", "hull_off"):
-        for key, value in committed["escape"][hull].items():
-            if isinstance(value, float):
-                assert fresh["escape"][hull][key] == pytest.approx(value, rel=1e-6), key
+    for model in ("printed", "consistent"):
+        old_claims, new_claims = committed["models"][model]["claims"], fresh["models"][model]["claims"]
+        assert [k["id"] for k in old_claims] == [k["id"] for k in new_claims]
+        for old, new in zip(old_claims, new_claims, strict=True):
+            assert (old["value"], old["verdict"]) == (new["value"], new["verdict"]), (model, old["id"])
+        for hull in ("hull_on", "hull_off"):
+            for key, value in committed["models"][model]["escape"][hull].items():
+                if isinstance(value, float):
+                    assert fresh["models"][model]["escape"][hull][key] == pytest.approx(value, rel=1e-6), key

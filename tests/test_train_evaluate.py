@@ -42,6 +42,18 @@ def _train(tmp_path, config_name, out_name, *extra):
     return out
 
 
+TINY_PPO = (
+    "--timesteps",
+    "256",
+    "--set",
+    "n_envs=2",
+    "--set",
+    "hyperparams.n_steps=128",
+    "--set",
+    "hyperparams.batch_size=64",
+)
+
+
 def test_ppo_round_trip_and_resume(tmp_path):
     out = _train(
         tmp_path,
@@ -114,19 +126,7 @@ def test_sac_round_trip(tmp_path):
 
 
 def test_evaluation_uses_the_saved_normalization_statistics(tmp_path):
-    out = _train(
-        tmp_path,
-        "ppo_speed",
-        "ppo",
-        "--timesteps",
-        "256",
-        "--set",
-        "n_envs=2",
-        "--set",
-        "hyperparams.n_steps=128",
-        "--set",
-        "hyperparams.batch_size=64",
-    )
+    out = _train(tmp_path, "ppo_speed", "ppo", *TINY_PPO)
     with (out / "vecnormalize.pkl").open("rb") as f:
         stats = pickle.load(f)
     run = load_run(out)
@@ -179,3 +179,54 @@ def test_ctrl_c_saves_the_model_and_exits_cleanly(tmp_path):
     assert (out / "model.zip").is_file() and (out / "vecnormalize.pkl").is_file()
     run = load_run(out)
     assert 0 < run.model.num_timesteps < 10_000_000
+
+
+def test_compare_runs_the_baselines_on_each_runs_own_vehicle(tmp_path):
+    """A run trained on another nozzle is compared with baselines on that nozzle; runs on two vehicles
+    get a table each."""
+    from agents.baselines import CosinePolicy
+    from evaluation.compare import run_compare
+    from swimmer_env import SwimmerParams
+    from swimmer_env.metrics import measure
+
+    narrow = _train(tmp_path, "ppo_speed", "narrow", *TINY_PPO, "--set", "env.kwargs.exit_area=0.03")
+    default = _train(tmp_path, "ppo_speed", "default", *TINY_PPO)
+    assert run_compare([narrow, default], 2, tmp_path / "cmp") == 0
+    report = json.loads((tmp_path / "cmp" / "compare.json").read_text())
+    assert [v["vehicle"] for v in report["vehicles"]] == ["exit_area=0.03", "default vehicle"]
+    cosine = report["vehicles"][0]["policies"][0]
+    assert cosine["name"] == "cosine at omega_n"
+    expected = measure(CosinePolicy(), SwimmerParams(exit_area=0.03), [1000, 1001], 512).mean_speed.mean()
+    assert cosine["mean_speed"] == pytest.approx(expected, rel=1e-12)
+    assert report["vehicles"][0]["policies"][-1]["name"] == "narrow (PPO)"
+    assert "### exit_area=0.03" in (tmp_path / "cmp" / "compare.md").read_text()
+
+
+def test_the_scripts_work_from_any_working_directory(tmp_path):
+    result = subprocess.run(
+        [sys.executable, str(ROOT / "evaluate.py"), "reproduce", "--coarse", "--no-plots", "--out", "rep"],
+        capture_output=True,
+        text=True,
+        timeout=600,
+        cwd=tmp_path,
+    )
+    assert result.returncode == 0, result.stderr[-2000:]
+    assert (tmp_path / "rep" / "reproduction.json").is_file()
+    result = subprocess.run(
+        [sys.executable, str(ROOT / "train.py"), "--help"], capture_output=True, text=True, cwd=tmp_path
+    )
+    assert result.returncode == 0 and "--config" in result.stdout
+
+
+def test_energy_command_writes_the_audit(tmp_path):
+    result = subprocess.run(
+        [sys.executable, str(ROOT / "evaluate.py"), "energy", "--out", str(tmp_path / "energy")],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert result.returncode == 0, result.stderr[-2000:]
+    data = json.loads((tmp_path / "energy" / "energy.json").read_text())
+    closure = {(r["model"], r["substeps"]): r["relative_to_input"] for r in data["audit_closure"]}
+    assert abs(closure[("consistent", 32)]) < 1e-8 and closure[("printed", 32)] > 1.0
+    assert "## The audit closes" in (tmp_path / "energy.md").read_text()
