@@ -7,7 +7,7 @@ discounted by its cost of transport in units of twice the cosine's. (0.75 / COT 
 settled on a slow gait at 0.56 of the cosine's speed, close to the benchmark's floor of 0.5; see
 docs/benchmark.md.)
 
-    python benchmarks/reward_weight.py
+    python benchmarks/reward_weight.py [--model consistent]
 """
 
 from __future__ import annotations
@@ -26,21 +26,26 @@ from swimmer_env.metrics import measure
 WEIGHT_FRACTION = 0.5
 
 
-def cosine_cost_of_transport(seeds=(0, 1, 2)) -> float:
+def cosine_cost_of_transport(seeds=(0, 1, 2), model: str = "printed") -> float:
     """The resonant cosine's cost of transport, averaged over env-seeded episodes (the batched runner)."""
-    metrics = measure(CosinePolicy(), SwimmerParams(), list(seeds), DEFAULT_MAX_EPISODE_STEPS)
+    metrics = measure(CosinePolicy(), SwimmerParams(model=model), list(seeds), DEFAULT_MAX_EPISODE_STEPS)
     return float(metrics.cost_of_transport.mean())
 
 
-def derived_weight() -> float:
-    return WEIGHT_FRACTION / cosine_cost_of_transport()
+def derived_weight(model: str = "printed") -> float:
+    return WEIGHT_FRACTION / cosine_cost_of_transport(model=model)
 
 
 if __name__ == "__main__":
-    cot = cosine_cost_of_transport()
-    weight = WEIGHT_FRACTION / cot
-    print(
-        json.dumps(
-            {"cosine_cost_of_transport": cot, "derived_weight": weight, "default_weight": DEFAULT_ENERGY_COST_WEIGHT}
-        )
-    )
+    import argparse
+
+    from swimmer_env.params import MODELS
+
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--model", choices=list(MODELS), default="printed")
+    model = parser.parse_args().model
+    cot = cosine_cost_of_transport(model=model)
+    report = {"model": model, "cosine_cost_of_transport": cot, "derived_weight": WEIGHT_FRACTION / cot}
+    if model == "printed":
+        report["default_weight"] = DEFAULT_ENERGY_COST_WEIGHT
+    print(json.dumps(report))

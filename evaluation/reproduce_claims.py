@@ -106,6 +106,12 @@ def escape_claims(hull_on: dict[str, Any], hull_off: dict[str, Any]) -> list[Cla
             "",
             note_share,
         ),
+    ]
+
+
+def kinetic_energy_claims(hull_on: dict[str, Any]) -> list[Claim]:
+    """The escape's peak kinetic energy against the elastic energy stored at the start."""
+    return [
         below(
             "kinetic_fraction_bound",
             "escape: peak kinetic energy / elastic energy stored at the start (hull on)",
@@ -216,6 +222,7 @@ def paper_claims(
     return (
         inertia_claims()
         + escape_claims(escape_hull, escape_free)
+        + kinetic_energy_claims(escape_hull)
         + pulsed_speed_claims(sweep_hull)
         + pulsed_eta_claims(sweep_hull, energy_note)
     )

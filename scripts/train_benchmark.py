@@ -5,6 +5,8 @@ trained/<config>/seed<N>/. No replay buffers or checkpoints are copied.
 
     python scripts/train_benchmark.py [--configs ppo_speed sac_speed ...] [--workers 2]
     python scripts/train_benchmark.py --energy-weights 100,200,400,600,1000   # the Pareto study's agents
+    python scripts/train_benchmark.py --configs consistent_ppo_speed consistent_sac_speed ...
+    python scripts/train_benchmark.py --energy-weights 25,50,100,150,250 --base consistent_ppo_efficiency
 """
 
 from __future__ import annotations
@@ -71,18 +73,18 @@ def main() -> None:
     parser.add_argument(
         "--energy-weights",
         default="",
-        help="comma-separated weights: train configs/ppo_efficiency.yaml at each into trained/ppo_efficiency_w<W>/ (the Pareto study)",
+        help="comma-separated weights: train the --base config at each into trained/<base>_w<W>/ (the Pareto study)",
     )
+    parser.add_argument("--base", default="ppo_efficiency", help="the efficiency config the weights apply to")
     args = parser.parse_args()
     args.runs.mkdir(parents=True, exist_ok=True)
     jobs = []
     if args.energy_weights:
-        config = yaml.safe_load((ROOT / "configs" / "ppo_efficiency.yaml").read_text())
+        config = yaml.safe_load((ROOT / "configs" / f"{args.base}.yaml").read_text())
         for weight in args.energy_weights.split(","):
-            name = f"ppo_efficiency_w{int(float(weight))}"
+            name = f"{args.base}_w{int(float(weight))}"
             jobs += [
-                (name, seed, "ppo_efficiency", (f"env.kwargs.energy_cost_weight={float(weight)}",))
-                for seed in config["seeds"]
+                (name, seed, args.base, (f"env.kwargs.energy_cost_weight={float(weight)}",)) for seed in config["seeds"]
             ]
     else:
         for name in args.configs:

@@ -10,21 +10,9 @@ from gymnasium.utils.env_checker import check_env as gym_check_env
 
 import swimmer_env
 from swimmer_env import SizeChangingSwimmerEnv, SwimmerParams
+from tests.golden import INFO_KEYS as V0_INFO_KEYS
 
-INFO_KEYS = {
-    "t",
-    "x",
-    "psi",
-    "power_in",
-    "power_in_positive",
-    "power_tow",
-    "thrust_jet",
-    "force_added_mass",
-    "force_drag",
-    "hull_contact",
-    "reward_forward",
-    "reward_energy",
-}
+INFO_KEYS = set(V0_INFO_KEYS)  # the keys documented before the energy audit was added
 
 
 def rollout(env, actions, seed=0, options=None):
