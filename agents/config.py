@@ -43,6 +43,9 @@ RANGES.update(
         "freq": (1, None, False, False),
         "episodes": (1, None, False, False),
         "max_episode_steps": (1, None, False, False),
+        "energy_cost_weight": (0.0, None, False, False),
+        "steps_per_period": (2, None, False, False),
+        "substeps": (1, None, False, False),
     }
 )
 ACTIVATIONS = ("tanh", "relu", "elu", "leaky_relu", "gelu", "silu")
@@ -166,7 +169,9 @@ def _env(source: str, env: Any) -> dict[str, Any]:
     try:  # the env's own validation (parameter ranges and their relations), as one line
         SizeChangingSwimmerEnv(**{k: v for k, v in env["kwargs"].items() if k != "max_episode_steps"})
     except (ValueError, TypeError) as error:
-        raise ConfigError(source, "env.kwargs", str(error)) from None
+        message = str(error)
+        allowed = None if "allowed" in message else "the values in the env's Arguments table (README)"
+        raise ConfigError(source, "env.kwargs", message, allowed) from None
     return env
 
 
