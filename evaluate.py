@@ -48,6 +48,19 @@ def energy(args: argparse.Namespace) -> int:
     return 0
 
 
+def consistent(args: argparse.Namespace) -> int:
+    from evaluation.consistent_page import write_consistent_page
+
+    try:
+        claims = write_consistent_page(args.out, args.printed_benchmark, args.printed_pareto)
+    except FileNotFoundError as error:
+        return _error(f"{error.filename}: missing; run the commands listed in evaluation/consistent_page.py first")
+    for claim in claims:
+        print(f"- {claim.statement}: {claim.value} ({claim.comparison}): {claim.verdict}")
+    print(f"wrote {args.out.with_suffix('.md')} and {args.out}/targets.json")
+    return 0
+
+
 def sweep(args: argparse.Namespace) -> int:
     from evaluation.sweep import parse_grid, run_sweep
 
@@ -102,7 +115,7 @@ def compare(args: argparse.Namespace) -> int:
     if args.episodes < 1:
         return _error("--episodes must be >= 1")
     try:
-        return run_compare(args.runs, args.episodes, args.out, args.seed, args.model)
+        return run_compare(args.runs, args.episodes, args.out, args.seed, args.model, args.periods)
     except (ValueError, FileNotFoundError) as error:
         return _error(str(error))
 
@@ -121,12 +134,21 @@ def _parser() -> argparse.ArgumentParser:
     ene.add_argument("--out", type=Path, default=Path("docs/energy"), help="folder; the page goes to <out>.md")
     ene.set_defaults(handler=energy)
 
+    con = sub.add_parser("consistent", help="docs/consistent.md from the consistent model's compare, optimize, pareto")
+    con.add_argument(
+        "--out", type=Path, default=Path("docs/consistent"), help="their folder; the page goes to <out>.md"
+    )
+    con.add_argument("--printed-benchmark", type=Path, default=Path("docs/benchmark"))
+    con.add_argument("--printed-pareto", type=Path, default=Path("docs/optimality/pareto"))
+    con.set_defaults(handler=consistent)
+
     cmp_ = sub.add_parser("compare", help="compare trained runs with the baselines, on each run's vehicle")
     cmp_.add_argument("runs", nargs="*", type=Path, help="run directories (model.zip, config.yaml, vecnormalize.pkl)")
     cmp_.add_argument("--episodes", type=int, default=5, help="episodes (seeds) per policy")
     cmp_.add_argument("--out", type=Path, default=Path("runs/compare"))
     cmp_.add_argument("--seed", type=int, default=1000, help="first evaluation seed")
     cmp_.add_argument("--model", default="model.zip", help="model file inside each run directory")
+    _periods_argument(cmp_)
     cmp_.set_defaults(handler=compare)
 
     swp = sub.add_parser("sweep", help="design-space sweep of a gait, run as one batch")
@@ -157,6 +179,25 @@ def _model_argument(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--model", choices=list(MODELS), default="printed", help="the physics (default: printed)")
 
 
+def _periods(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not an integer; allowed: an integer >= 2") from None
+    if value < 2:
+        raise argparse.ArgumentTypeError(f"{value} is too few; allowed: an integer >= 2")
+    return value
+
+
+def _periods_argument(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--periods",
+        type=_periods,
+        default=32,
+        help="natural periods per run, measured over the second half (default 32)",
+    )
+
+
 def _optimize_parsers(sub) -> None:
     opt = sub.add_parser("optimize", help="direct optimization of the excitation (no RL)")
     opt.add_argument("--family", choices=["fourier", "bangbang", "all"], default="all")
@@ -170,6 +211,7 @@ def _optimize_parsers(sub) -> None:
     opt.add_argument("--coarse", action="store_true", help="a quick preview (1 restart, few generations, coarse grid)")
     opt.add_argument("--out", type=Path, default=Path("runs/optimize"))
     _model_argument(opt)
+    _periods_argument(opt)
     opt.set_defaults(handler=optimize)
 
     par = sub.add_parser("pareto", help="speed against cost of transport of every gait family")
@@ -178,6 +220,7 @@ def _optimize_parsers(sub) -> None:
     par.add_argument("--coarse", action="store_true")
     par.add_argument("--out", type=Path, default=Path("runs/pareto"))
     _model_argument(par)
+    _periods_argument(par)
     par.set_defaults(handler=pareto)
 
 

@@ -49,21 +49,18 @@ class Vehicle:
     steps_per_period: int = DEFAULT_STEPS_PER_PERIOD
     substeps: int | None = None  # None: the env's default for the model
     spec: tuple = field(default=(), compare=False)
+    periods: int = field(default=EPISODE_PERIODS, compare=False)  # natural periods per evaluation episode
 
     @classmethod
-    def from_env_kwargs(cls, kwargs: dict[str, Any]) -> Vehicle:
+    def from_env_kwargs(cls, kwargs: dict[str, Any], periods: int = EPISODE_PERIODS) -> Vehicle:
         given = {k: v for k, v in kwargs.items() if k in PARAM_NAMES}
         spec = tuple(sorted(given.items()))
         if "steps_per_period" in kwargs:
             spec += (("steps_per_period", kwargs["steps_per_period"]),)
         if kwargs.get("substeps") is not None:
             spec += (("substeps", kwargs["substeps"]),)
-        return cls(
-            SwimmerParams(**given),
-            kwargs.get("steps_per_period", DEFAULT_STEPS_PER_PERIOD),
-            kwargs.get("substeps"),
-            spec,
-        )
+        steps_per_period = kwargs.get("steps_per_period", DEFAULT_STEPS_PER_PERIOD)
+        return cls(SwimmerParams(**given), steps_per_period, kwargs.get("substeps"), spec, periods)
 
     def label(self) -> str:
         if not self.spec:
@@ -76,7 +73,7 @@ class Vehicle:
             gait,
             self.params,
             seeds,
-            EPISODE_PERIODS * self.steps_per_period,
+            self.periods * self.steps_per_period,
             steps_per_period=self.steps_per_period,
             substeps=self.substeps,
             record=record,
@@ -137,8 +134,7 @@ def baselines(vehicle: Vehicle, seeds: list[int]) -> tuple[list[PolicyResult], l
     return results, sweep
 
 
-def learned(name: str, runs: list, seeds: list[int]) -> PolicyResult:
-    vehicle = Vehicle.from_env_kwargs(runs[0].env_kwargs)
+def learned(name: str, runs: list, seeds: list[int], vehicle: Vehicle) -> PolicyResult:
     per_model, example = [], None
     for run in runs:
         metrics, recorded = vehicle.measure(run, seeds)
@@ -153,13 +149,15 @@ def learned(name: str, runs: list, seeds: list[int]) -> PolicyResult:
     return PolicyResult(f"{name} ({details['algo']})", "learned", per_model, example, details)
 
 
-def _groups_by_vehicle(run_dirs: list[Path], model_file: str) -> OrderedDict[Vehicle, OrderedDict[str, list]]:
+def _groups_by_vehicle(
+    run_dirs: list[Path], model_file: str, periods: int = EPISODE_PERIODS
+) -> OrderedDict[Vehicle, OrderedDict[str, list]]:
     from agents.runs import load_run
 
     by_vehicle: OrderedDict[Vehicle, OrderedDict[str, list]] = OrderedDict()
     for path in run_dirs:
         run = load_run(path, model_file)
-        vehicle = Vehicle.from_env_kwargs(run.env_kwargs)
+        vehicle = Vehicle.from_env_kwargs(run.env_kwargs, periods)
         groups = by_vehicle.setdefault(vehicle, OrderedDict())
         name = _group_name(Path(path))
         if name in groups and Vehicle.from_env_kwargs(groups[name][0].env_kwargs) != vehicle:
@@ -183,7 +181,7 @@ class Section:
 
 def _section(vehicle: Vehicle, groups: OrderedDict[str, list], seeds: list[int]) -> Section:
     results, sweep = baselines(vehicle, seeds)
-    results += [learned(name, runs, seeds) for name, runs in groups.items()]
+    results += [learned(name, runs, seeds, vehicle) for name, runs in groups.items()]
     summaries = [r.summary() for r in results]
     cosine_speed, cosine_cot = summaries[0]["mean_speed"], summaries[0]["cost_of_transport"]
     for s in summaries:
@@ -194,15 +192,21 @@ def _section(vehicle: Vehicle, groups: OrderedDict[str, list], seeds: list[int])
 
 
 def run_compare(
-    run_dirs: list[Path], episodes: int, out: Path, first_seed: int = 1000, model_file: str = "model.zip"
+    run_dirs: list[Path],
+    episodes: int,
+    out: Path,
+    first_seed: int = 1000,
+    model_file: str = "model.zip",
+    periods: int = EPISODE_PERIODS,
 ) -> int:
     out.mkdir(parents=True, exist_ok=True)
     seeds = list(range(first_seed, first_seed + episodes))
-    by_vehicle = _groups_by_vehicle(run_dirs, model_file) or OrderedDict([(Vehicle(SwimmerParams()), OrderedDict())])
+    default = OrderedDict([(Vehicle(SwimmerParams(), periods=periods), OrderedDict())])
+    by_vehicle = _groups_by_vehicle(run_dirs, model_file, periods) or default
     sections = [_section(vehicle, groups, seeds) for vehicle, groups in by_vehicle.items()]
     report = {
         "seeds": seeds,
-        "episode_periods": EPISODE_PERIODS,
+        "episode_periods": periods,
         "steady_window": "whole natural periods of the second half of each episode (swimmer_env.metrics)",
         "vehicles": [s.report() for s in sections],
         "policies": [p for s in sections for p in s.summaries],

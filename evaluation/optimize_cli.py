@@ -47,20 +47,29 @@ def run_optimize_command(args) -> int:
     out: Path = args.out
     out.mkdir(parents=True, exist_ok=True)
     params = SwimmerParams(model=args.model)
-    report: dict[str, Any] = {"objective": args.objective, "weight": weight, "model": args.model}
+    report: dict[str, Any] = {
+        "objective": args.objective,
+        "weight": weight,
+        "model": args.model,
+        "periods": args.periods,
+    }
     traces = {}
     if args.family in ("bangbang", "all"):
-        grid = sweep_bang_bang(weight, args.phases, centres=np.linspace(0.0, 0.1, 11), params=params)
+        grid = sweep_bang_bang(
+            weight, args.phases, centres=np.linspace(0.0, 0.1, 11), periods=args.periods, params=params
+        )
         report["bangbang"] = {
             "best": grid["best"],
             "phase_resolution": grid["phase_resolution"],
             "grid_points": len(grid["phase"]),
             "wall_clock_s": grid["wall_clock_s"],
         }
-        traces["bang-bang (phased)"] = _gait_trace("bangbang", grid["best"], params)
+        traces["bang-bang (phased)"] = _gait_trace("bangbang", grid["best"], params, args.periods)
         print(f"bang-bang with phase: best {grid['best']} (phase grid {grid['phase_resolution']:.3f} rad)")
     if args.family in ("fourier", "all"):
-        result = optimize_fourier(weight, args.harmonics, args.restarts, args.maxiter, args.popsize, params=params)
+        result = optimize_fourier(
+            weight, args.harmonics, args.restarts, args.maxiter, args.popsize, periods=args.periods, params=params
+        )
         report["fourier"] = {
             "harmonics": args.harmonics,
             "best_x": result.best.tolist(),
@@ -72,7 +81,7 @@ def run_optimize_command(args) -> int:
             "evaluations": result.evaluations,
             "wall_clock_s": result.wall_clock_s,
         }
-        traces["open-loop Fourier"] = _gait_trace("fourier", {"x": result.best.tolist()}, params)
+        traces["open-loop Fourier"] = _gait_trace("fourier", {"x": result.best.tolist()}, params, args.periods)
         print(
             f"open-loop Fourier (K={args.harmonics}): objective {result.objective:.5f}, {result.means}, restarts {[round(r['objective'], 5) for r in result.restarts]}"
         )
@@ -109,12 +118,12 @@ def run_pareto_command(args) -> int:
         opt = {"harmonics": 3, "restarts": 2, "maxiter": 40, "popsize": 10}
     params = SwimmerParams(model=args.model)
     families = {
-        "cosine": cosine_family(amplitudes, ratios, params=params),
-        "bang-bang (phased)": bang_bang_family(phases, centres, bb_amplitudes, params=params),
-        "direct optimizer": optimizer_family(weights, **opt, params=params),
+        "cosine": cosine_family(amplitudes, ratios, args.periods, params=params),
+        "bang-bang (phased)": bang_bang_family(phases, centres, bb_amplitudes, args.periods, params=params),
+        "direct optimizer": optimizer_family(weights, **opt, periods=args.periods, params=params),
     }
     if args.runs:
-        families.update(learned_family(args.runs))
+        families.update(learned_family(args.runs, periods=args.periods))
     report = run_pareto(args.out, families)
     summary = pareto_summary(report)
     (args.out / "pareto_summary.json").write_text(json.dumps(summary, indent=2))

@@ -121,7 +121,7 @@ def optimizer_family(
     return rows
 
 
-def learned_family(run_dirs: list[Path], episodes: int = 3) -> dict[str, list[dict[str, Any]]]:
+def learned_family(run_dirs: list[Path], episodes: int = 3, periods: int = 32) -> dict[str, list[dict[str, Any]]]:
     """Each run's steady metrics on its own vehicle (the mean over ``episodes`` seeds), grouped in one
     family per algorithm: ``learned (PPO)``, ``learned (SAC)``."""
     from agents.runs import load_run
@@ -131,7 +131,8 @@ def learned_family(run_dirs: list[Path], episodes: int = 3) -> dict[str, list[di
     families: dict[str, list[dict[str, Any]]] = {}
     for path in run_dirs:
         run = load_run(path)
-        metrics, _ = Vehicle.from_env_kwargs(run.env_kwargs).measure(run, list(range(1000, 1000 + episodes)), "window")
+        vehicle = Vehicle.from_env_kwargs(run.env_kwargs, periods)
+        metrics, _ = vehicle.measure(run, list(range(1000, 1000 + episodes)), "window")
         families.setdefault(f"learned ({run.config['algo'].upper()})", []).append(
             {
                 "run": str(path),

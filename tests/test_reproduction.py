@@ -75,3 +75,15 @@ def test_committed_reproduction_is_current(fresh):
             for key, value in committed["models"][model]["escape"][hull].items():
                 if isinstance(value, float):
                     assert fresh["models"][model]["escape"][hull][key] == pytest.approx(value, rel=1e-6), key
+
+
+CONSISTENT = Path(__file__).parents[1] / "docs" / "consistent"
+
+
+@pytest.mark.skipif(not (CONSISTENT / "targets.json").is_file(), reason="docs/consistent not generated")
+def test_committed_consistent_targets_are_what_the_results_give():
+    from evaluation.consistent_report import consistent_claims
+
+    claims, _ = consistent_claims(CONSISTENT)
+    committed = json.loads((CONSISTENT / "targets.json").read_text())
+    assert [c.as_dict() for c in claims] == committed
