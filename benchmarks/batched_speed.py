@@ -31,12 +31,12 @@ from env_speed import steps_per_second  # noqa: E402
 import swimmer_env  # noqa: E402,F401
 
 
-def vec_steps_per_second(kind: str, n: int, seconds: float, info_mode: str = "minimal") -> float:
+def vec_steps_per_second(kind: str, n: int, seconds: float, info_mode: str = "minimal", **env_kwargs) -> float:
     rng = np.random.default_rng(0)
     if kind == "sb3":
         from swimmer_env.vector import SwimmerVecEnv
 
-        venv = SwimmerVecEnv(n, info_mode=info_mode)
+        venv = SwimmerVecEnv(n, info_mode=info_mode, **env_kwargs)
         venv.seed(0)
         venv.reset()
         step = venv.step
@@ -95,6 +95,13 @@ def main() -> None:
         rows.append((f"SwimmerVecEnv (SB3), N={n}, info_mode=minimal", vec_steps_per_second("sb3", n, seconds)))
         rows.append((f"SwimmerVecEnv (SB3), N={n}, info_mode=full", vec_steps_per_second("sb3", n, seconds, "full")))
         rows.append((f"SwimmerVectorEnv (Gymnasium), N={n}", vec_steps_per_second("gym", n, seconds)))
+    # the energy-consistent model: three more terms and 16 sub-steps a control step (its default)
+    rows.append(
+        (
+            "SwimmerVecEnv (SB3), N=4096, minimal infos, model=consistent",
+            vec_steps_per_second("sb3", 4096, seconds, model="consistent"),
+        )
+    )
     pendulum_again = np.median([steps_per_second("Pendulum-v1", steps) for _ in range(3)])
     reference = 0.5 * (pendulum + pendulum_again)
     print(f"{'measurement':55s} {'steps/s':>12s} {'x Pendulum':>11s}")

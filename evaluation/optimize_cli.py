@@ -36,6 +36,18 @@ def _gait_trace(kind: str, spec: dict[str, Any], params: SwimmerParams, periods:
     return {key: run[key][:, 0] / (params.psi_max if key == "psi" else 1.0) for key in ("t", "psi", "b")}
 
 
+def _bang_bang_section(args, weight: float, params: SwimmerParams) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
+    grid = sweep_bang_bang(weight, args.phases, centres=np.linspace(0.0, 0.1, 11), periods=args.periods, params=params)
+    print(f"bang-bang with phase: best {grid['best']} (phase grid {grid['phase_resolution']:.3f} rad)")
+    report = {
+        "best": grid["best"],
+        "phase_resolution": grid["phase_resolution"],
+        "grid_points": len(grid["phase"]),
+        "wall_clock_s": grid["wall_clock_s"],
+    }
+    return report, _gait_trace("bangbang", grid["best"], params, args.periods)
+
+
 def run_optimize_command(args) -> int:
     weight = 0.0 if args.objective == "speed" else (DEFAULT_ENERGY_COST_WEIGHT if args.weight is None else args.weight)
     if args.coarse:
@@ -55,17 +67,7 @@ def run_optimize_command(args) -> int:
     }
     traces = {}
     if args.family in ("bangbang", "all"):
-        grid = sweep_bang_bang(
-            weight, args.phases, centres=np.linspace(0.0, 0.1, 11), periods=args.periods, params=params
-        )
-        report["bangbang"] = {
-            "best": grid["best"],
-            "phase_resolution": grid["phase_resolution"],
-            "grid_points": len(grid["phase"]),
-            "wall_clock_s": grid["wall_clock_s"],
-        }
-        traces["bang-bang (phased)"] = _gait_trace("bangbang", grid["best"], params, args.periods)
-        print(f"bang-bang with phase: best {grid['best']} (phase grid {grid['phase_resolution']:.3f} rad)")
+        report["bangbang"], traces["bang-bang (phased)"] = _bang_bang_section(args, weight, params)
     if args.family in ("fourier", "all"):
         result = optimize_fourier(
             weight, args.harmonics, args.restarts, args.maxiter, args.popsize, periods=args.periods, params=params

@@ -26,7 +26,9 @@ from . import integrate as kernel
 from .batch import DEFAULT_RESET_NOISE
 from .core import DEFAULT_STEPS_PER_PERIOD, StepOutput, SwimmerCore
 from .params import SwimmerParams
-from .quantities import INFO_QUANTITIES, KERNEL_MEANS
+from .quantities import INFO_KEYS, INFO_QUANTITIES, KERNEL_MEANS
+
+INFO_BY_NAME = {q.name: q for q in INFO_QUANTITIES}
 
 
 @dataclass
@@ -60,6 +62,9 @@ class Gait(Protocol):
 # what a run records at each step: the state at the end of the step, then every quantity of the table
 RECORDED = ("u", "b", "bdot", "on_hull", *(q.name for q in INFO_QUANTITIES), "mean_speed", "elapsed")
 BOOLEAN = ("on_hull", "hull_contact")
+# what ``record="window"`` keeps: the fields swimmer_env.metrics reads (a sweep of 10,000 swimmers
+# would otherwise hold every quantity of the table for every step of its window)
+WINDOW_FIELDS = ("b", "x", "mean_speed", "power_in", "power_in_positive", "power_tow")
 
 
 def steady_window(steps: int, period_steps: int) -> slice:
@@ -127,17 +132,30 @@ def _step(core: SwimmerCore, gait: Any, swimmers: Swimmers) -> StepOutput:
 
 
 def _record(records: dict[str, np.ndarray], row: int, core: SwimmerCore, out: StepOutput) -> None:
-    state = core.batch.state
-    records["u"][row], records["b"][row], records["bdot"][row] = (
-        state[:, kernel.U],
-        state[:, kernel.B],
-        state[:, kernel.BDOT],
-    )
-    records["on_hull"][row] = core.batch.contact
-    for q in INFO_QUANTITIES:
-        records[q.name][row] = out.values(q)
-    records["mean_speed"][row] = out.quantities.mean_speed
-    records["elapsed"][row] = out.quantities.elapsed
+    state, kernel_means = core.batch.state, out.quantities
+    sources = {
+        "u": state[:, kernel.U],
+        "b": state[:, kernel.B],
+        "bdot": state[:, kernel.BDOT],
+        "on_hull": core.batch.contact,
+    }
+    for name, values in records.items():
+        if name in sources:
+            values[row] = sources[name]
+        elif name in INFO_KEYS:
+            values[row] = out.values(INFO_BY_NAME[name])
+        else:  # the kernel's bookkeeping columns (mean_speed, elapsed)
+            values[row] = getattr(kernel_means, name)
+
+
+def _seed_list(params, seeds, num_swimmers: int | None) -> list[int]:
+    """One seed per swimmer; N from num_swimmers, the params list or the seeds."""
+    n = num_swimmers or (len(params) if isinstance(params, (list, tuple)) else None)
+    n = n or (1 if isinstance(seeds, (int, np.integer)) else len(seeds))
+    seed_list = [int(seeds)] * n if isinstance(seeds, (int, np.integer)) else [int(s) for s in seeds]
+    if len(seed_list) != n:
+        raise ValueError(f"{len(seed_list)} seeds for {n} swimmers")
+    return seed_list
 
 
 def run_gait(
@@ -163,12 +181,9 @@ def run_gait(
     "noise": noise})`` would). ``initial_state`` (N, 4) replaces that start exactly. The control interval
     is 2 pi / omega_n / steps_per_period unless ``control_interval`` is given; the steady window counts
     periods of ``period_steps`` steps (default ``steps_per_period``). ``record="window"`` keeps only the
-    steady window's rows, ``"all"`` every step's."""
-    n = num_swimmers or (len(params) if isinstance(params, (list, tuple)) else None)
-    n = n or (1 if isinstance(seeds, (int, np.integer)) else len(seeds))
-    seed_list = [int(seeds)] * n if isinstance(seeds, (int, np.integer)) else [int(s) for s in seeds]
-    if len(seed_list) != n:
-        raise ValueError(f"{len(seed_list)} seeds for {n} swimmers")
+    steady window's rows of WINDOW_FIELDS, ``"all"`` every step's row of every field."""
+    seed_list = _seed_list(params, seeds, num_swimmers)
+    n = len(seed_list)
     core = SwimmerCore(
         n, steps_per_period=steps_per_period, substeps=substeps, params=params, control_interval=control_interval
     )
@@ -177,7 +192,8 @@ def run_gait(
         core.batch.state[:] = np.asarray(initial_state, dtype=float).reshape(n, 4)
     period_steps = period_steps or steps_per_period
     first = 0 if record == "all" else steady_window(steps, period_steps).start
-    records = {name: np.zeros((steps - first, n), dtype=bool if name in BOOLEAN else float) for name in RECORDED}
+    names = RECORDED if record == "all" else WINDOW_FIELDS
+    records = {name: np.zeros((steps - first, n), dtype=bool if name in BOOLEAN else float) for name in names}
     start_state = core.batch.state.copy()
     stopped_at = np.full(n, math.inf)
     natural_frequency = np.array([p.natural_frequency for p in core.params])
