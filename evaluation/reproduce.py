@@ -21,7 +21,7 @@ from swimmer_env.runner import Run, run_gait
 
 from .reproduce_claims import paper_claims
 
-ESCAPE_DURATION = 8.0  # time units (5.1 s for the paper's vehicle)
+ESCAPE_SECONDS = 8.0 / 1.57125  # the escape's duration, 5.09 s: 8 time units of the printed model's calibration
 ESCAPE_SAMPLE = 0.005  # time units per recorded step (2 RK4 sub-steps each)
 DEFAULT_RATIOS = tuple(np.round(np.arange(0.5, 2.0001, 0.1), 2))
 COARSE_RATIOS = (0.5, 1.0, 1.5, 2.0)
@@ -44,8 +44,13 @@ def with_start(run: Run, name: str) -> np.ndarray:
     return np.concatenate([[start[name]], run[name][:, 0]])
 
 
+def _escape_duration(params: SwimmerParams) -> float:
+    """The same duration in seconds for every model (each model's own time unit)."""
+    return ESCAPE_SECONDS * params.natural_frequency_rad_s
+
+
 def _escape_run(params: SwimmerParams) -> Run:
-    steps = round(ESCAPE_DURATION / ESCAPE_SAMPLE)
+    steps = round(_escape_duration(params) / ESCAPE_SAMPLE)
     return run_gait(
         ZeroPolicy(),
         params,
@@ -63,7 +68,7 @@ def escape(params: SwimmerParams) -> tuple[dict[str, Any], Run]:
     run = _escape_run(params)
     left = math.isfinite(run.stopped_at[0])
     t, u, b = (with_start(run, name) for name in ("t", "u", "b"))
-    n_valid = int(np.searchsorted(t, run.stopped_at[0] if left else ESCAPE_DURATION, side="right"))
+    n_valid = int(np.searchsorted(t, run.stopped_at[0] if left else _escape_duration(params), side="right"))
     jet, added, drag = (run[name][: n_valid - 1, 0] for name in ("thrust_jet", "force_added_mass", "force_drag"))
     jetting = jet > 1e-3 * jet.max()
     ratio = added[jetting] / jet[jetting]

@@ -55,8 +55,7 @@ def inertia_claims() -> list[Claim]:
 
 def escape_claims(hull_on: dict[str, Any], hull_off: dict[str, Any]) -> list[Claim]:
     note_share = (
-        "the ratio 9 a_e u / (32 pi abs(bdot)) of eqs. 5-6 grows as the body speeds up; the hull stops the jet "
-        "before it grows further, while hull off the jet goes on past b0"
+        "the ratio 9 a_e u / (32 pi abs(bdot)) of eqs. 5-6 grows as the body speeds up and as the outflow slows"
     )
     share = "escape: peak added-mass-variation force / jet force"
     return [
