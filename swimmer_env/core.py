@@ -190,12 +190,14 @@ class StepOutput:
         envs' infos; the swimmers not ``stepped`` were reset this step and carry the reset info."""
         infos: dict[str, Any] = {}
         everyone = np.ones(len(stepped), dtype=bool)
+        any_stepped, all_stepped = bool(stepped.any()), bool(stepped.all())
         for q in INFO_QUANTITIES:
-            if not (q.at_reset or stepped.any()):
+            if not (q.at_reset or any_stepped):
                 continue
             values = self.values(q)
             resting = False if q.source == "flag" else 0.0
-            infos[q.name] = np.where(stepped, values, resting)  # the reset swimmers: their reset info
+            # the reset swimmers carry their reset info
+            infos[q.name] = values.copy() if all_stepped else np.where(stepped, values, resting)
             infos[f"_{q.name}"] = everyone.copy() if q.at_reset else stepped.copy()
         ended = self.terminated & stepped
         if ended.any():
