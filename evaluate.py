@@ -200,7 +200,7 @@ def _periods_argument(parser: argparse.ArgumentParser) -> None:
 
 def _optimize_parsers(sub) -> None:
     opt = sub.add_parser("optimize", help="direct optimization of the excitation (no RL)")
-    opt.add_argument("--family", choices=["fourier", "bangbang", "all"], default="all")
+    opt.add_argument("--family", choices=["fourier", "piecewise", "bangbang", "all"], default="all")
     opt.add_argument("--objective", choices=["speed", "weighted"], default="speed")
     opt.add_argument("--weight", type=float, default=None, help="energy weight of 'weighted' (default: the env's)")
     opt.add_argument("--harmonics", type=int, default=3)

@@ -165,3 +165,23 @@ class FourierGait(Gait):
         for k in range(1, harmonics + 1):
             value += z[:, 1 + k] * np.cos(k * phase) + z[:, 1 + harmonics + k] * np.sin(k * phase)
         return np.clip(value, -1.0, 1.0)
+
+
+class PiecewiseGait(Gait):
+    """Open-loop periodic piecewise-constant psi / psi_max: K equal segments of the period 2 pi / w,
+    w = ratio omega_n, each held at its own level; one row of ``z`` = [ratio, v1..vK] per swimmer (or
+    one for all), levels clipped to [-1, 1]."""
+
+    uses_time = True
+
+    def __init__(self, z: Any) -> None:
+        self.z = np.atleast_2d(np.asarray(z, dtype=float))
+        if self.z.shape[1] < 3:
+            raise ValueError(f"z must have K + 1 >= 3 columns [ratio, v1..vK], got shape {self.z.shape}")
+
+    def actions(self, swimmers: Swimmers) -> np.ndarray:
+        segments = self.z.shape[1] - 1
+        cycle = self.z[:, 0] * swimmers.natural_frequency * swimmers.time / (2.0 * np.pi)
+        index = np.minimum((np.mod(cycle, 1.0) * segments).astype(int), segments - 1)
+        levels = self.z[:, 1:] if len(self.z) > 1 else np.broadcast_to(self.z[:, 1:], (len(swimmers.time), segments))
+        return np.clip(levels[np.arange(len(index)), index], -1.0, 1.0)

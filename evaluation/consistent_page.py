@@ -15,6 +15,7 @@ python scripts/train_benchmark.py --configs consistent_ppo_speed consistent_ppo_
 python scripts/train_benchmark.py --energy-weights 20,40,100,150,250 --base consistent_ppo_efficiency
 python evaluate.py compare trained/consistent_{ppo,sac}_{speed,efficiency}/seed{0,1,2} --episodes 5 --periods 64 --out docs/consistent/benchmark
 python evaluate.py optimize --model consistent --harmonics 4 --restarts 4 --maxiter 80 --popsize 12 --phases 144 --periods 64 --out docs/consistent/optimize_speed
+python evaluate.py optimize --model consistent --family piecewise --restarts 4 --maxiter 80 --periods 64 --out docs/consistent/optimize_piecewise
 python evaluate.py pareto --model consistent trained/consistent_ppo_speed/seed{0,1,2} trained/consistent_ppo_efficiency*/seed{0,1,2} --periods 64 --out docs/consistent/pareto
 python evaluate.py consistent --out docs/consistent     # this page
 ```"""
@@ -73,7 +74,13 @@ def page(claims: list[Claim], facts: dict[str, Any], root: Path, printed_benchma
         "",
         f"Open-loop Fourier (K = {fourier['harmonics']}, period free): mean u {_fmt(fourier['mean_speed'])} at w = "
         f"{_fmt(fourier['frequency_ratio'])} omega_n, COT {_fmt(fourier['cost_of_transport'])}, eta {_fmt(fourier['efficiency_eta'])};",
-        f"phased bang-bang grid best: mean u {_fmt(facts['optimize']['bangbang']['best']['mean_speed'])}.",
+        f"phased bang-bang grid best: mean u {_fmt(facts['optimize']['bangbang']['best']['mean_speed'])}"
+        + (
+            f"; open-loop piecewise-constant (K = {facts['optimize']['piecewise']['segments']} levels, period free): mean u "
+            f"{_fmt(facts['optimize']['piecewise']['mean_speed'])} at w = {_fmt(facts['optimize']['piecewise']['frequency_ratio'])} omega_n."
+            if "piecewise" in facts["optimize"]
+            else "."
+        ),
         "",
         f"![best direct gaits]({folder}/optimize_speed/best_gaits.png)",
         "",

@@ -146,9 +146,16 @@ def consistent_claims(root: Path) -> tuple[list[Claim], dict[str, Any]]:
     pareto = _load(root / "pareto" / "pareto.json")
     summary = _load(root / "pareto" / "pareto_summary.json")
     optimize = _load(root / "optimize_speed" / "optimize.json")
-    best_direct = max(
-        optimize["fourier"]["mean_speed"], optimize["bangbang"]["best"]["mean_speed"], summary["best_direct_speed"]
-    )
+    direct = [
+        optimize["fourier"]["mean_speed"],
+        optimize["bangbang"]["best"]["mean_speed"],
+        summary["best_direct_speed"],
+    ]
+    piecewise_path = root / "optimize_piecewise" / "optimize.json"
+    if piecewise_path.is_file():  # the open-loop piecewise-constant family
+        optimize["piecewise"] = _load(piecewise_path)["piecewise"]
+        direct.append(optimize["piecewise"]["mean_speed"])
+    best_direct = max(direct)
     eta_claims, eta_where = _eta_claims(compare, pareto)
     front = above(
         "front",

@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 from scipy.optimize import differential_evolution, minimize
 
-from agents.baselines import BangBangPolicy, FourierGait
+from agents.baselines import BangBangPolicy, FourierGait, PiecewiseGait
 from swimmer_env.core import DEFAULT_STEPS_PER_PERIOD
 from swimmer_env.metrics import SteadyMetrics, measure
 from swimmer_env.params import SwimmerParams
@@ -60,13 +60,11 @@ class FourierResult:
     wall_clock_s: float = 0.0
 
 
-def _restarts(batch_loss, bounds, restarts: int, maxiter: int, popsize: int, seed: int, coefficient_bound: float):
+def _restarts(batch_loss, bounds, restarts: int, maxiter: int, popsize: int, seed: int, x0: np.ndarray):
     """Differential evolution from several seeds, each population evaluated as one batch of swimmers and
-    started from a cosine at omega_n (x0) among random members."""
+    started from ``x0`` (a gait like the cosine at omega_n) among random members."""
     runs = []
     for r in range(restarts):
-        x0 = np.zeros(len(bounds))
-        x0[0], x0[2] = 1.0, min(1.0, coefficient_bound)
         result = differential_evolution(
             batch_loss,
             bounds,
@@ -127,7 +125,9 @@ def optimize_fourier(
         values = objective_values(evaluate_fourier(z, params, periods, seed), weight)
         return -np.where(np.isfinite(values), values, -1e3)
 
-    runs = _restarts(batch_loss, bounds, restarts, maxiter, popsize, seed, coefficient_bound)
+    x0 = np.zeros(len(bounds))
+    x0[0], x0[2] = 1.0, min(1.0, coefficient_bound)  # the cosine at omega_n
+    runs = _restarts(batch_loss, bounds, restarts, maxiter, popsize, seed, x0)
     best_run = max(runs, key=lambda run: run["objective"])
     best, polished = _polish(batch_loss, bounds, best_run["x"], polish_iterations)
     metrics = evaluate_fourier(best, params, periods, seed)
@@ -192,5 +192,42 @@ def sweep_bang_bang(
             **_means_dict(metrics, best),
         },
         "phase_resolution": float(2 * math.pi / phases),
+        "wall_clock_s": time.perf_counter() - start,
+    }
+
+
+def optimize_piecewise(
+    weight: float = 0.0,
+    segments: int = 12,
+    restarts: int = 2,
+    maxiter: int = 40,
+    popsize: int = 8,
+    periods: int = 32,
+    seed: int = 0,
+    params: SwimmerParams | None = None,
+) -> dict[str, Any]:
+    """The open-loop piecewise-constant family (K levels over a period of free length), by batched
+    differential evolution from a square wave at omega_n; no polish (the objective is flat within a
+    control step's hold)."""
+    params = params or SwimmerParams()
+    bounds = [RATIO_BOUNDS] + [(-1.0, 1.0)] * segments
+    start = time.perf_counter()
+
+    def batch_loss(population: np.ndarray) -> np.ndarray:  # (D, S) -> (S,)
+        z = population.T
+        values = objective_values(measure_gaits(PiecewiseGait(z), params, len(z), periods, seed), weight)
+        return -np.where(np.isfinite(values), values, -1e3)
+
+    x0 = np.concatenate([[1.0], np.where(np.arange(segments) < segments // 2, 1.0, -1.0)])
+    runs = _restarts(batch_loss, bounds, restarts, maxiter, popsize, seed, x0)
+    best = max(runs, key=lambda run: run["objective"])
+    metrics = measure_gaits(PiecewiseGait(best["x"]), params, 1, periods, seed)
+    return {
+        "segments": segments,
+        "best_x": best["x"],
+        "frequency_ratio": best["x"][0],
+        "objective": best["objective"],
+        **_means_dict(metrics, 0),
+        "restarts": runs,
         "wall_clock_s": time.perf_counter() - start,
     }

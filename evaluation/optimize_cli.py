@@ -9,12 +9,12 @@ from typing import Any
 
 import numpy as np
 
-from agents.baselines import BangBangPolicy, FourierGait
+from agents.baselines import BangBangPolicy, FourierGait, PiecewiseGait
 from swimmer_env.core import DEFAULT_ENERGY_COST_WEIGHT, DEFAULT_STEPS_PER_PERIOD
 from swimmer_env.params import SwimmerParams
 from swimmer_env.runner import run_gait
 
-from .optimize import optimize_fourier, sweep_bang_bang
+from .optimize import optimize_fourier, optimize_piecewise, sweep_bang_bang
 from .pareto import (
     bang_bang_family,
     cosine_family,
@@ -30,6 +30,8 @@ def _gait_trace(kind: str, spec: dict[str, Any], params: SwimmerParams, periods:
     """psi and b over a run of the best gait (the shared batch runner with one swimmer, recorded)."""
     if kind == "bangbang":
         gait = BangBangPolicy(spec["amplitude"], spec["phase"], spec["centre"])
+    elif kind == "piecewise":
+        gait = PiecewiseGait(spec["x"])
     else:
         gait = FourierGait(spec["x"])
     run = run_gait(gait, params, 0, periods * DEFAULT_STEPS_PER_PERIOD, record="all")
@@ -46,6 +48,51 @@ def _bang_bang_section(args, weight: float, params: SwimmerParams) -> tuple[dict
         "wall_clock_s": grid["wall_clock_s"],
     }
     return report, _gait_trace("bangbang", grid["best"], params, args.periods)
+
+
+def _piecewise_section(args, weight: float, params: SwimmerParams) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
+    restarts, maxiter = max(1, args.restarts // 2), max(1, args.maxiter // 2)
+    report = optimize_piecewise(weight, restarts=restarts, maxiter=maxiter, periods=args.periods, params=params)
+    print(f"open-loop piecewise-constant (K={report['segments']}): mean u {report['mean_speed']:.5f}")
+    return report, _gait_trace("piecewise", {"x": report["best_x"]}, params, args.periods)
+
+
+def _fourier_section(args, weight: float, params: SwimmerParams) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
+    result = optimize_fourier(
+        weight, args.harmonics, args.restarts, args.maxiter, args.popsize, periods=args.periods, params=params
+    )
+    restarts = [round(r["objective"], 5) for r in result.restarts]
+    print(
+        f"open-loop Fourier (K={args.harmonics}): objective {result.objective:.5f}, {result.means}, restarts {restarts}"
+    )
+    report = {
+        "harmonics": args.harmonics,
+        "best_x": result.best.tolist(),
+        "frequency_ratio": float(result.best[0]),
+        "objective": result.objective,
+        **result.means,
+        "restarts": result.restarts,
+        "polish": result.polish,
+        "evaluations": result.evaluations,
+        "wall_clock_s": result.wall_clock_s,
+    }
+    return report, _gait_trace("fourier", {"x": result.best.tolist()}, params, args.periods)
+
+
+def _plot_best_gaits(
+    path: Path, traces: dict[str, dict[str, np.ndarray]], objective: str, params: SwimmerParams
+) -> None:
+    fig, axes = plt.subplots(2, 1, figsize=(9, 5.5), sharex=True)
+    for name, trace in traces.items():
+        last = slice(len(trace["t"]) - 32, None)
+        periods = (trace["t"][last] - trace["t"][last][0]) / (2 * np.pi)
+        axes[0].step(periods, trace["psi"][last], where="post", label=name)
+        axes[1].plot(periods, trace["b"][last], label=name)
+    axes[0].set(ylabel="psi / psi_max", title=f"Best gaits, objective '{objective}' (last two natural periods)")
+    axes[1].set(xlabel="time [natural periods]", ylabel="b = B / L")
+    axes[1].axhline(params.b0, color="k", ls=":", lw=0.8)
+    axes[0].legend(fontsize=8)
+    save(fig, path)
 
 
 def run_optimize_command(args) -> int:
@@ -68,37 +115,12 @@ def run_optimize_command(args) -> int:
     traces = {}
     if args.family in ("bangbang", "all"):
         report["bangbang"], traces["bang-bang (phased)"] = _bang_bang_section(args, weight, params)
+    if args.family in ("piecewise", "all"):
+        report["piecewise"], traces["open-loop piecewise-constant"] = _piecewise_section(args, weight, params)
     if args.family in ("fourier", "all"):
-        result = optimize_fourier(
-            weight, args.harmonics, args.restarts, args.maxiter, args.popsize, periods=args.periods, params=params
-        )
-        report["fourier"] = {
-            "harmonics": args.harmonics,
-            "best_x": result.best.tolist(),
-            "frequency_ratio": float(result.best[0]),
-            "objective": result.objective,
-            **result.means,
-            "restarts": result.restarts,
-            "polish": result.polish,
-            "evaluations": result.evaluations,
-            "wall_clock_s": result.wall_clock_s,
-        }
-        traces["open-loop Fourier"] = _gait_trace("fourier", {"x": result.best.tolist()}, params, args.periods)
-        print(
-            f"open-loop Fourier (K={args.harmonics}): objective {result.objective:.5f}, {result.means}, restarts {[round(r['objective'], 5) for r in result.restarts]}"
-        )
+        report["fourier"], traces["open-loop Fourier"] = _fourier_section(args, weight, params)
     (out / "optimize.json").write_text(json.dumps(report, indent=2, default=lambda v: None))
-    fig, axes = plt.subplots(2, 1, figsize=(9, 5.5), sharex=True)
-    for name, trace in traces.items():
-        last = slice(len(trace["t"]) - 32, None)
-        periods = (trace["t"][last] - trace["t"][last][0]) / (2 * np.pi)
-        axes[0].step(periods, trace["psi"][last], where="post", label=name)
-        axes[1].plot(periods, trace["b"][last], label=name)
-    axes[0].set(ylabel="psi / psi_max", title=f"Best gaits, objective '{args.objective}' (last two natural periods)")
-    axes[1].set(xlabel="time [natural periods]", ylabel="b = B / L")
-    axes[1].axhline(SwimmerParams().b0, color="k", ls=":", lw=0.8)
-    axes[0].legend(fontsize=8)
-    save(fig, out / "best_gaits.png")
+    _plot_best_gaits(out / "best_gaits.png", traces, args.objective, params)
     print(f"wrote {out}/optimize.json and best_gaits.png")
     return 0
 

@@ -4,7 +4,7 @@ import gymnasium as gym
 import numpy as np
 import pytest
 
-from agents.baselines import BangBangPolicy, CosinePolicy, FourierGait, ZeroPolicy
+from agents.baselines import BangBangPolicy, CosinePolicy, FourierGait, PiecewiseGait, ZeroPolicy
 from swimmer_env import SwimmerParams
 from swimmer_env.metrics import measure
 from swimmer_env.runner import Swimmers, run_gait
@@ -129,3 +129,11 @@ def test_bad_baseline_arguments():
         CosinePolicy(amplitude=1.5)
     with pytest.raises(ValueError, match="amplitude"):
         BangBangPolicy(amplitude=float("nan"))
+
+
+def test_piecewise_gait_holds_its_levels_over_the_period():
+    view = Swimmers.from_observations(np.zeros((6, 3), np.float32), np.array([0.0, 1.0, 3.0, 3.2, 6.0, 7.0]), 0.2, 1.0)
+    # two levels over a period 2 pi: +1 on [0, pi), -0.5 on [pi, 2 pi); 3.2 and 6.0 are in the second half
+    np.testing.assert_array_equal(PiecewiseGait([1.0, 1.0, -0.5]).actions(view), [1.0, 1.0, 1.0, -0.5, -0.5, 1.0])
+    with pytest.raises(ValueError, match="K \\+ 1"):
+        PiecewiseGait([1.0, 0.5])
