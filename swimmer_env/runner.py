@@ -26,7 +26,7 @@ from . import integrate as kernel
 from .batch import DEFAULT_RESET_NOISE
 from .core import DEFAULT_STEPS_PER_PERIOD, StepOutput, SwimmerCore
 from .params import SwimmerParams
-from .quantities import INFO_KEYS, INFO_QUANTITIES, KERNEL_MEANS
+from .quantities import INFO_KEYS, INFO_QUANTITIES
 
 INFO_BY_NAME = {q.name: q for q in INFO_QUANTITIES}
 
@@ -104,10 +104,6 @@ class Run:
         """The steady window as a slice of the recorded rows."""
         window = steady_window(self.steps, self.period_steps)
         return slice(window.start - self.first_step, window.stop - self.first_step)
-
-    def means_array(self) -> np.ndarray:
-        """(N, recorded steps, N_MEANS): the kernel's means in its column order."""
-        return np.stack([self.records[q.name].T for q in KERNEL_MEANS], axis=2)
 
 
 def _swimmers(core: SwimmerCore, natural_frequency: np.ndarray, b0: np.ndarray) -> Swimmers:
