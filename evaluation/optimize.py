@@ -60,11 +60,27 @@ class FourierResult:
     wall_clock_s: float = 0.0
 
 
-def _restarts(batch_loss, bounds, restarts: int, maxiter: int, popsize: int, seed: int, x0: np.ndarray):
+def _restarts(
+    batch_loss,
+    bounds,
+    restarts: int,
+    maxiter: int,
+    popsize: int,
+    seed: int,
+    x0: np.ndarray,
+    seeded: np.ndarray | None = None,
+):
     """Differential evolution from several seeds, each population evaluated as one batch of swimmers and
-    started from ``x0`` (a gait like the cosine at omega_n) among random members."""
+    started from ``x0`` (a gait like the cosine at omega_n) among random members; ``seeded`` rows (known
+    gaits, such as square waves) replace the first random members."""
     runs = []
     for r in range(restarts):
+        init = "latinhypercube"
+        if seeded is not None:
+            rng = np.random.default_rng(seed + 1000 * (r + 1))
+            low, high = np.array(bounds).T
+            init = rng.uniform(low, high, size=(popsize * len(bounds), len(bounds)))
+            init[: len(seeded)] = seeded[: len(init)]
         result = differential_evolution(
             batch_loss,
             bounds,
@@ -75,6 +91,7 @@ def _restarts(batch_loss, bounds, restarts: int, maxiter: int, popsize: int, see
             seed=seed + 1000 * (r + 1),
             polish=False,
             x0=x0,
+            init=init,
             tol=1e-4,
         )
         runs.append(
@@ -219,7 +236,14 @@ def optimize_piecewise(
         return -np.where(np.isfinite(values), values, -1e3)
 
     x0 = np.concatenate([[1.0], np.where(np.arange(segments) < segments // 2, 1.0, -1.0)])
-    runs = _restarts(batch_loss, bounds, restarts, maxiter, popsize, seed, x0)
+    # square waves over a grid of frequencies and duty cycles seed the population (random 12-level
+    # gaits are poor, and DE alone did not find the square waves from them in 40 generations)
+    squares = [
+        np.concatenate([[ratio], np.where(np.arange(segments) < duty, 1.0, -1.0)])
+        for ratio in np.linspace(0.6, 2.0, 8)
+        for duty in range(2, segments - 1, 2)
+    ]
+    runs = _restarts(batch_loss, bounds, restarts, maxiter, popsize, seed, x0, np.array(squares))
     best = max(runs, key=lambda run: run["objective"])
     metrics = measure_gaits(PiecewiseGait(best["x"]), params, 1, periods, seed)
     return {
