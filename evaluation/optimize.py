@@ -44,6 +44,20 @@ def measure_gaits(gait, params: SwimmerParams, n: int, periods: int, seed: int) 
     return measure(gait, params, [seed] * n, periods * DEFAULT_STEPS_PER_PERIOD)
 
 
+def population_loss(gait_class, weight: float, params: SwimmerParams, periods: int, seed: int, count=None):
+    """The loss differential evolution minimizes: a (D, S) population of gait rows -> (S,) negated
+    objectives, every member a swimmer of one batch (a gait that left the valid range scores -1e3)."""
+
+    def batch_loss(population: np.ndarray) -> np.ndarray:
+        z = population.T
+        if count is not None:
+            count["n"] += len(z)
+        values = objective_values(measure_gaits(gait_class(z), params, len(z), periods, seed), weight)
+        return -np.where(np.isfinite(values), values, -1e3)
+
+    return batch_loss
+
+
 def evaluate_fourier(z: np.ndarray, params: SwimmerParams, periods: int, seed: int) -> SteadyMetrics:
     z = np.atleast_2d(z)
     return measure_gaits(FourierGait(z), params, len(z), periods, seed)
@@ -136,11 +150,7 @@ def optimize_fourier(
     count = {"n": 0}
     start = time.perf_counter()
 
-    def batch_loss(population: np.ndarray) -> np.ndarray:  # (D, S) -> (S,)
-        z = population.T
-        count["n"] += len(z)
-        values = objective_values(evaluate_fourier(z, params, periods, seed), weight)
-        return -np.where(np.isfinite(values), values, -1e3)
+    batch_loss = population_loss(FourierGait, weight, params, periods, seed, count)
 
     x0 = np.zeros(len(bounds))
     x0[0], x0[2] = 1.0, min(1.0, coefficient_bound)  # the cosine at omega_n
@@ -230,10 +240,7 @@ def optimize_piecewise(
     bounds = [RATIO_BOUNDS] + [(-1.0, 1.0)] * segments
     start = time.perf_counter()
 
-    def batch_loss(population: np.ndarray) -> np.ndarray:  # (D, S) -> (S,)
-        z = population.T
-        values = objective_values(measure_gaits(PiecewiseGait(z), params, len(z), periods, seed), weight)
-        return -np.where(np.isfinite(values), values, -1e3)
+    batch_loss = population_loss(PiecewiseGait, weight, params, periods, seed)
 
     x0 = np.concatenate([[1.0], np.where(np.arange(segments) < segments // 2, 1.0, -1.0)])
     # square waves over a grid of frequencies and duty cycles seed the population (random 12-level

@@ -81,7 +81,6 @@ STEP_QUANTITIES: tuple[StepQuantity, ...] = (
 )
 INFO_QUANTITIES: tuple[StepQuantity, ...] = tuple(q for q in STEP_QUANTITIES if q.in_info)
 INFO_KEYS: tuple[str, ...] = tuple(q.name for q in INFO_QUANTITIES)
-RESET_KEYS: tuple[str, ...] = tuple(q.name for q in INFO_QUANTITIES if q.at_reset)
 
 
 def info_keys_markdown() -> str:

@@ -17,7 +17,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any, Protocol
+from typing import Any
 
 import numpy as np
 from gymnasium.utils import seeding
@@ -53,10 +53,6 @@ class Swimmers:
         b, bdot = obs[:, 1].astype(np.float64), obs[:, 2].astype(np.float64)
         full = (np.full(n, b0, float), np.full(n, natural_frequency, float), np.full(n, psi_max, float))
         return cls(obs, b, bdot, np.asarray(time, float), *full)
-
-
-class Gait(Protocol):
-    def actions(self, swimmers: Swimmers) -> np.ndarray: ...
 
 
 # what a run records at each step: the state at the end of the step, then every quantity of the table
