@@ -2,7 +2,7 @@
 """Train a Stable-Baselines3 agent on SizeChangingSwimmer-v0 from a YAML config.
 
     python train.py --config configs/ppo_speed.yaml [--seed N] [--timesteps N] [--out runs/NAME]
-                    [--set hyperparams.learning_rate=1e-4 ...] [--no-progress]
+                    [--set hyperparams.learning_rate=1e-4 ...] [--no-progress] [--stop-at F [--stop-every K]]
     python train.py --resume runs/NAME [--timesteps N]
     python train.py sweep --config CONFIG --search configs/search/ppo.yaml --trials N [--storage URL] [--study NAME] [--n-jobs K]
     python train.py seeds --config CONFIG --seeds 0-9 [--storage URL]
@@ -10,6 +10,9 @@
 The run directory receives model.zip, vecnormalize.pkl (when the config normalizes), config.yaml
 (resolved, overrides included), best_model.zip and eval/evaluations.npz (EvalCallback),
 checkpoints/, monitor/ and tb/ (TensorBoard). Ctrl-C saves the model and statistics and exits cleanly.
+With --stop-at F, training ends once the deterministic policy's steady speed reaches F times the best
+direct speed committed for the vehicle (docs/**/optimize.json), checked every K env steps by one batched
+rollout; stop.json records the target and every check.
 """
 
 from __future__ import annotations
@@ -32,7 +35,35 @@ def _parse(argv: list[str]) -> argparse.Namespace:
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="override a config key")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.add_argument("--verbose", type=int, default=0)
+    _stop_arguments(parser)
     return parser.parse_args(argv)
+
+
+def _stop_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--stop-at",
+        type=float,
+        metavar="F",
+        help="stop when the deterministic policy's steady speed reaches F x the vehicle's best direct speed",
+    )
+    parser.add_argument(
+        "--stop-every",
+        type=int,
+        metavar="K",
+        help="env steps between --stop-at checks (default: the config's eval.stop_every, else eval.freq)",
+    )
+
+
+def _stop_target(config: dict, args: argparse.Namespace):
+    """The --stop-at target for the config's vehicle, or None; ValueError for a bad one."""
+    if args.stop_at is None:
+        if args.stop_every is not None:
+            raise ValueError("--stop-every needs --stop-at")
+        return None
+    from agents.solve import stop_target
+
+    every = args.stop_every if args.stop_every is not None else config["eval"]["stop_every"] or config["eval"]["freq"]
+    return stop_target(config, args.stop_at, every)
 
 
 def _study_parser(command: str) -> argparse.ArgumentParser:
@@ -41,6 +72,19 @@ def _study_parser(command: str) -> argparse.ArgumentParser:
     if command == "sweep":
         parser.add_argument("--search", required=True, help="search space YAML (configs/search/*.yaml)")
         parser.add_argument("--trials", type=int, required=True, help="trials in the study (enqueued by its creator)")
+        parser.add_argument(
+            "--objective",
+            choices=["return", "time-to-solve"],
+            default="return",
+            help="maximize the last evaluation's mean return, or minimize the training time to --stop-at",
+        )
+        parser.add_argument("--stop-at", type=float, default=0.98, help="time-to-solve: the fraction of the optimum")
+        parser.add_argument(
+            "--stop-every", type=int, default=0, help="time-to-solve: steps between checks (0: eval.freq)"
+        )
+        parser.add_argument(
+            "--time-limit", type=float, default=60.0, help="time-to-solve: seconds before a trial gives up"
+        )
     else:
         parser.add_argument("--seeds", required=True, help="e.g. 0-9 or 1,3,5 (one trial per seed)")
     parser.add_argument("--storage", help="SQLAlchemy URL (default: sqlite:///<runs>/<study>/study.db)")
@@ -64,7 +108,14 @@ def _study_plan(command: str, args: argparse.Namespace):
     from agents.config import apply_overrides, load_config
     from agents.study import load_search_space, parse_seeds
 
-    load_config(args.config, args.set)  # validate the base config before anything runs
+    config = load_config(args.config, args.set)  # validate the base config before anything runs
+    if getattr(args, "objective", "return") == "time-to-solve":
+        from agents.solve import stop_target
+
+        if not args.time_limit > 0 or args.stop_every < 0:
+            raise ValueError("--time-limit must be > 0 and --stop-every >= 0")
+        every = args.stop_every or config["eval"]["stop_every"] or config["eval"]["freq"]
+        stop_target(config, args.stop_at, every, args.time_limit)
     raw = apply_overrides(yaml.safe_load(Path(args.config).read_text()), args.set)
     if command == "sweep":
         if args.trials < 1:
@@ -118,11 +169,55 @@ def _study_main(command: str, argv: list[str]) -> int:
     if args.n_jobs > 1:
         return _spawn_workers(command, argv, url, name, args.n_jobs)
     storage = make_storage(url, args.heartbeat, args.grace)
-    study, created = open_study(storage, name, enqueue, prune=command == "sweep")
+    objective = getattr(args, "objective", "return")
+    study, created = open_study(storage, name, enqueue, objective=objective, prune=command == "sweep")
     print(f"{'created' if created else 'joined'} study {name!r} on {url.split('@')[-1]}", flush=True)
-    ran = run_worker(study, trial_objective(raw, args.config, root, space, args.timesteps))
+    stop = None
+    if objective == "time-to-solve":
+        stop = {"fraction": args.stop_at, "every": args.stop_every, "time_limit_s": args.time_limit}
+    ran = run_worker(study, trial_objective(raw, args.config, root, space, args.timesteps, stop))
     print(f"worker done: ran {ran} trial(s)")
     return 0
+
+
+def _resume(args: argparse.Namespace) -> int:
+    """train.py --resume RUN_DIR: continue a run directory by --timesteps (default: up to its n_timesteps)."""
+    import json
+    import zipfile
+
+    from stable_baselines3 import PPO  # noqa: F401  (fail early if training extras are missing)
+
+    from agents.config import load_config
+    from agents.training import train
+
+    run_dir = Path(args.resume)
+    config = load_config(run_dir / "config.yaml", args.set)
+    stop = _stop_target(config, args)
+    with zipfile.ZipFile(run_dir / "model.zip") as archive:
+        done = int(json.loads(archive.read("data")).get("num_timesteps", 0))
+    remaining = args.timesteps if args.timesteps is not None else config["n_timesteps"] - done
+    if remaining <= 0:
+        print(f"{run_dir}: already trained {done} of {config['n_timesteps']} steps; pass --timesteps to go on")
+        return 0
+    seed = config["seeds"][0]
+    return train(config, run_dir, seed, remaining, not args.no_progress, args.verbose, resume=True, stop=stop).status
+
+
+def _fresh(args: argparse.Namespace) -> int:
+    """train.py --config CONFIG: a new run directory."""
+    from agents.config import load_config
+    from agents.training import train
+
+    config = load_config(args.config, args.set)
+    stop = _stop_target(config, args)
+    seed = args.seed if args.seed is not None else config["seeds"][0]
+    if seed < 0:
+        raise ValueError("--seed must be >= 0")
+    timesteps = args.timesteps if args.timesteps is not None else config["n_timesteps"]
+    if timesteps < 1:
+        raise ValueError("--timesteps must be >= 1")
+    out = Path(args.out) if args.out else Path("runs") / Path(args.config).stem / f"seed{seed}"
+    return train(config, out, seed, timesteps, not args.no_progress, args.verbose, stop=stop).status
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -130,41 +225,13 @@ def main(argv: list[str] | None = None) -> int:
     if argv and argv[0] in ("sweep", "seeds"):
         return _study_main(argv[0], argv[1:])
     args = _parse(argv)
-    from agents.config import ConfigError, load_config
-    from agents.training import train
+    from agents.config import ConfigError
 
     try:
-        if args.resume:
-            run_dir = Path(args.resume)
-            config = load_config(run_dir / "config.yaml", args.set)
-            import zipfile
-
-            from stable_baselines3 import PPO  # noqa: F401  (fail early if training extras are missing)
-
-            with zipfile.ZipFile(run_dir / "model.zip") as archive:
-                done = int(__import__("json").loads(archive.read("data")).get("num_timesteps", 0))
-            remaining = args.timesteps if args.timesteps is not None else config["n_timesteps"] - done
-            if remaining <= 0:
-                print(f"{run_dir}: already trained {done} of {config['n_timesteps']} steps; pass --timesteps to go on")
-                return 0
-            result = train(
-                config, run_dir, config["seeds"][0], remaining, not args.no_progress, args.verbose, resume=True
-            )
-            return result.status
-        config = load_config(args.config, args.set)
-    except (ConfigError, FileNotFoundError) as error:
+        return _resume(args) if args.resume else _fresh(args)
+    except (ConfigError, FileNotFoundError, ValueError) as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
-    seed = args.seed if args.seed is not None else config["seeds"][0]
-    if seed < 0:
-        print("error: --seed must be >= 0", file=sys.stderr)
-        return 2
-    timesteps = args.timesteps if args.timesteps is not None else config["n_timesteps"]
-    if timesteps < 1:
-        print("error: --timesteps must be >= 1", file=sys.stderr)
-        return 2
-    out = Path(args.out) if args.out else Path("runs") / Path(args.config).stem / f"seed{seed}"
-    return train(config, out, seed, timesteps, not args.no_progress, args.verbose).status
 
 
 if __name__ == "__main__":

@@ -13,7 +13,7 @@ Shape (one file per experiment; hyperparameters as Stable-Baselines3 takes them,
     policy: MlpPolicy
     policy_kwargs: {net_arch: [64, 64], activation_fn: tanh}
     hyperparams: {learning_rate: 3.0e-4, n_steps: 512, ...}   # keywords of PPO(...) / SAC(...)
-    eval: {freq: 10000, episodes: 5}                           # every `freq` total env steps
+    eval: {freq: 10000, episodes: 5, stop_every: 40960}        # every `freq` total env steps
     checkpoint_freq: 50000
     vec_env: native                # native (SwimmerVecEnv, the default) | dummy (DummyVecEnv over single envs)
 """
@@ -42,6 +42,7 @@ RANGES.update(
         "checkpoint_freq": (1, None, False, False),
         "freq": (1, None, False, False),
         "episodes": (1, None, False, False),
+        "stop_every": (1, None, False, False),
         "max_episode_steps": (1, None, False, False),
         "energy_cost_weight": (0.0, None, False, False),
         "steps_per_period": (2, None, False, False),
@@ -57,10 +58,12 @@ ENV_IDS = (
 
 @dataclass
 class EvalSchedule:
-    """``eval``: evaluate every ``freq`` total env steps on ``episodes`` episodes."""
+    """``eval``: evaluate every ``freq`` total env steps on ``episodes`` episodes (run side by side);
+    ``train.py --stop-at`` checks its target every ``stop_every`` env steps (default: ``freq``)."""
 
     freq: int = 10000
     episodes: int = 5
+    stop_every: int | None = None
 
 
 @dataclass

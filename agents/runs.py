@@ -29,7 +29,10 @@ def env_make_kwargs(config: dict[str, Any]) -> dict[str, Any]:
 
 
 def make_vec_env_from_config(config: dict[str, Any], n_envs: int, seed: int, monitor_dir: str | None = None):
-    """The (unnormalized) VecEnv a config asks for, with Monitor/VecMonitor episode statistics."""
+    """The (unnormalized) VecEnv a config asks for, with Monitor/VecMonitor episode statistics. The native
+    VecEnv gives the infos SB3 uses (``terminal_observation``, ``TimeLimit.truncated``,
+    ``termination_reason``), not the per-step physics table: building 20-key dicts for every env at every
+    step took a tenth of a fast PPO run's time."""
     from stable_baselines3.common.env_util import make_vec_env
     from stable_baselines3.common.vec_env import DummyVecEnv, VecMonitor
 
@@ -37,7 +40,7 @@ def make_vec_env_from_config(config: dict[str, Any], n_envs: int, seed: int, mon
     if config.get("vec_env", "dummy") == "native":
         from swimmer_env.vector import SwimmerVecEnv
 
-        venv = SwimmerVecEnv(n_envs, **kwargs)  # max_episode_steps defaults to the registration's (512)
+        venv = SwimmerVecEnv(n_envs, info_mode="minimal", **kwargs)  # max_episode_steps: the registration's (512)
         venv.seed(seed)
         filename = str(Path(monitor_dir) / "vec") if monitor_dir else None
         return VecMonitor(venv, filename=filename)

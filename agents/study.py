@@ -27,6 +27,11 @@ import yaml
 from .config import ConfigError, set_path, validate
 
 DISTRIBUTION_TYPES = ("float", "int", "categorical")
+# what a sweep optimizes: (direction, label); the objective is stored on the study for its report
+OBJECTIVES = {
+    "return": ("maximize", "mean eval return"),
+    "time-to-solve": ("minimize", "training seconds to the stop target"),
+}
 HEARTBEAT_INTERVAL = 10
 GRACE_PERIOD = 30
 MAX_RETRY = 3
@@ -126,12 +131,13 @@ def open_study(
     storage,
     name: str,
     enqueue: list[dict[str, Any]],
-    direction: str = "maximize",
+    objective: str = "return",
     seed: int | None = None,
     prune: bool = True,
 ):
     """Create the study and enqueue its trials, or load it if another worker made it. Hyperparameter
-    sweeps prune bad trials (median rule on the periodic evaluations); seed studies never prune."""
+    sweeps on the return prune bad trials (median rule on the periodic evaluations); time-to-solve sweeps
+    (bounded by their time limit instead) and seed studies never prune."""
     import os
 
     import optuna
@@ -140,7 +146,9 @@ def open_study(
     if seed is None:
         seed = (os.getpid() * 7919 + time.time_ns()) % (2**31)
     sampler = optuna.samplers.TPESampler(seed=seed)
+    prune = prune and objective == "return"
     pruner = optuna.pruners.MedianPruner(n_startup_trials=3, n_warmup_steps=1) if prune else optuna.pruners.NopPruner()
+    direction, label = OBJECTIVES[objective]
     try:
         study = optuna.create_study(
             storage=storage, study_name=name, direction=direction, sampler=sampler, pruner=pruner
@@ -150,6 +158,8 @@ def open_study(
     for params in enqueue:
         study.enqueue_trial(params)
     study.set_user_attr("requested_trials", len(enqueue))
+    study.set_user_attr("objective", objective)
+    study.set_user_attr("objective_label", label)
     return study, True
 
 
@@ -207,10 +217,17 @@ def run_worker(study, objective, poll_interval: float | None = None) -> int:
 
 
 def trial_objective(
-    config_raw: dict[str, Any], source: str, runs_root: Path, space: dict[str, Any] | None, total_timesteps: int | None
+    config_raw: dict[str, Any],
+    source: str,
+    runs_root: Path,
+    space: dict[str, Any] | None,
+    total_timesteps: int | None,
+    stop: dict[str, float] | None = None,
 ):
     """The objective: one normal training run per trial, in ``runs_root/trial_<number>``, scored by
-    its last periodic evaluation's mean return, reporting every evaluation for pruning."""
+    its last periodic evaluation's mean return (reporting every evaluation for pruning), or with ``stop``
+    (``{"fraction", "every", "time_limit_s"}``, ``every`` 0 for the config's eval.stop_every or eval.freq) by its time to
+    solve (``agents.solve.time_to_solve_score``)."""
     import optuna
     from stable_baselines3.common.callbacks import BaseCallback
 
@@ -243,6 +260,8 @@ def trial_objective(
         trial.set_user_attr("run_dir", str(run_dir))
         trial.set_user_attr("seed", seed)
         steps = total_timesteps or config["n_timesteps"]
+        if stop is not None:
+            return _time_to_solve(config, run_dir, seed, steps, stop, trial)
         result = train(config, run_dir, seed, steps, progress=False, verbose=0, after_eval=ReportToTrial(trial))
         if result.status != 0:
             raise KeyboardInterrupt
@@ -252,6 +271,20 @@ def trial_objective(
         return value
 
     return objective
+
+
+def _time_to_solve(config: dict[str, Any], run_dir: Path, seed: int, steps: int, stop: dict[str, float], trial):
+    from .solve import stop_target, time_to_solve_score
+    from .training import train
+
+    every = int(stop["every"]) or config["eval"]["stop_every"] or config["eval"]["freq"]
+    target = stop_target(config, stop["fraction"], every, stop["time_limit_s"])
+    result = train(config, run_dir, seed, steps, stop=target)
+    if result.status != 0:
+        raise KeyboardInterrupt
+    trial.set_user_attr("reached", result.stop.reached)
+    trial.set_user_attr("timesteps", result.num_timesteps)
+    return time_to_solve_score(result.stop, result.wall_clock_s)
 
 
 def parse_seeds(text: str) -> list[int]:

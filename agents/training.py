@@ -16,6 +16,7 @@ class TrainResult:
     num_timesteps: int
     last_mean_reward: float  # the last periodic evaluation's mean return (nan before the first)
     wall_clock_s: float
+    stop: Any = None  # with a stop target: its agents.solve.StopRecord (every check, whether reached)
 
 
 def _policy_kwargs(config: dict[str, Any]) -> dict[str, Any]:
@@ -71,7 +72,7 @@ def _environments(config: dict[str, Any], run_dir: Path, seed: int, resume: bool
     from agents.runs import VECNORMALIZE_FILE, make_vec_env_from_config
 
     venv = make_vec_env_from_config(config, config["n_envs"], seed, str(run_dir / "monitor"))
-    eval_env = make_vec_env_from_config(config, 1, seed + 10_000)
+    eval_env = make_vec_env_from_config(config, config["eval"]["episodes"], seed + 10_000)  # episodes side by side
     normalize = config["normalize"]
     if normalize:
         if resume and (run_dir / VECNORMALIZE_FILE).is_file():
@@ -95,8 +96,10 @@ def _load_for_resume(config: dict[str, Any], run_dir: Path, venv):
     return model
 
 
-def _callbacks(config: dict[str, Any], run_dir: Path, eval_env, after_eval: Any, verbose: int = 0):
+def _callbacks(config: dict[str, Any], run_dir: Path, eval_env, after_eval: Any, stop: Any, verbose: int = 0):
     from stable_baselines3.common.callbacks import CallbackList, CheckpointCallback, EvalCallback
+
+    from agents.solve import stop_callback
 
     n_envs = config["n_envs"]
     eval_callback = EvalCallback(
@@ -115,7 +118,12 @@ def _callbacks(config: dict[str, Any], run_dir: Path, eval_env, after_eval: Any,
         name_prefix="model",
         save_vecnormalize=bool(config["normalize"]),
     )
-    return eval_callback, CallbackList([eval_callback, checkpoints])
+    callbacks = [eval_callback, checkpoints]
+    stopper = None
+    if stop is not None:
+        stopper = stop_callback(stop, config, run_dir)
+        callbacks.append(stopper)
+    return eval_callback, stopper, CallbackList(callbacks)
 
 
 def _save(model, venv, config: dict[str, Any], run_dir: Path) -> None:
@@ -137,13 +145,16 @@ def train(
     verbose: int = 0,
     resume: bool = False,
     after_eval: Any = None,
+    stop: Any = None,
 ) -> TrainResult:
     """Train (or with ``resume`` continue) the run in ``run_dir``; ``after_eval`` is an SB3 callback
-    run after every periodic evaluation (the Optuna pruning hook). KeyboardInterrupt saves and returns
-    status 130; ``optuna.TrialPruned`` raised by the hook saves and propagates."""
+    run after every periodic evaluation (the Optuna pruning hook); ``stop`` (an ``agents.solve.StopTarget``)
+    ends training once the policy reaches it. KeyboardInterrupt saves and returns status 130;
+    ``optuna.TrialPruned`` raised by the hook saves and propagates."""
     import torch
 
     from agents.runs import MODEL_FILE, save_config
+    from agents.solve import STOP_FILE, describe
 
     torch.set_num_threads(1)
     (run_dir / "monitor").mkdir(parents=True, exist_ok=True)
@@ -158,7 +169,7 @@ def train(
         if resume
         else build_model(config, venv, seed, str(run_dir / "tb"), verbose)
     )
-    eval_callback, callbacks = _callbacks(config, run_dir, eval_env, after_eval, verbose)
+    eval_callback, stopper, callbacks = _callbacks(config, run_dir, eval_env, after_eval, stop, verbose)
     start, status = time.time(), 0
     try:
         model.learn(
@@ -173,8 +184,15 @@ def train(
         status = 130
     finally:
         _save(model, venv, config, run_dir)
+        if stopper is not None:
+            stopper.record.write(run_dir / STOP_FILE)
         (run_dir / "train_time.txt").write_text(
             f"wall_clock_s: {time.time() - start:.1f}\ntimesteps: {model.num_timesteps}\n"
         )
     print(f"saved {run_dir / MODEL_FILE} after {model.num_timesteps} steps in {time.time() - start:.0f} s")
-    return TrainResult(status, int(model.num_timesteps), float(eval_callback.last_mean_reward), time.time() - start)
+    if stopper is not None:
+        print(describe(stopper.record))
+    record = None if stopper is None else stopper.record
+    return TrainResult(
+        status, int(model.num_timesteps), float(eval_callback.last_mean_reward), time.time() - start, record
+    )

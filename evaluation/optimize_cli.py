@@ -14,7 +14,9 @@ from swimmer_env.core import DEFAULT_ENERGY_COST_WEIGHT, DEFAULT_STEPS_PER_PERIO
 from swimmer_env.params import SwimmerParams
 from swimmer_env.runner import run_gait
 
+from .compare import Vehicle
 from .optimize import optimize_fourier, optimize_piecewise, sweep_bang_bang
+from .optimum import vehicle_record
 from .pareto import (
     bang_bang_family,
     cosine_family,
@@ -111,6 +113,7 @@ def run_optimize_command(args) -> int:
         "weight": weight,
         "model": args.model,
         "periods": args.periods,
+        "vehicle": vehicle_record(Vehicle(params)),
     }
     traces = {}
     if args.family in ("bangbang", "all"):

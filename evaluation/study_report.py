@@ -12,33 +12,47 @@ import yaml
 from .plotting import plt, save
 
 
+def _objective_label(study) -> str:
+    return study.user_attrs.get("objective_label", "mean eval return")
+
+
+def _minimizes(study) -> bool:
+    return study.direction.name == "MINIMIZE"
+
+
 def _trials_table(study, name: str, trials, complete, states: dict[str, int], top: int) -> str:
+    better = "lower" if _minimizes(study) else "higher"
     lines = [
         f"# Study `{name}`",
         "",
         f"Trials: {len(trials)} ({', '.join(f'{k.lower()} {v}' for k, v in sorted(states.items()))}); "
-        f"requested: {study.user_attrs.get('requested_trials', '?')}.",
+        f"requested: {study.user_attrs.get('requested_trials', '?')}. Objective: {_objective_label(study)} "
+        f"({better} is better).",
         "",
-        "| rank | trial | mean eval return | parameters | run directory |",
+        f"| rank | trial | {_objective_label(study)} | parameters | run directory |",
         "|---|---|---|---|---|",
     ]
     for rank, t in enumerate(complete[:top], 1):
         params = ", ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}" for k, v in t.params.items())
-        lines.append(f"| {rank} | {t.number} | {t.value:.2f} | {params} | {t.user_attrs.get('run_dir', '')} |")
+        value = f"{t.value:.2f}"
+        if "reached" in t.user_attrs:  # time-to-solve trials
+            value += f" ({'reached' if t.user_attrs['reached'] else 'not reached'}, {t.user_attrs['timesteps']} steps)"
+        lines.append(f"| {rank} | {t.number} | {value} | {params} | {t.user_attrs.get('run_dir', '')} |")
     return "\n".join(lines) + "\n"
 
 
-def _plot_history(path: Path, name: str, trials) -> None:
+def _plot_history(path: Path, name: str, study, trials) -> None:
     fig, ax = plt.subplots(figsize=(7, 4))
     numbers = [t.number for t in trials if t.state.name == "COMPLETE"]
     values = [t.value for t in trials if t.state.name == "COMPLETE"]
     ax.plot(numbers, values, "o", label="completed trial")
-    best, running = [], float("-inf")
+    pick = min if _minimizes(study) else max
+    best, running = [], None
     for v in values:
-        running = max(running, v)
+        running = v if running is None else pick(running, v)
         best.append(running)
     ax.plot(numbers, best, "-", label="best so far")
-    ax.set(xlabel="trial number", ylabel="mean evaluation return", title=f"Optimization history: {name}")
+    ax.set(xlabel="trial number", ylabel=_objective_label(study), title=f"Optimization history: {name}")
     ax.legend()
     save(fig, path)
 
@@ -82,13 +96,17 @@ def report_study(storage: str, name: str, out: Path, top: int = 10) -> dict:
     states: dict[str, int] = {}
     for t in trials:
         states[t.state.name] = states.get(t.state.name, 0) + 1
-    complete = sorted((t for t in trials if t.state.name == "COMPLETE"), key=lambda t: t.value, reverse=True)
+    complete = sorted(
+        (t for t in trials if t.state.name == "COMPLETE"), key=lambda t: t.value, reverse=not _minimizes(study)
+    )
     (out / "trials.md").write_text(_trials_table(study, name, trials, complete, states, top))
-    _plot_history(out / "history.png", name, trials)
+    _plot_history(out / "history.png", name, study, trials)
     importances = _plot_importances(out / "importances.png", name, study, complete)
     summary = {
         "study": name,
         "states": states,
+        "objective": study.user_attrs.get("objective", "return"),
+        "direction": study.direction.name.lower(),
         "best_value": complete[0].value if complete else None,
         "importances": importances,
     }

@@ -142,3 +142,6 @@ def test_native_training_env_from_config_keeps_the_time_limit():
     for _ in range(7):
         _, _, dones, infos = venv.step(np.zeros((2, 1), np.float32))
     assert dones.all() and infos[0]["episode"]["l"] == 7
+    # training gets the infos SB3 reads, not the physics table (a tenth of a fast run's time)
+    assert venv.venv.info_mode == "minimal" and infos[0]["TimeLimit.truncated"]
+    assert infos[0]["terminal_observation"].shape == (3,) and "power_in" not in infos[0]

@@ -1,0 +1,144 @@
+"""train.py --stop-at: the direct optimum it reads, the batched check, the stopping and its record, and the
+time-to-solve objective of the studies."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+pytest.importorskip("stable_baselines3")
+
+from agents import solve
+from agents.config import load_config
+from agents.runs import TrainedRun
+from agents.solve import StopRecord, StopTarget, policy_speed, stop_target, time_to_solve_score
+from evaluation.compare import Vehicle
+from evaluation.optimum import DOCS, best_direct_speed, recorded_vehicle
+from swimmer_env.params import SwimmerParams
+
+ROOT = Path(__file__).parents[1]
+sys.path.insert(0, str(ROOT))
+import train  # noqa: E402
+
+
+def _family_maximum(path: Path) -> float:
+    report = json.loads(path.read_text())
+    speeds = [report[k]["mean_speed"] for k in ("fourier", "piecewise") if k in report]
+    if "bangbang" in report:
+        speeds.append(report["bangbang"]["best"]["mean_speed"])
+    return max(speeds)
+
+
+def test_the_direct_optimum_is_the_best_committed_family_for_that_vehicle():
+    printed = best_direct_speed(Vehicle(SwimmerParams()))
+    assert printed.speed == _family_maximum(DOCS / "optimality" / "optimize_speed" / "optimize.json")
+    assert printed.periods == 32 and printed.family == "fourier"
+    consistent = best_direct_speed(Vehicle(SwimmerParams(model="consistent")))
+    files = [DOCS / "consistent" / name / "optimize.json" for name in ("optimize_speed", "optimize_piecewise")]
+    assert consistent.speed == max(_family_maximum(p) for p in files) and consistent.periods == 64
+    with pytest.raises(LookupError, match=r"no committed speed optimum.*exit_area=0\.03"):
+        best_direct_speed(Vehicle(SwimmerParams(exit_area=0.03), spec=(("exit_area", 0.03),)))
+    with pytest.raises(LookupError, match="32 steps per period"):
+        best_direct_speed(Vehicle(SwimmerParams(), 32))
+
+
+def test_older_optimize_files_are_their_models_default_vehicle_and_new_ones_name_theirs():
+    assert recorded_vehicle({"model": "consistent"}) == Vehicle(SwimmerParams(model="consistent"))
+    from evaluation.optimum import vehicle_record
+
+    vehicle = Vehicle(SwimmerParams(exit_area=0.03, b0=0.25), 32, 4)
+    assert recorded_vehicle({"vehicle": json.loads(json.dumps(vehicle_record(vehicle)))}) == vehicle
+
+
+def test_bad_stop_targets_are_one_line_errors():
+    config = load_config(ROOT / "configs" / "ppo_speed.yaml")
+    for fraction in (0.0, -1.0, 2.5, float("nan")):
+        with pytest.raises(ValueError, match="--stop-at"):
+            stop_target(config, fraction, 1000)
+    with pytest.raises(ValueError, match="--stop-every"):
+        stop_target(config, 0.98, 0)
+    other = load_config(ROOT / "configs" / "ppo_speed.yaml", ["env.kwargs.exit_area=0.03"])
+    with pytest.raises(ValueError, match="--stop-at: no committed speed optimum"):
+        stop_target(other, 0.98, 1000)
+    target = stop_target(config, 0.98, 1000)
+    assert target.speed == pytest.approx(0.98 * best_direct_speed(Vehicle(SwimmerParams())).speed)
+
+
+def test_train_cli_rejects_bad_stop_options(capsys):
+    config = str(ROOT / "configs" / "ppo_speed.yaml")
+    assert train.main(["--config", config, "--stop-at", "3"]) == 2
+    assert "error: --stop-at 3.0" in capsys.readouterr().err
+    assert train.main(["--config", config, "--stop-every", "100"]) == 2
+    assert "--stop-every needs --stop-at" in capsys.readouterr().err
+
+
+def test_time_to_solve_score():
+    target = StopTarget(0.98, 3.0, "fourier", "x", 32, 100)
+    reached = StopRecord(target, [{"fraction_of_optimum": 0.99, "steady": True}], True, 400, 12.5)
+    assert time_to_solve_score(reached, 13.0) == 12.5
+    checks = [
+        {"fraction_of_optimum": 0.49, "steady": True},
+        {"fraction_of_optimum": 1.5, "steady": False},  # not steady: does not count
+    ]
+    assert time_to_solve_score(StopRecord(target, checks), 20.0) == pytest.approx(20.0 * 0.98 / 0.49)
+    assert time_to_solve_score(StopRecord(target), 20.0) == pytest.approx(20.0 * 0.98 / 0.01)
+
+
+def _tiny_ppo(config):
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    from agents.runs import make_vec_env_from_config
+    from agents.training import build_model
+
+    venv = VecNormalize(make_vec_env_from_config(config, 2, 0), **config["normalize"])
+    venv.obs_rms.mean[:] = [1.0, 0.21, 0.01]  # statistics that are not the identity
+    venv.obs_rms.var[:] = [4.0, 0.0004, 0.04]
+    return build_model(config, venv, 0, None), venv
+
+
+def test_the_check_is_the_compare_measurement_with_the_live_statistics():
+    config = load_config(ROOT / "configs" / "ppo_speed.yaml")
+    model, venv = _tiny_ppo(config)
+    speed, steady = policy_speed(model, venv, config, periods=32, swimmers=3)
+    frozen = TrainedRun(Path("."), model, config, venv.obs_rms.mean.copy(), venv.obs_rms.var.copy(), 10.0, 1e-8)
+    metrics, _ = Vehicle(SwimmerParams()).measure(frozen, [0, 1, 2], record="window")
+    assert speed == pytest.approx(float(np.mean(metrics.mean_speed)), rel=1e-12)
+    assert steady == bool(np.all(metrics.steady))
+
+
+def test_training_stops_at_the_first_check_that_reaches_the_target(tmp_path, monkeypatch):
+    from agents.training import train as train_run
+
+    config = load_config(
+        ROOT / "configs" / "ppo_speed.yaml",
+        ["n_envs=2", "hyperparams.n_steps=64", "hyperparams.batch_size=64", "eval.freq=100000"],
+    )
+    target = stop_target(config, 0.98, 256)
+    speeds = iter([0.5, 0.97, 0.99, 1.0])  # fractions of the optimum, one per check
+    monkeypatch.setattr(solve, "policy_speed", lambda *a, **k: (next(speeds) * target.reference_speed, True))
+    result = train_run(config, tmp_path / "run", 0, 10_000, stop=target)
+    record = json.loads((tmp_path / "run" / "stop.json").read_text())
+    assert record["reached"] and result.stop.reached
+    assert [round(c["fraction_of_optimum"], 6) for c in record["checks"]] == [0.5, 0.97, 0.99]
+    assert record["stopped_at_timesteps"] == result.num_timesteps == 3 * 256
+    assert record["target"]["reference_speed"] == target.reference_speed
+    assert (tmp_path / "run" / "model.zip").is_file()
+
+
+@pytest.mark.slow
+def test_an_unreached_target_is_recorded_and_the_run_still_saves(tmp_path):
+    out = tmp_path / "run"
+    cmd = [sys.executable, str(ROOT / "train.py"), "--config", str(ROOT / "configs" / "ppo_speed_fast.yaml")]
+    cmd += ["--out", str(out), "--no-progress", "--stop-at", "0.98", "--timesteps", "20000"]
+    cmd += ["--set", "n_envs=64", "--stop-every", "8192"]
+    result = subprocess.run(cmd, capture_output=True, text=True, timeout=300, cwd=tmp_path)
+    assert result.returncode == 0, result.stderr[-3000:]
+    assert "did not reach 0.98" in result.stdout
+    record = json.loads((out / "stop.json").read_text())
+    assert not record["reached"] and record["stopped_at_timesteps"] is None
+    assert [c["timesteps"] for c in record["checks"]] == [8192, 16384]
+    assert all(np.isfinite(c["mean_speed"]) for c in record["checks"])
+    assert (out / "model.zip").is_file()
