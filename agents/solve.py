@@ -56,8 +56,8 @@ class StopRecord:
 def stop_target(config: dict[str, Any], fraction: float, every: int, time_limit_s: float | None = None) -> StopTarget:
     """The target for a config's vehicle; ValueError for a fraction outside (0, 2] or a vehicle without a
     committed optimum."""
-    from evaluation.compare import Vehicle
     from evaluation.optimum import best_direct_speed
+    from evaluation.vehicle import Vehicle
 
     from .runs import env_make_kwargs
 
@@ -77,7 +77,7 @@ def stop_target(config: dict[str, Any], fraction: float, every: int, time_limit_
 def policy_speed(model, venv, config: dict[str, Any], periods: int, swimmers: int = CHECK_SWIMMERS) -> tuple:
     """(mean steady speed over swimmers, all steady) of ``model``'s deterministic policy on the config's
     vehicle, observations normalized with ``venv``'s current statistics (when it is a VecNormalize)."""
-    from evaluation.compare import Vehicle
+    from evaluation.vehicle import Vehicle
 
     from .runs import TrainedRun, env_make_kwargs
 

@@ -17,15 +17,14 @@ from typing import Any
 import numpy as np
 
 from agents.baselines import BangBangPolicy, CosinePolicy, ZeroPolicy
-from swimmer_env.core import DEFAULT_STEPS_PER_PERIOD
-from swimmer_env.metrics import SteadyMetrics, steady_metrics
-from swimmer_env.params import PARAM_NAMES, SwimmerParams
-from swimmer_env.runner import Run, run_gait
+from swimmer_env.metrics import SteadyMetrics
+from swimmer_env.params import SwimmerParams
+from swimmer_env.runner import Run
 
 from .compare_plots import plot_compare
+from .vehicle import EPISODE_PERIODS, Vehicle
 
 SWEEP_RATIOS = tuple(np.round(np.arange(0.5, 2.0001, 0.1), 2))
-EPISODE_PERIODS = 32  # natural periods per evaluation episode, as the env's time limit
 METRIC_LABELS = OrderedDict(
     [
         ("mean_speed", "mean u"),
@@ -38,47 +37,6 @@ METRIC_LABELS = OrderedDict(
         ("dominant_frequency_ratio", "f / f_n"),
     ]
 )
-
-
-@dataclass(frozen=True)
-class Vehicle:
-    """What a policy is measured on: the model parameters and the control rate (``spec``: the keywords
-    that made it, for its label)."""
-
-    params: SwimmerParams
-    steps_per_period: int = DEFAULT_STEPS_PER_PERIOD
-    substeps: int | None = None  # None: the env's default for the model
-    spec: tuple = field(default=(), compare=False)
-    periods: int = field(default=EPISODE_PERIODS, compare=False)  # natural periods per evaluation episode
-
-    @classmethod
-    def from_env_kwargs(cls, kwargs: dict[str, Any], periods: int = EPISODE_PERIODS) -> Vehicle:
-        given = {k: v for k, v in kwargs.items() if k in PARAM_NAMES}
-        spec = tuple(sorted(given.items()))
-        if "steps_per_period" in kwargs:
-            spec += (("steps_per_period", kwargs["steps_per_period"]),)
-        if kwargs.get("substeps") is not None:
-            spec += (("substeps", kwargs["substeps"]),)
-        steps_per_period = kwargs.get("steps_per_period", DEFAULT_STEPS_PER_PERIOD)
-        return cls(SwimmerParams(**given), steps_per_period, kwargs.get("substeps"), spec, periods)
-
-    def label(self) -> str:
-        if not self.spec:
-            return "default vehicle"
-        return ", ".join(f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}" for k, v in self.spec)
-
-    def measure(self, gait: Any, seeds: list[int], record: str = "all") -> tuple[SteadyMetrics, Run]:
-        """One episode per seed (one swimmer each, all in one batch)."""
-        run = run_gait(
-            gait,
-            self.params,
-            seeds,
-            self.periods * self.steps_per_period,
-            steps_per_period=self.steps_per_period,
-            substeps=self.substeps,
-            record=record,
-        )
-        return steady_metrics(run), run
 
 
 @dataclass

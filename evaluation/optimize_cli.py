@@ -14,7 +14,6 @@ from swimmer_env.core import DEFAULT_ENERGY_COST_WEIGHT, DEFAULT_STEPS_PER_PERIO
 from swimmer_env.params import SwimmerParams
 from swimmer_env.runner import run_gait
 
-from .compare import Vehicle
 from .optimize import optimize_fourier, optimize_piecewise, sweep_bang_bang
 from .optimum import vehicle_record
 from .pareto import (
@@ -26,6 +25,7 @@ from .pareto import (
     run_pareto,
 )
 from .plotting import plt, save
+from .vehicle import Vehicle
 
 
 def _gait_trace(kind: str, spec: dict[str, Any], params: SwimmerParams, periods: int = 32) -> dict[str, np.ndarray]:

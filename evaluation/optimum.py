@@ -20,7 +20,7 @@ from typing import Any
 from swimmer_env.core import DEFAULT_STEPS_PER_PERIOD
 from swimmer_env.params import SwimmerParams
 
-from .compare import Vehicle
+from .vehicle import Vehicle
 
 DOCS = Path(__file__).resolve().parent.parent / "docs"
 

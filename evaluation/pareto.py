@@ -126,7 +126,7 @@ def learned_family(run_dirs: list[Path], episodes: int = 3, periods: int = 32) -
     family per algorithm: ``learned (PPO)``, ``learned (SAC)``."""
     from agents.runs import load_run
 
-    from .compare import Vehicle
+    from .vehicle import Vehicle
 
     families: dict[str, list[dict[str, Any]]] = {}
     for path in run_dirs:

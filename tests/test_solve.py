@@ -15,8 +15,8 @@ from agents import solve
 from agents.config import load_config
 from agents.runs import TrainedRun
 from agents.solve import StopRecord, StopTarget, policy_speed, stop_target, time_to_solve_score
-from evaluation.compare import Vehicle
 from evaluation.optimum import DOCS, best_direct_speed, recorded_vehicle
+from evaluation.vehicle import Vehicle
 from swimmer_env.params import SwimmerParams
 
 ROOT = Path(__file__).parents[1]
