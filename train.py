@@ -80,10 +80,13 @@ def _study_parser(command: str) -> argparse.ArgumentParser:
         )
         parser.add_argument("--stop-at", type=float, default=0.98, help="time-to-solve: the fraction of the optimum")
         parser.add_argument(
-            "--stop-every", type=int, default=0, help="time-to-solve: steps between checks (0: eval.freq)"
+            "--stop-every", type=int, default=0, help="time-to-solve: steps between checks (0: the config's)"
         )
         parser.add_argument(
-            "--time-limit", type=float, default=60.0, help="time-to-solve: seconds before a trial gives up"
+            "--time-limit", type=float, default=60.0, help="time-to-solve: seconds before a run gives up"
+        )
+        parser.add_argument(
+            "--trial-seeds", default=None, help="time-to-solve: train each trial on these seeds (e.g. 0-2) and average"
         )
     else:
         parser.add_argument("--seeds", required=True, help="e.g. 0-9 or 1,3,5 (one trial per seed)")
@@ -114,6 +117,8 @@ def _study_plan(command: str, args: argparse.Namespace):
 
         if not args.time_limit > 0 or args.stop_every < 0:
             raise ValueError("--time-limit must be > 0 and --stop-every >= 0")
+        if args.trial_seeds:
+            parse_seeds(args.trial_seeds)
         every = args.stop_every or config["eval"]["stop_every"] or config["eval"]["freq"]
         stop_target(config, args.stop_at, every, args.time_limit)
     raw = apply_overrides(yaml.safe_load(Path(args.config).read_text()), args.set)
@@ -154,7 +159,7 @@ def _spawn_workers(command: str, argv: list[str], url: str, name: str, n_jobs: i
 def _study_main(command: str, argv: list[str]) -> int:
     """train.py sweep | seeds: Optuna studies on SQLite (default) or any SQLAlchemy URL."""
     from agents.config import ConfigError
-    from agents.study import make_storage, open_study, run_worker, trial_objective
+    from agents.study import make_storage, open_study, parse_seeds, run_worker, trial_objective
 
     args = _study_parser(command).parse_args(argv)
     try:
@@ -174,7 +179,8 @@ def _study_main(command: str, argv: list[str]) -> int:
     print(f"{'created' if created else 'joined'} study {name!r} on {url.split('@')[-1]}", flush=True)
     stop = None
     if objective == "time-to-solve":
-        stop = {"fraction": args.stop_at, "every": args.stop_every, "time_limit_s": args.time_limit}
+        seeds = parse_seeds(args.trial_seeds) if args.trial_seeds else None
+        stop = {"fraction": args.stop_at, "every": args.stop_every, "time_limit_s": args.time_limit, "seeds": seeds}
     ran = run_worker(study, trial_objective(raw, args.config, root, space, args.timesteps, stop))
     print(f"worker done: ran {ran} trial(s)")
     return 0

@@ -226,8 +226,8 @@ def trial_objective(
 ):
     """The objective: one normal training run per trial, in ``runs_root/trial_<number>``, scored by
     its last periodic evaluation's mean return (reporting every evaluation for pruning), or with ``stop``
-    (``{"fraction", "every", "time_limit_s"}``, ``every`` 0 for the config's eval.stop_every or eval.freq) by its time to
-    solve (``agents.solve.time_to_solve_score``)."""
+    (``{"fraction", "every", "time_limit_s", "seeds"}``, ``every`` 0 for the config's eval.stop_every or eval.freq) by
+    its time to solve (``agents.solve.time_to_solve_score``, averaged over ``seeds``)."""
     import optuna
     from stable_baselines3.common.callbacks import BaseCallback
 
@@ -273,18 +273,28 @@ def trial_objective(
     return objective
 
 
-def _time_to_solve(config: dict[str, Any], run_dir: Path, seed: int, steps: int, stop: dict[str, float], trial):
+def _time_to_solve(config: dict[str, Any], run_dir: Path, seed: int, steps: int, stop: dict[str, Any], trial):
+    """The mean time-to-solve score over the trial's seeds (``stop["seeds"]``, default the config's
+    first), one run directory per seed; every seed's outcome is kept on the trial."""
     from .solve import stop_target, time_to_solve_score
     from .training import train
 
     every = int(stop["every"]) or config["eval"]["stop_every"] or config["eval"]["freq"]
     target = stop_target(config, stop["fraction"], every, stop["time_limit_s"])
-    result = train(config, run_dir, seed, steps, stop=target)
-    if result.status != 0:
-        raise KeyboardInterrupt
-    trial.set_user_attr("reached", result.stop.reached)
-    trial.set_user_attr("timesteps", result.num_timesteps)
-    return time_to_solve_score(result.stop, result.wall_clock_s)
+    seeds = stop.get("seeds") or [seed]
+    scores, reached, timesteps = [], [], []
+    for s in seeds:
+        result = train(config, run_dir / f"seed{s}" if len(seeds) > 1 else run_dir, s, steps, stop=target)
+        if result.status != 0:
+            raise KeyboardInterrupt
+        scores.append(time_to_solve_score(result.stop, result.wall_clock_s))
+        reached.append(result.stop.reached)
+        timesteps.append(result.num_timesteps)
+    trial.set_user_attr("seeds", seeds)
+    trial.set_user_attr("scores", scores)
+    trial.set_user_attr("reached", all(reached))
+    trial.set_user_attr("timesteps", timesteps if len(seeds) > 1 else timesteps[0])
+    return sum(scores) / len(scores)
 
 
 def parse_seeds(text: str) -> list[int]:

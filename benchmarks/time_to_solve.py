@@ -85,6 +85,7 @@ def summarize(config: str, rows: list[dict[str, Any]]) -> dict[str, Any]:
         "median_s": statistics.median(times),
         "min_s": min(times),
         "max_s": max(times),
+        "median_training_s": statistics.median(r["training_s"] for r in rows),
         "median_timesteps": statistics.median(r["timesteps"] for r in rows),
         "median_steps_per_s": statistics.median(r["steps_per_s"] for r in rows),
         "runs": rows,
@@ -177,6 +178,19 @@ def _print_profile(profile: dict[str, Any]) -> None:
         print(f"  {name:<62} {seconds:7.2f} s  {100 * seconds / profile['total_s']:5.1f} %")
 
 
+def _write(report: dict[str, Any], path: Path | None) -> None:
+    if path is not None:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(json.dumps(report, indent=2) + "\n")
+
+
+def _print_claims(report: dict[str, Any]) -> None:
+    from evaluation.time_to_solve_report import time_to_solve_claims
+
+    for claim in time_to_solve_claims(report):
+        print(f"{claim.verdict}: {claim.statement}: {claim.value} (target {claim.comparison})")
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("configs", nargs="+")
@@ -184,8 +198,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seeds", default="0,1,2", help="comma-separated training seeds (>= 3 for the figures)")
     parser.add_argument("--stop-at", type=float, default=0.98)
     parser.add_argument("--timesteps", type=int, help="step budget of every run (default: each config's)")
-    parser.add_argument("--profile", action="store_true", help="profile one run of the first config")
+    parser.add_argument("--profile", action="store_true", help="profile one run of every *_fast config")
     parser.add_argument("--json", type=Path, help="write every figure here")
+    parser.add_argument("--markdown", type=Path, help="and the report (evaluation/time_to_solve_report.py)")
+    parser.add_argument(
+        "--runs", type=Path, help="keep the run directories here (<config>/seed<N>; default: a temp dir)"
+    )
     args = parser.parse_args(argv)
     seeds = [int(s) for s in args.seeds.split(",")]
     warm_numba()  # compile into the cache once
@@ -193,25 +211,32 @@ def main(argv: list[str] | None = None) -> int:
         compile_s = warm_numba(cold) - warm_numba()
     print(f"first-run numba compile: {compile_s:.1f} s (fresh cache minus warm cache, same script)")
     report: dict[str, Any] = {"stop_at": args.stop_at, "numba_compile_s": compile_s, "configs": []}
-    with tempfile.TemporaryDirectory() as work:
+    with tempfile.TemporaryDirectory() as scratch:
+        work = args.runs or Path(scratch)
         for config in [args.reference, *[c for c in args.configs if c != args.reference]]:
             rows = []
             for seed in seeds:
                 rows.append(
-                    train_once(config, seed, args.stop_at, args.timesteps, Path(work) / Path(config).stem / str(seed))
+                    train_once(config, seed, args.stop_at, args.timesteps, work / Path(config).stem / f"seed{seed}")
                 )
                 print(json.dumps({"config": config, **rows[-1]}), flush=True)
             report["configs"].append(summarize(config, rows))
+            _write(report, args.json)  # an interrupted benchmark keeps the configs it finished
         reference = report["configs"][0]
         for summary in report["configs"]:
             summary["reference_over_this"] = reference["median_s"] / summary["median_s"]
         _print_summary(report["configs"], reference)
-        if args.profile:
-            report["profile"] = profile_run(args.configs[0], _algo(args.configs[0]), seeds[0], args.stop_at, Path(work))
-            _print_profile(report["profile"])
-    if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(report, indent=2) + "\n")
+        report["profiles"] = []
+        for config in [c for c in args.configs if args.profile and Path(c).stem.endswith("_fast")]:
+            report["profiles"].append(profile_run(config, _algo(config), seeds[0], args.stop_at, Path(scratch)))
+            _print_profile(report["profiles"][-1])
+    report["command"] = "python benchmarks/time_to_solve.py " + " ".join(sys.argv[1:] if argv is None else argv)
+    _print_claims(report)
+    _write(report, args.json)
+    if args.markdown:
+        from evaluation.time_to_solve_report import write_markdown
+
+        write_markdown(report, args.markdown)
     return 0
 
 

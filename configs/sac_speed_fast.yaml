@@ -22,7 +22,7 @@ hyperparams:
   learning_starts: 1000
   batch_size: 256
   tau: 0.01
-  gamma: 0.99
+  gamma: 0.98
   train_freq: 1
   gradient_steps: 4
   ent_coef: auto

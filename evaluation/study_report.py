@@ -79,8 +79,10 @@ def _plot_importances(path: Path, name: str, study, complete) -> dict:
 
 def _best_config(out: Path, best) -> None:
     run_dir = best.user_attrs.get("run_dir")
-    config_path = Path(run_dir) / "config.yaml" if run_dir else None
-    if config_path and config_path.is_file():
+    # one run directory per trial, or one per seed of a multi-seed (time-to-solve) trial
+    candidates = [Path(run_dir) / "config.yaml", *sorted(Path(run_dir).glob("seed*/config.yaml"))] if run_dir else []
+    config_path = next((c for c in candidates if c.is_file()), None)
+    if config_path:
         (out / "best_config.yaml").write_text(config_path.read_text())
     else:
         (out / "best_config.yaml").write_text(yaml.safe_dump({"params": best.params}))

@@ -50,6 +50,16 @@ def _as_param_list(params: SwimmerParams | Sequence[SwimmerParams], n: int) -> l
     return params
 
 
+def observation_bounds(params_table: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(low, high), each (N, 3) float32, of [u, b, bdot] over each row's range of validity."""
+    hull = params_table[:, kernel.P_HULL] != 0.0
+    low_b = np.where(hull, params_table[:, kernel.P_B0], params_table[:, kernel.P_MIN_MINOR_AXIS])
+    speed, rate = params_table[:, kernel.P_MAX_SPEED], params_table[:, kernel.P_MAX_DEFORMATION_RATE]
+    low = np.stack([-speed, low_b, -rate], axis=1).astype(np.float32)
+    high = np.stack([speed, params_table[:, kernel.P_MAX_MINOR_AXIS], rate], axis=1).astype(np.float32)
+    return low, high
+
+
 class SwimmerBatch:
     """N swimmers, each with its own state and (optionally) its own parameters."""
 
@@ -83,19 +93,33 @@ class SwimmerBatch:
         self.excitation = np.zeros((n, 4))
         self._means = np.zeros((n, kernel.N_MEANS))
         self._touched = np.zeros(n, dtype=bool)
-        low_b = np.where(self.hull, self.b0, self.params_table[:, kernel.P_MIN_MINOR_AXIS])
-        self.observation_low = np.stack(
-            [-self.params_table[:, kernel.P_MAX_SPEED], low_b, -self.params_table[:, kernel.P_MAX_DEFORMATION_RATE]],
-            axis=1,
-        ).astype(np.float32)
-        self.observation_high = np.stack(
-            [
-                self.params_table[:, kernel.P_MAX_SPEED],
-                self.params_table[:, kernel.P_MAX_MINOR_AXIS],
-                self.params_table[:, kernel.P_MAX_DEFORMATION_RATE],
-            ],
-            axis=1,
-        ).astype(np.float32)
+        self.observation_low, self.observation_high = observation_bounds(self.params_table)
+
+    def set_params(
+        self,
+        indices: np.ndarray,
+        params: Sequence[SwimmerParams],
+        box: tuple[np.ndarray, np.ndarray] | None = None,
+    ) -> None:
+        """Give the swimmers ``indices`` new parameters (reset them next). With ``box`` (low, high of
+        [u, b, bdot]) their range of validity is intersected with it, so that their observations stay in
+        an observation space that covers every design."""
+        indices = np.asarray(indices)
+        rows = np.stack([kernel.params_row(p) for p in params])
+        if box is not None:
+            low, high = box
+            rows[:, kernel.P_MAX_SPEED] = np.minimum(rows[:, kernel.P_MAX_SPEED], np.minimum(high[0], -low[0]))
+            rows[:, kernel.P_MIN_MINOR_AXIS] = np.maximum(rows[:, kernel.P_MIN_MINOR_AXIS], low[1])
+            rows[:, kernel.P_MAX_MINOR_AXIS] = np.minimum(rows[:, kernel.P_MAX_MINOR_AXIS], high[1])
+            rate = rows[:, kernel.P_MAX_DEFORMATION_RATE]
+            rows[:, kernel.P_MAX_DEFORMATION_RATE] = np.minimum(rate, np.minimum(high[2], -low[2]))
+        for i, p in zip(indices, params, strict=True):
+            self.params[i] = p
+        self.params_table[indices] = rows
+        self.psi_max[indices] = [p.psi_max for p in params]
+        self.b0[indices] = rows[:, kernel.P_B0]
+        self.hull[indices] = rows[:, kernel.P_HULL] != 0.0
+        self.observation_low[indices], self.observation_high[indices] = observation_bounds(rows)
 
     # --- reset ------------------------------------------------------------------------------
     def reset(

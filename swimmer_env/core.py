@@ -11,7 +11,8 @@ from typing import Any
 import numpy as np
 
 from . import integrate as kernel
-from .batch import DEFAULT_RESET_NOISE, START_STATES, StepQuantities, SwimmerBatch
+from .batch import DEFAULT_RESET_NOISE, START_STATES, StepQuantities, SwimmerBatch, observation_bounds
+from .design import DesignSpace
 from .params import PARAM_NAMES, SwimmerParams
 from .quantities import INFO_QUANTITIES, MEAN_COLUMN, StepQuantity
 
@@ -35,7 +36,7 @@ def default_substeps(params: Sequence[SwimmerParams]) -> int:
 
 
 DEFAULT_MAX_EPISODE_STEPS = 32 * DEFAULT_STEPS_PER_PERIOD  # 32 natural periods
-RESET_OPTIONS = ("start", "noise")
+RESET_OPTIONS = ("start", "noise", "params")
 
 
 # --- checks -------------------------------------------------------------------------------------
@@ -117,8 +118,8 @@ def check_actions(actions: Any, shape: tuple[int, ...]) -> np.ndarray:
     return np.clip(array, -1.0, 1.0)
 
 
-def parse_reset_options(options: dict[str, Any] | None) -> tuple[str, float]:
-    """(start, noise) from reset options, with a clear error for anything else."""
+def parse_reset_options(options: dict[str, Any] | None) -> tuple[str, float, dict[str, Any]]:
+    """(start, noise, exact design values) from reset options, with a clear error for anything else."""
     if options is not None and not isinstance(options, dict):
         raise ValueError(f"reset options must be a dict with keys {list(RESET_OPTIONS)}, got {options!r}")
     options = dict(options or {})
@@ -128,7 +129,7 @@ def parse_reset_options(options: dict[str, Any] | None) -> tuple[str, float]:
     start = options.get("start", "rest")
     if start not in START_STATES:
         raise ValueError(f"options['start'] must be one of {START_STATES}, got {start!r}")
-    return start, options.get("noise", DEFAULT_RESET_NOISE)
+    return start, options.get("noise", DEFAULT_RESET_NOISE), options.get("params", {})
 
 
 def reset_info() -> dict[str, Any]:
@@ -220,9 +221,12 @@ class SwimmerCore:
         substeps: int | None = None,
         params: SwimmerParams | Sequence[SwimmerParams] | None = None,
         control_interval: float | None = None,
+        design_ranges: dict[str, Any] | None = None,
+        observe_design: bool = False,
         **param_overrides: Any,
     ) -> None:
-        """``control_interval`` (for analyses, not the env) replaces 2 pi / omega_n / steps_per_period."""
+        """``control_interval`` (for analyses, not the env) replaces 2 pi / omega_n / steps_per_period;
+        ``design_ranges`` and ``observe_design``: ``swimmer_env.design``."""
         param_list = resolve_param_list(params, param_overrides)
         check_reward_settings(reward, energy_cost_weight)
         self.reward = reward
@@ -237,10 +241,64 @@ class SwimmerCore:
         self.batch = SwimmerBatch(param_list if len(param_list) > 1 else param_list[0], num_swimmers, self.dt, substeps)
         self.params = self.batch.params  # one SwimmerParams per swimmer
         self.num_swimmers = self.batch.num_swimmers
+        self._set_up_design(param_list, design_ranges, observe_design)
+
+    def _set_up_design(self, param_list: list[SwimmerParams], ranges: dict | None, observe: bool) -> None:
+        if not isinstance(observe, bool):
+            raise ValueError(f"observe_design must be True or False, got {observe!r}")
+        if ranges and len(param_list) > 1:
+            raise ValueError("design_ranges randomise one base vehicle: pass one SwimmerParams (or keywords)")
+        self.design = DesignSpace(param_list[0], ranges)
+        if observe and not self.design.fields:
+            raise ValueError("observe_design=True needs design_ranges (the randomised fields are what it observes)")
+        self.observe_design = observe
+        self.design_box = None
+        if self.design.fields:  # the observation space covers every design of the ranges
+            low, high = observation_bounds(np.stack([kernel.params_row(p) for p in self.design.grid()]))
+            self.design_box = (low.min(axis=0), high.max(axis=0))
+            self.batch.set_params(np.arange(self.num_swimmers), [param_list[0]] * self.num_swimmers, self.design_box)
+        self.design_observations = np.zeros((self.num_swimmers, len(self.design.fields)), dtype=np.float32)
+
+    @property
+    def observation_bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """(low, high) of one swimmer's observation: every design's range (``design_box``), then the
+        observed design fields in [-1, 1]."""
+        low, high = (
+            self.design_box
+            if self.design_box is not None
+            else (self.batch.observation_low[0], self.batch.observation_high[0])
+        )
+        k = len(self.design.fields) if self.observe_design else 0
+        return (
+            np.concatenate([low, -np.ones(k, np.float32)]).astype(np.float32),
+            np.concatenate([high, np.ones(k, np.float32)]).astype(np.float32),
+        )
 
     def reset(self, indices: np.ndarray | slice, rng, options: dict[str, Any] | None = None) -> None:
-        start, noise = parse_reset_options(options)
+        start, noise, exact = parse_reset_options(options)
+        if self.design.fields or exact:
+            self._draw_designs(np.arange(self.num_swimmers)[indices], rng, exact)
         self.batch.reset(indices, rng, start=start, noise=noise)
+
+    def _draw_designs(self, idx: np.ndarray, rng, exact: Any) -> None:
+        """Each swimmer's vehicle: ``exact`` fields as given, the other randomised ones drawn from its
+        generator (``rng[i]``, or one generator for all in index order)."""
+        if exact and not self.design.fields:
+            raise ValueError(
+                "options['params'] needs design_ranges naming those fields (the observation space covers them)"
+            )
+        exact = self.design.check_exact(exact)
+        vehicles = [self.design.draw(rng if isinstance(rng, np.random.Generator) else rng[i], exact) for i in idx]
+        self.batch.set_params(idx, vehicles, self.design_box)
+        if len(idx):
+            self.design_observations[idx] = np.stack([self.design.observation(v) for v in vehicles])
+
+    def reset_info(self, i: int) -> dict[str, Any]:
+        """The ``info`` of a reset: the table's reset quantities and, with design ranges, the vehicle."""
+        info = reset_info()
+        if self.design.fields:
+            info["design"] = self.design.values(self.params[i])
+        return info
 
     def step(self, actions: Any, skip: np.ndarray | None = None) -> StepOutput:
         """Check and clip the (N, 1) actions, hold them over one control step; ``skip`` (bool, N) leaves
@@ -261,4 +319,6 @@ class SwimmerCore:
         return StepOutput(self.batch, quantities, psi, self.reward, self.energy_cost_weight)
 
     def observations(self) -> np.ndarray:
+        if self.observe_design:
+            return np.concatenate([self.batch.observations(), self.design_observations], axis=1)
         return self.batch.observations()

@@ -17,7 +17,6 @@ from .core import (
     StepOutput,
     SwimmerCore,
     check_actions,
-    reset_info,
 )
 from .params import SwimmerParams
 
@@ -140,11 +139,23 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
         steps_per_period: int = DEFAULT_STEPS_PER_PERIOD,
         substeps: int | None = None,
         params: SwimmerParams | None = None,
+        design_ranges: dict[str, Any] | None = None,
+        observe_design: bool = False,
         **param_overrides: Any,
     ) -> None:
         if params is not None and not isinstance(params, SwimmerParams):
             raise TypeError(f"params must be a SwimmerParams, got {type(params).__name__}")
-        self._core = SwimmerCore(1, reward, energy_cost_weight, steps_per_period, substeps, params, **param_overrides)
+        self._core = SwimmerCore(
+            1,
+            reward,
+            energy_cost_weight,
+            steps_per_period,
+            substeps,
+            params,
+            design_ranges=design_ranges,
+            observe_design=observe_design,
+            **param_overrides,
+        )
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be None or one of {self.metadata['render_modes']}, got {render_mode!r}")
         self.params = self._core.params[0]
@@ -154,8 +165,7 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
         self.dt = self._core.dt
         self.substeps = self._core.batch.substeps
         self.render_mode = render_mode
-        batch = self._core.batch
-        self.observation_space = spaces.Box(batch.observation_low[0], batch.observation_high[0], dtype=np.float32)
+        self.observation_space = spaces.Box(*self._core.observation_bounds, dtype=np.float32)
         self.action_space = spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float32)
         self._last_psi = 0.0
         self._renderer = None
@@ -178,8 +188,12 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
     ) -> tuple[np.ndarray, dict[str, Any]]:
         super().reset(seed=seed)
         self._core.reset(slice(None), self.np_random, options)
+        self.params = self._core.params[0]  # this episode's vehicle (drawn with design_ranges)
         self._last_psi = 0.0
-        return self._core.observations()[0], reset_info()
+        if self._renderer is not None and self._renderer.params is not self.params:
+            self._renderer.close()
+            self._renderer = None
+        return self._core.observations()[0], self._core.reset_info(0)
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         out: StepOutput = self._core.step_clipped(check_actions(action, (1,)))

@@ -28,7 +28,6 @@ from .core import (
     DEFAULT_MAX_EPISODE_STEPS,
     StepOutput,
     SwimmerCore,
-    reset_info,
 )
 from .env import SizeChangingSwimmerEnv
 from .params import SwimmerParams
@@ -47,9 +46,10 @@ class VectorCore(SwimmerCore):
         super().__init__(int(num_envs), **kwargs)
         self.num_envs = self.num_swimmers
         self.max_episode_steps = None if max_episode_steps is None else int(max_episode_steps)
-        self.single_observation_space = spaces.Box(
-            self.batch.observation_low.min(axis=0), self.batch.observation_high.max(axis=0), dtype=np.float32
-        )
+        low, high = self.observation_bounds
+        if self.design_box is None:  # one box over every swimmer's own parameters
+            low[:3], high[:3] = self.batch.observation_low.min(axis=0), self.batch.observation_high.max(axis=0)
+        self.single_observation_space = spaces.Box(low, high, dtype=np.float32)
         self.single_action_space = spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float32)
         self.rngs = [seeding.np_random(None)[0] for _ in range(self.num_envs)]
         self.elapsed_steps = np.zeros(self.num_envs, dtype=np.int64)
@@ -133,7 +133,7 @@ if _SB3VecEnv is not None:
                     self.core.reset_envs(np.array([i]), o)
             self._reset_seeds()
             self._reset_options()
-            self.reset_infos = [reset_info() for _ in range(self.num_envs)]
+            self.reset_infos = [self.core.reset_info(i) for i in range(self.num_envs)]
             self._needs_reset = False
             return self.core.observations()
 
@@ -155,7 +155,7 @@ if _SB3VecEnv is not None:
             if done_idx.size:
                 self.core.reset_envs(done_idx)
                 for i in done_idx:
-                    self.reset_infos[i] = reset_info()
+                    self.reset_infos[i] = self.core.reset_info(i)
                 obs[done_idx] = self.core.observations()[done_idx]
             return obs, out.reward.astype(np.float32), dones, infos
 
@@ -236,7 +236,9 @@ class SwimmerVectorEnv(gym.vector.VectorEnv):
         self.core.seed_envs(seeds)
         self.core.reset_envs(np.arange(self.num_envs), options)
         self._autoreset[:] = False
-        info = self._infos_from([reset_info()] * self.num_envs, np.ones(self.num_envs, dtype=bool))
+        info = self._infos_from(
+            [self.core.reset_info(i) for i in range(self.num_envs)], np.ones(self.num_envs, dtype=bool)
+        )
         return self.core.observations(), info
 
     def step(self, actions):
@@ -251,6 +253,9 @@ class SwimmerVectorEnv(gym.vector.VectorEnv):
         reward = np.where(stepped, out.reward, 0.0)
         self._autoreset = terminated | truncated
         infos = out.info_arrays(stepped)
+        if self.core.design.fields:  # the reset swimmers' vehicles, merged as SyncVectorEnv merges dicts
+            for i in np.flatnonzero(resetting):
+                self._add_info(infos, {"design": self.core.reset_info(i)["design"]}, i)
         return self.core.observations(), reward.astype(np.float64), terminated, truncated, infos
 
     def _infos_from(self, infos_list: list[dict[str, Any]], mask: np.ndarray) -> dict[str, Any]:

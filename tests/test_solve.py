@@ -142,3 +142,85 @@ def test_an_unreached_target_is_recorded_and_the_run_still_saves(tmp_path):
     assert [c["timesteps"] for c in record["checks"]] == [8192, 16384]
     assert all(np.isfinite(c["mean_speed"]) for c in record["checks"])
     assert (out / "model.zip").is_file()
+
+
+def _benchmark_module():
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("time_to_solve", ROOT / "benchmarks" / "time_to_solve.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def _bench_runs(config, times, reached=True):
+    summarize = _benchmark_module().summarize
+
+    rows = [
+        {
+            "seed": s,
+            "reached": reached,
+            "process_s": t,
+            "training_s": t - 5,
+            "timesteps": 1000 * t,
+            "steps_per_s": 1000 * t / (t - 5),
+            "fraction_of_optimum": 0.981,
+            "checks": 3,
+        }
+        for s, t in enumerate(times)
+    ]
+    return summarize(config, rows)
+
+
+def test_the_time_to_solve_report_computes_its_verdicts(tmp_path):
+    from evaluation.time_to_solve_report import time_to_solve_claims, write_markdown
+
+    report = {
+        "stop_at": 0.98,
+        "numba_compile_s": 20.0,
+        "configs": [
+            _bench_runs("configs/ppo_speed.yaml", [100, 70, 120]),
+            _bench_runs("configs/ppo_speed_fast.yaml", [9, 10, 61]),
+            _bench_runs("configs/sac_speed.yaml", [90, 90, 90], reached=False),
+            _bench_runs("configs/sac_speed_fast.yaml", [20, 30, 40]),
+        ],
+    }
+    assert report["configs"][1]["median_s"] == 10 and report["configs"][1]["max_s"] == 61
+    claims = {c.id: c for c in time_to_solve_claims(report)}
+    assert claims["ppo_speed_fast_ratio"].value == "10" and claims["ppo_speed_fast_ratio"].verdict == "reproduced"
+    assert claims["ppo_speed_fast_every_seed"].verdict == "not reproduced"  # one seed took 61 s
+    assert claims["sac_speed_fast_ratio"].verdict == "reproduced" and "bound" in claims["sac_speed_fast_ratio"].note
+    report["configs"][1] = _bench_runs("configs/ppo_speed_fast.yaml", [11, 12, 13])
+    claims = {c.id: c for c in time_to_solve_claims(report)}
+    assert claims["ppo_speed_fast_ratio"].verdict == "not reproduced"  # 100 / 12 < 10
+    assert claims["ppo_speed_fast_every_seed"].verdict == "reproduced"
+    write_markdown(report, tmp_path / "t.md")
+    text = (tmp_path / "t.md").read_text()
+    assert "| configs/ppo_speed_fast.yaml | 0, 1, 2 | True | 12.0 |" in text and "not reproduced" in text
+
+
+@pytest.mark.slow
+def test_a_time_to_solve_sweep_minimizes_and_reports(tmp_path):
+    import optuna
+
+    url = f"sqlite:///{tmp_path / 'study.db'}"
+    cmd = [sys.executable, str(ROOT / "train.py"), "sweep", "--config", str(ROOT / "configs" / "ppo_speed_fast.yaml")]
+    cmd += ["--search", str(ROOT / "configs" / "search" / "ppo_fast.yaml"), "--trials", "2", "--storage", url]
+    cmd += ["--study", "tts", "--runs", str(tmp_path), "--objective", "time-to-solve", "--time-limit", "2"]
+    cmd += ["--trial-seeds", "0,1", "--stop-every", "4096", "--timesteps", "50000"]
+    result = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    assert result.returncode == 0, result.stderr[-3000:]
+    study = optuna.load_study(study_name="tts", storage=url)
+    assert study.direction.name == "MINIMIZE" and study.user_attrs["objective"] == "time-to-solve"
+    for trial in study.trials:
+        assert trial.state.name == "COMPLETE" and trial.value > 0 and trial.user_attrs["seeds"] == [0, 1]
+        assert len(trial.user_attrs["scores"]) == 2 and trial.value == pytest.approx(
+            np.mean(trial.user_attrs["scores"])
+        )
+        assert Path(trial.user_attrs["run_dir"], "seed1", "stop.json").is_file()
+    report = tmp_path / "report"
+    cmd = [sys.executable, str(ROOT / "evaluate.py"), "study", "--storage", url, "--study", "tts", "--out", str(report)]
+    result = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stderr[-3000:]
+    assert "training seconds to the stop target (lower is better)" in (report / "trials.md").read_text()
+    assert json.loads((report / "study.json").read_text())["direction"] == "minimize"

@@ -14,6 +14,14 @@ CASES = {
     "hull on, rest": ({}, None),
     "hull off, inflated (terminations)": ({"hull": False}, {"start": "inflated"}),
     "efficiency reward, other nozzle": ({"reward": "efficiency", "exit_area": 0.03}, None),
+    "design randomised and observed": (
+        {"design_ranges": {"exit_area": (0.02, 0.10), "b0": (0.15, 0.30)}, "observe_design": True},
+        None,
+    ),
+    "design randomised, stiffness too, one field exact": (
+        {"design_ranges": {"b0": (0.15, 0.30), "stiffness": (12.0, 20.0), "drag_coefficient": (0.04, 0.06)}},
+        {"params": {"b0": 0.25}},
+    ),
 }
 
 
@@ -64,19 +72,24 @@ def test_batch_trajectories_equal_single_envs_to_1e12_with_per_swimmer_params():
             assert abs(q.mean_speed[i] - info["reward_forward"]) <= 1e-12
 
 
-def test_sb3_vec_env_equals_dummy_vec_env():
+@pytest.mark.parametrize("design", [False, True], ids=["fixed design", "randomised design"])
+def test_sb3_vec_env_equals_dummy_vec_env(design):
     from stable_baselines3.common.env_util import make_vec_env
 
     from swimmer_env.vector import SwimmerVecEnv
 
     n = 4
-    native = SwimmerVecEnv(n, max_episode_steps=30, hull=False)
-    dummy = make_vec_env("SizeChangingSwimmer-v0", n_envs=n, env_kwargs={"max_episode_steps": 30, "hull": False})
+    kwargs = {"max_episode_steps": 30, "hull": False}
+    if design:
+        kwargs |= {"design_ranges": {"exit_area": (0.02, 0.08), "friction_factor": (0.1, 0.5)}, "observe_design": True}
+    native = SwimmerVecEnv(n, **kwargs)
+    dummy = make_vec_env("SizeChangingSwimmer-v0", n_envs=n, env_kwargs=kwargs)
     native.seed(7)
     dummy.seed(7)
     native.set_options({"start": "inflated"})
     dummy.set_options({"start": "inflated"})
     np.testing.assert_array_equal(native.reset(), dummy.reset())
+    assert data_equivalence(native.reset_infos, dummy.reset_infos, exact=True)
     rng = np.random.default_rng(2)
     dones_seen = 0
     for _ in range(100):
@@ -89,6 +102,7 @@ def test_sb3_vec_env_equals_dummy_vec_env():
         for a, b in zip(i1, i2, strict=True):
             b = {k: v for k, v in b.items() if k != "episode"}  # Monitor's wall-clock episode record
             assert data_equivalence(a, b, exact=True), (sorted(a), sorted(b))
+        assert data_equivalence(native.reset_infos, dummy.reset_infos, exact=True)
         dones_seen += int(d1.sum())
     assert dones_seen >= n
 
