@@ -8,6 +8,7 @@ SB3 model and VecNormalize files are pickles: load only files you trust.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path
 from typing import Any
 
@@ -87,9 +88,27 @@ class TrainedRun:
         return {k: v for k, v in self.config["env"]["kwargs"].items() if k != "max_episode_steps"}
 
     def actions(self, swimmers) -> np.ndarray:
-        """The deterministic policy as a batched gait of ``swimmer_env.runner``."""
-        actions, _ = self.predict(swimmers.observations, deterministic=True)
+        """The deterministic policy as a batched gait of ``swimmer_env.runner`` (with ``observe_design``,
+        each swimmer's vehicle is appended to its observation as the env does)."""
+        observations = swimmers.observations
+        design = self.observed_design
+        if design is not None:
+            features = np.stack([design.observation(p) for p in swimmers.params])
+            observations = np.concatenate([observations, features], axis=1)
+        actions, _ = self.predict(observations, deterministic=True)
         return np.asarray(actions, dtype=np.float64).reshape(-1)
+
+    @cached_property
+    def observed_design(self):
+        """The run's ``swimmer_env.design.DesignSpace`` when its policy observes the design, else None."""
+        kwargs = self.env_kwargs
+        if not kwargs.get("observe_design"):
+            return None
+        from swimmer_env.design import DesignSpace
+        from swimmer_env.params import PARAM_NAMES, SwimmerParams
+
+        base = SwimmerParams(**{k: v for k, v in kwargs.items() if k in PARAM_NAMES})
+        return DesignSpace(base, kwargs["design_ranges"])
 
     def predict(self, observation, state=None, episode_start=None, deterministic=True):
         """SB3 ``predict`` on raw observations (normalized here with the frozen statistics)."""

@@ -65,6 +65,8 @@ def stop_target(config: dict[str, Any], fraction: float, every: int, time_limit_
         raise ValueError(f"--stop-at {fraction}: expected a fraction of the direct optimum in (0, 2]")
     if every < 1:
         raise ValueError(f"--stop-every {every}: expected >= 1 env steps")
+    if env_make_kwargs(config).get("design_ranges"):
+        raise ValueError("--stop-at judges one vehicle; this config randomises the design (env.kwargs.design_ranges)")
     try:
         optimum = best_direct_speed(Vehicle.from_env_kwargs(env_make_kwargs(config)))
     except LookupError as error:

@@ -42,6 +42,7 @@ class Swimmers:
     b0: np.ndarray
     natural_frequency: np.ndarray
     psi_max: np.ndarray
+    params: Sequence[SwimmerParams] | None = None  # each swimmer's vehicle (None: from observations alone)
 
     @classmethod
     def from_observations(
@@ -113,6 +114,7 @@ def _swimmers(core: SwimmerCore, natural_frequency: np.ndarray, b0: np.ndarray) 
         b0,
         natural_frequency,
         batch.psi_max,
+        core.params,
     )
 
 
