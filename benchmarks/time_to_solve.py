@@ -38,7 +38,7 @@ for n in (1, 256):
     venv = SwimmerVecEnv(n)
     venv.reset()
     venv.step(np.zeros((n, 1), np.float32))
-run_gait(CosinePolicy(), SwimmerParams(), [0, 1], 16)
+run_gait(CosinePolicy(), SwimmerParams(), [0, 1], 32)
 """
 
 
@@ -48,6 +48,17 @@ def warm_numba(cache_dir: str | None = None) -> float:
     env = dict(os.environ, **({"NUMBA_CACHE_DIR": cache_dir} if cache_dir else {}))
     start = time.perf_counter()
     subprocess.run([sys.executable, "-c", WARM_UP], cwd=ROOT, env=env, check=True)
+    return time.perf_counter() - start
+
+
+IMPORTS = "import torch, torch._dynamo, stable_baselines3, swimmer_env.vector"
+
+
+def import_floor() -> float:
+    """Seconds for a process that only imports what every training process imports (torch imports
+    torch._dynamo at the first optimizer step): a floor under any train.py run."""
+    start = time.perf_counter()
+    subprocess.run([sys.executable, "-c", IMPORTS], cwd=ROOT, check=True)
     return time.perf_counter() - start
 
 
@@ -185,10 +196,11 @@ def _write(report: dict[str, Any], path: Path | None) -> None:
 
 
 def _print_claims(report: dict[str, Any]) -> None:
+    from evaluation.claims import TARGET_WORDS
     from evaluation.time_to_solve_report import time_to_solve_claims
 
     for claim in time_to_solve_claims(report):
-        print(f"{claim.verdict}: {claim.statement}: {claim.value} (target {claim.comparison})")
+        print(f"{TARGET_WORDS.get(claim.verdict)}: {claim.statement}: {claim.value} (target {claim.comparison})")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -210,7 +222,14 @@ def main(argv: list[str] | None = None) -> int:
     with tempfile.TemporaryDirectory() as cold:
         compile_s = warm_numba(cold) - warm_numba()
     print(f"first-run numba compile: {compile_s:.1f} s (fresh cache minus warm cache, same script)")
-    report: dict[str, Any] = {"stop_at": args.stop_at, "numba_compile_s": compile_s, "configs": []}
+    floor = min(import_floor() for _ in range(3))
+    print(f"a process that only imports torch, torch._dynamo, SB3 and the env: {floor:.1f} s")
+    report: dict[str, Any] = {
+        "stop_at": args.stop_at,
+        "numba_compile_s": compile_s,
+        "import_floor_s": floor,
+        "configs": [],
+    }
     with tempfile.TemporaryDirectory() as scratch:
         work = args.runs or Path(scratch)
         for config in [args.reference, *[c for c in args.configs if c != args.reference]]:

@@ -29,5 +29,6 @@ hyperparams:
 eval:
   freq: 20000
   episodes: 3
+  stop_every: 10000  # train.py --stop-at checks, every few seconds of this config's training
 checkpoint_freq: 100000
 vec_env: native  # SwimmerVecEnv (equals DummyVecEnv step for step); 'dummy' for DummyVecEnv over single envs

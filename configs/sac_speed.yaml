@@ -31,5 +31,6 @@ hyperparams:
 eval:
   freq: 25000
   episodes: 3
+  stop_every: 4000  # train.py --stop-at checks, every few seconds of this config's training
 checkpoint_freq: 50000
 vec_env: native  # SwimmerVecEnv (equals DummyVecEnv step for step); 'dummy' for DummyVecEnv over single envs

@@ -128,3 +128,16 @@ def below(id: str, statement: str, reference: str, value: float, bound: float, u
     ok = math.isfinite(value) and value < bound
     comparison = f"< {bound:g}{(' ' + unit) if unit else ''}"
     return Claim(id, statement, reference, comparison, _fmt(value, unit), REPRODUCED if ok else NOT_REPRODUCED, note)
+
+
+TARGET_WORDS = {REPRODUCED: "met", NOT_REPRODUCED: "missed"}
+
+
+def targets_table(claims: list[Claim]) -> str:
+    """Claims that are targets of this project (not the paper's): target, measured value, met or missed."""
+    lines = ["| target | judged by | measured | verdict | note |", "|---|---|---|---|---|"]
+    for c in claims:
+        lines.append(
+            f"| {c.statement} | {c.comparison} | {c.value} | {TARGET_WORDS.get(c.verdict, c.verdict)} | {c.note} |"
+        )
+    return "\n".join(lines)

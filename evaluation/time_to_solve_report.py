@@ -1,7 +1,8 @@
 """docs/time_to_solve.md from what ``benchmarks/time_to_solve.py`` measured: the table, the targets of
 the fast configs as computed claims (``evaluation.claims``) and the profile.
 
-    python -m evaluation.time_to_solve_report docs/time_to_solve/time_to_solve.json docs/time_to_solve.md
+    python -m evaluation.time_to_solve_report docs/time_to_solve/time_to_solve.json docs/time_to_solve.md \
+        [docs/time_to_solve/compare/compare.json]
 """
 
 from __future__ import annotations
@@ -11,7 +12,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from .claims import Claim, above, below, markdown_table
+from .claims import Claim, above, below, targets_table
 
 # the targets of the fast configs: (config, its slow counterpart, the least ratio of medians)
 RATIO_TARGETS = (
@@ -21,14 +22,55 @@ RATIO_TARGETS = (
 EVERY_SEED_WITHIN_S = {"configs/ppo_speed_fast.yaml": 60.0}
 
 
+def compare_claims(compare: dict[str, Any], optimum: float, fraction: float) -> list[Claim]:
+    """The benchmark's targets for the agents the fast configs produced (``evaluate.py compare`` of them),
+    judged as the benchmark judges them, on the mean over seeds: faster than bang-bang, and at least
+    ``fraction`` of the direct optimum; the slowest seed is in the note."""
+    policies = {p["name"]: p for p in compare["policies"]}
+    bang_bang = policies["bang-bang"]["mean_speed"]
+    claims = []
+    for p in compare["policies"]:
+        if p["kind"] != "learned":
+            continue
+        worst = min(p["mean_speed_per_seed"])
+        note = f"slowest seed: {worst / bang_bang:.4f} of bang-bang, {worst / optimum:.4f} of the optimum"
+        claims.append(
+            above(
+                f"{p['name']}_vs_bang_bang",
+                f"{p['name']}: mean speed / bang-bang",
+                "> 1",
+                p["mean_speed"] / bang_bang,
+                1.0,
+                note=note,
+            )
+        )
+        claims.append(
+            above(
+                f"{p['name']}_vs_optimum",
+                f"{p['name']}: mean speed / best direct speed ({optimum:.5g})",
+                f">= {fraction:g}",
+                p["mean_speed"] / optimum,
+                fraction - 1e-12,
+                note=note,
+            )
+        )
+    return claims
+
+
 def _by_config(report: dict[str, Any]) -> dict[str, dict[str, Any]]:
     return {c["config"]: c for c in report["configs"]}
 
 
 def _ratio_note(fast: dict[str, Any], slow: dict[str, Any]) -> str:
+    training = slow["median_training_s"] / fast["median_training_s"]
+    rest = fast["median_s"] - fast["median_training_s"]
+    note = (
+        f"training alone: {training:.1f} x; outside training (process start, set-up, saving) the fast run "
+        f"spends {rest:.1f} of its {fast['median_s']:.1f} s"
+    )
     if not (fast["all_reached"] and slow["all_reached"]):
-        return "a seed did not reach the target: the ratio is a bound"
-    return ""
+        note += "; a seed did not reach the target: the ratio is a bound"
+    return note
 
 
 def time_to_solve_claims(report: dict[str, Any]) -> list[Claim]:
@@ -107,7 +149,7 @@ def _profile_lines(profile: dict[str, Any]) -> list[str]:
     return [*lines, ""]
 
 
-def write_markdown(report: dict[str, Any], path: Path) -> None:
+def write_markdown(report: dict[str, Any], path: Path, compare: dict[str, Any] | None = None) -> None:
     lines = [
         "# Time to solve",
         "",
@@ -118,7 +160,13 @@ def write_markdown(report: dict[str, Any], path: Path) -> None:
         "direct speed committed for the vehicle. Ratios are of medians measured in the same run.",
         "",
         f"Target: {report['stop_at']:g} x the direct optimum. First-run numba compile (fresh cache, reported "
-        f"apart): {report['numba_compile_s']:.1f} s.",
+        f"apart): {report['numba_compile_s']:.1f} s."
+        + (
+            f" A process that only imports torch, torch._dynamo (imported at the first optimizer step), SB3 and"
+            f" the env takes {report['import_floor_s']:.1f} s: a floor under every run."
+            if "import_floor_s" in report
+            else ""
+        ),
         "",
         *_results_table(report),
         "",
@@ -128,8 +176,9 @@ def write_markdown(report: dict[str, Any], path: Path) -> None:
         "",
         "## Targets",
         "",
-        markdown_table(time_to_solve_claims(report)),
+        targets_table(time_to_solve_claims(report)),
         "",
+        *_compare_lines(report, compare),
         "## Where the time goes",
         "",
         "Buckets overlap where one holds another (collect_rollouts holds the environment, the acting forward",
@@ -141,5 +190,27 @@ def write_markdown(report: dict[str, Any], path: Path) -> None:
     path.write_text("\n".join(lines).rstrip() + "\n")
 
 
+def _compare_lines(report: dict[str, Any], compare: dict[str, Any] | None) -> list[str]:
+    if compare is None:
+        return []
+    from swimmer_env.params import SwimmerParams
+
+    from .optimum import best_direct_speed
+    from .vehicle import Vehicle
+
+    optimum = best_direct_speed(Vehicle(SwimmerParams())).speed  # the fast configs' vehicle: the default one
+    return [
+        "## The agents the fast configs produced",
+        "",
+        "`python evaluate.py compare` of the benchmark's fast runs (committed under `trained/`), against the",
+        "benchmark's targets; the whole table is [time_to_solve/compare/compare.md](time_to_solve/compare/compare.md).",
+        "",
+        targets_table(compare_claims(compare, optimum, report["stop_at"])),
+        "",
+    ]
+
+
 if __name__ == "__main__":
-    write_markdown(json.loads(Path(sys.argv[1]).read_text()), Path(sys.argv[2]))
+    compare_path = Path(sys.argv[3]) if len(sys.argv) > 3 else None
+    compare_record = json.loads(compare_path.read_text()) if compare_path else None
+    write_markdown(json.loads(Path(sys.argv[1]).read_text()), Path(sys.argv[2]), compare_record)

@@ -23,7 +23,7 @@ import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIGS = ["ppo_speed", "ppo_efficiency", "sac_speed", "sac_efficiency"]
-KEEP = ["model.zip", "vecnormalize.pkl", "config.yaml", "train_time.txt"]
+KEEP = ["model.zip", "vecnormalize.pkl", "config.yaml", "train_time.txt", "stop.json"]
 
 
 def train_one(

@@ -190,13 +190,14 @@ def test_the_time_to_solve_report_computes_its_verdicts(tmp_path):
     assert claims["ppo_speed_fast_ratio"].value == "10" and claims["ppo_speed_fast_ratio"].verdict == "reproduced"
     assert claims["ppo_speed_fast_every_seed"].verdict == "not reproduced"  # one seed took 61 s
     assert claims["sac_speed_fast_ratio"].verdict == "reproduced" and "bound" in claims["sac_speed_fast_ratio"].note
+    assert "training alone: 19.0 x" in claims["ppo_speed_fast_ratio"].note  # medians: (100 - 5) / (10 - 5)
     report["configs"][1] = _bench_runs("configs/ppo_speed_fast.yaml", [11, 12, 13])
     claims = {c.id: c for c in time_to_solve_claims(report)}
     assert claims["ppo_speed_fast_ratio"].verdict == "not reproduced"  # 100 / 12 < 10
     assert claims["ppo_speed_fast_every_seed"].verdict == "reproduced"
     write_markdown(report, tmp_path / "t.md")
     text = (tmp_path / "t.md").read_text()
-    assert "| configs/ppo_speed_fast.yaml | 0, 1, 2 | True | 12.0 |" in text and "not reproduced" in text
+    assert "| configs/ppo_speed_fast.yaml | 0, 1, 2 | True | 12.0 |" in text and "| missed |" in text
 
 
 @pytest.mark.slow
