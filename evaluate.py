@@ -6,6 +6,9 @@ python evaluate.py energy --out docs/energy
 python evaluate.py compare RUN_DIR... [--episodes N] [--out DIR]
 python evaluate.py sweep --grid NAME=START:STOP:COUNT ... [--gait cosine|bangbang|RUN_DIR]
 python evaluate.py optimize | pareto | study ...
+python evaluate.py designs RUN_DIR... [--points 5] [--out DIR]
+python evaluate.py codesign [--objective speed|cot] [--model printed|consistent] [--storage URL]
+python evaluate.py robustness RUN_DIR... [--episodes 3] [--out DIR]
 """
 
 from __future__ import annotations
@@ -163,6 +166,7 @@ def _parser() -> argparse.ArgumentParser:
     swp.set_defaults(handler=sweep)
 
     _optimize_parsers(sub)
+    _design_parsers(sub)
 
     stu = sub.add_parser("study", help="report an Optuna study (train.py sweep / seeds)")
     stu.add_argument("--storage", required=True, help="SQLAlchemy URL, e.g. sqlite:///runs/studies/NAME/study.db")
@@ -171,6 +175,74 @@ def _parser() -> argparse.ArgumentParser:
     stu.add_argument("--top", type=int, default=10)
     stu.set_defaults(handler=study)
     return parser
+
+
+def designs(args: argparse.Namespace) -> int:
+    from evaluation.designs_cli import run_designs_command
+
+    return run_designs_command(args)
+
+
+def codesign(args: argparse.Namespace) -> int:
+    from evaluation.codesign_cli import run_codesign_command
+
+    return run_codesign_command(args)
+
+
+def _codesign_parser(sub) -> None:
+    cod = sub.add_parser("codesign", help="choose the vehicle (exit_area, b0) and its gait together (Optuna CMA-ES)")
+    cod.add_argument("--objective", choices=["speed", "cot"], default="speed", help="maximise speed, or minimise COT")
+    cod.add_argument("--speed-floor", type=float, help="cot: the least mean u (default: the paper vehicle's cosine)")
+    cod.add_argument("--trials", type=int, default=480, help="trials per search (co-design; the paper's vehicle)")
+    cod.add_argument("--popsize", type=int, default=16, help="CMA-ES population, run as one batch")
+    cod.add_argument("--harmonics", type=int, default=2, help="Fourier harmonics of the gait")
+    cod.add_argument("--seed", type=int, default=0)
+    cod.add_argument(
+        "--storage", help="SQLAlchemy URL (default: sqlite:///<out>/codesign.db); PostgreSQL for many machines"
+    )
+    cod.add_argument("--study", help="study name (default: codesign-<model>-<objective>)")
+    cod.add_argument("--out", type=Path, default=Path("runs/codesign"))
+    _model_argument(cod)
+    _periods_argument(cod)
+    cod.set_defaults(handler=codesign)
+
+
+def robustness(args: argparse.Namespace) -> int:
+    from evaluation.robustness import run_robustness, write_report
+
+    if args.episodes < 1:
+        return _error("--episodes must be >= 1")
+    try:
+        report = run_robustness(args.runs, list(range(args.seed, args.seed + args.episodes)))
+    except (ValueError, FileNotFoundError) as error:
+        return _error(str(error))
+    write_report(args.out, report, "python evaluate.py robustness " + " ".join(sys.argv[2:]))
+    print((args.out / "robustness.md").read_text())
+    return 0
+
+
+def _design_parsers(sub) -> None:
+    _codesign_parser(sub)
+    rob = sub.add_parser("robustness", help="policies under sensor noise, actuator delay and a size sensor only")
+    rob.add_argument("runs", nargs="*", type=Path, help="run directories (the baselines are always included)")
+    rob.add_argument("--episodes", type=int, default=3, help="evaluation seeds per policy and condition")
+    rob.add_argument("--seed", type=int, default=1000)
+    rob.add_argument("--out", type=Path, default=Path("runs/robustness"))
+    rob.set_defaults(handler=robustness)
+    des = sub.add_parser("designs", help="trained runs on a grid of vehicles against each one's direct optimum")
+    des.add_argument("runs", nargs="+", type=Path, help="run directories (one design-randomised run at least)")
+    des.add_argument("--points", type=int, default=5, help="grid points per randomised field (two fields)")
+    des.add_argument("--off-grid", type=int, default=5, help="vehicles drawn inside the ranges, off the grid")
+    des.add_argument("--episodes", type=int, default=3, help="evaluation seeds per run and design")
+    des.add_argument("--seed", type=int, default=1000, help="first evaluation seed")
+    des.add_argument("--harmonics", type=int, default=3, help="Fourier harmonics of the direct optimum")
+    des.add_argument("--size", type=int, default=24, help="differential-evolution population per design")
+    des.add_argument("--generations", type=int, default=40)
+    des.add_argument("--generalist", help="the group judged against the targets (default: the first observing one)")
+    des.add_argument("--model", default="model.zip", help="model file inside each run directory")
+    des.add_argument("--out", type=Path, default=Path("runs/designs"))
+    _periods_argument(des)
+    des.set_defaults(handler=designs)
 
 
 def _model_argument(parser: argparse.ArgumentParser) -> None:

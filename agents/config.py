@@ -82,6 +82,7 @@ class Experiment:
     eval: dict = field(default_factory=dict)
     checkpoint_freq: int = 50000
     vec_env: Literal["native", "dummy"] = "native"
+    wrappers: list = field(default_factory=list)  # [{ObservationNoise: {std: 0.05}}, ActionDelay, ...]
 
 
 REQUIRED = tuple(f.name for f in fields(Experiment) if f.default is MISSING and f.default_factory is MISSING)
@@ -178,6 +179,36 @@ def _env(source: str, env: Any) -> dict[str, Any]:
     return env
 
 
+def _wrappers(source: str, config: dict[str, Any]) -> list[dict[str, dict]]:
+    """``wrappers:``: names of ``swimmer_env.wrappers`` or {name: keywords}, applied in order to each single
+    env; each is checked by building it (its constructor's own validation)."""
+    from swimmer_env.wrappers import WRAPPERS
+
+    items, resolved = config["wrappers"], []
+    allowed = f"a list of {sorted(WRAPPERS)} names or {{name: {{keyword: value}}}} mappings"
+    env = SizeChangingSwimmerEnv(**{k: v for k, v in config["env"]["kwargs"].items() if k != "max_episode_steps"})
+    for i, item in enumerate(items):
+        name, kwargs = (
+            (item, {})
+            if isinstance(item, str)
+            else (next(iter(item.items())) if isinstance(item, dict) and len(item) == 1 else (None, None))
+        )
+        if name not in WRAPPERS or not isinstance(kwargs, dict):
+            raise ConfigError(source, f"wrappers[{i}]", f"got {item!r}", allowed)
+        try:
+            env = WRAPPERS[name](env, **kwargs)
+        except (TypeError, ValueError) as error:
+            raise ConfigError(
+                source, f"wrappers[{i}].{name}", str(error).split("\n")[0], "the wrapper's keywords (README)"
+            ) from None
+        resolved.append({name: dict(kwargs)})
+    if resolved and config["vec_env"] == "native":
+        raise ConfigError(
+            source, "wrappers", "the native VecEnv has no single envs to wrap", "vec_env: dummy with wrappers"
+        )
+    return resolved
+
+
 def _seeds(source: str, seeds: list) -> list[int]:
     if not seeds or not all(isinstance(s, int) and not isinstance(s, bool) and s >= 0 for s in seeds):
         raise ConfigError(source, "seeds", f"got {seeds!r}", "a non-empty list of integers >= 0")
@@ -222,6 +253,7 @@ def validate(raw: Any, source: str) -> dict[str, Any]:
     config = {**defaults, **config}
     config["seeds"] = _seeds(source, config["seeds"])
     config["env"] = _env(source, config["env"])
+    config["wrappers"] = _wrappers(source, config)
     normalize = config["normalize"]
     if isinstance(normalize, dict):
         config["normalize"] = _section(source, "normalize.", normalize, normalize_schema())

@@ -38,6 +38,7 @@ def make_vec_env_from_config(config: dict[str, Any], n_envs: int, seed: int, mon
     from stable_baselines3.common.vec_env import DummyVecEnv, VecMonitor
 
     kwargs = env_make_kwargs(config)
+    wrappers = config.get("wrappers") or []
     if config.get("vec_env", "dummy") == "native":
         from swimmer_env.vector import SwimmerVecEnv
 
@@ -52,7 +53,21 @@ def make_vec_env_from_config(config: dict[str, Any], n_envs: int, seed: int, mon
         env_kwargs=kwargs,
         monitor_dir=monitor_dir,
         vec_env_cls=DummyVecEnv,
+        wrapper_class=_wrap(wrappers) if wrappers else None,
     )
+
+
+def _wrap(wrappers: list[dict[str, dict]]):
+    """make_vec_env's wrapper_class: the config's ``wrappers`` in order (around Monitor)."""
+    from swimmer_env.wrappers import WRAPPERS
+
+    def wrap(env):
+        for item in wrappers:
+            ((name, kwargs),) = item.items()
+            env = WRAPPERS[name](env, **kwargs)
+        return env
+
+    return wrap
 
 
 def save_config(config: dict[str, Any], path: Path) -> None:
@@ -95,6 +110,12 @@ class TrainedRun:
         if design is not None:
             features = np.stack([design.observation(p) for p in swimmers.params])
             observations = np.concatenate([observations, features], axis=1)
+        for item in self.config.get("wrappers") or []:  # a policy trained without some sensors
+            if "PartialObservation" in item:
+                from swimmer_env.wrappers import observed_indices
+
+                observed = item["PartialObservation"].get("observed", ("b", "bdot"))
+                observations = observations[:, observed_indices(observed, observations.shape[1])]
         actions, _ = self.predict(observations, deterministic=True)
         return np.asarray(actions, dtype=np.float64).reshape(-1)
 

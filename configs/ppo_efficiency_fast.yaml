@@ -1,7 +1,6 @@
 # PPO, efficiency reward (the env's default energy weight), with the hyperparameters of
 # configs/ppo_speed_fast.yaml (tuned for time to solve the speed task). --stop-at judges speed, so this
-# config trains for its n_timesteps budget; its agents against configs/ppo_efficiency.yaml's:
-# docs/time_to_solve.md.
+# config trains for its n_timesteps budget.
 algo: ppo
 env:
   id: SizeChangingSwimmer-v0

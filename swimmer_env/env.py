@@ -88,7 +88,9 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
 
     `options={"start": "rest"}` (default): b = b0, u = bdot = 0; `"inflated"`: b = b0 sqrt(3.5), the
     paper's 3.5 times the resting internal mass. Seeded noise is added: b += noise U(0, 1),
-    u and bdot += noise U(-1, 1), with `options={"noise": ...}` (default 1e-3, at most 0.01).
+    u and bdot += noise U(-1, 1), with `options={"noise": ...}` (default 1e-3, at most 0.01). With
+    `design_ranges` the vehicle is drawn first (or set by `options={"params": {...}}`); `info["design"]`
+    holds it.
 
     ## Episode End
 
@@ -121,12 +123,15 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
     | `jet_back_pressure`  | `None`           | the jet's pressure on the wall (None: as the model)            |
     | `added_mass_suction` | `None`           | (1/2) dm_a/db u^2 on the wall (None: as the model)             |
     | `refill_momentum`    | `None`           | kappa in [0, 1], refill water brought to speed (None: the model's) |
+    | `design_ranges`      | `None`           | randomise these fields at every reset (`swimmer_env.design`)   |
+    | `observe_design`     | `False`          | append the randomised fields, scaled to [-1, 1], to the obs    |
     | `render_mode`        | `None`           | `"rgb_array"`                                                  |
 
     ## Version History
 
     * v0: initial version; ``model="consistent"`` and the energy audit's info keys added (the printed
-      model's trajectories unchanged bit for bit).
+      model's trajectories unchanged bit for bit); ``design_ranges``, ``observe_design`` and the
+      ``params`` reset option (defaults unchanged).
     """
 
     metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array"], "render_fps": DEFAULT_STEPS_PER_PERIOD}
