@@ -9,6 +9,7 @@ python evaluate.py optimize | pareto | study ...
 python evaluate.py designs RUN_DIR... [--points 5] [--out DIR]
 python evaluate.py codesign [--objective speed|cot] [--model printed|consistent] [--storage URL]
 python evaluate.py robustness RUN_DIR... [--episodes 3] [--out DIR]
+python evaluate.py video RUN_DIR... [--baselines cosine,bangbang] --out FILE.gif|.mp4
 """
 
 from __future__ import annotations
@@ -221,8 +222,30 @@ def robustness(args: argparse.Namespace) -> int:
     return 0
 
 
+def video(args: argparse.Namespace) -> int:
+    from evaluation.video import frames, lanes, write
+
+    baselines = [b for b in args.baselines.split(",") if b]
+    try:
+        recorded = lanes(args.runs, baselines, args.periods)
+        write(args.out, frames(recorded), args.fps)
+    except (ValueError, FileNotFoundError, ImportError) as error:
+        return _error(str(error))
+    print(f"wrote {args.out} ({args.out.stat().st_size / 1e6:.2f} MB, {len(recorded)} lanes)")
+    return 0
+
+
 def _design_parsers(sub) -> None:
     _codesign_parser(sub)
+    vid = sub.add_parser("video", help="runs and baselines swimming the same episode in stacked lanes (GIF or MP4)")
+    vid.add_argument("runs", nargs="*", type=Path, help="run directories")
+    vid.add_argument("--baselines", default="cosine,bangbang", help="comma-separated: cosine, bangbang (or empty)")
+    vid.add_argument("--periods", type=_periods, default=8, help="natural periods to film (default 8)")
+    vid.add_argument("--fps", type=int, default=16, help="frames per second (16: one natural period per second)")
+    vid.add_argument(
+        "--out", type=Path, default=Path("runs/video.gif"), help="FILE.gif (Pillow) or FILE.mp4 ([video] extra)"
+    )
+    vid.set_defaults(handler=video)
     rob = sub.add_parser("robustness", help="policies under sensor noise, actuator delay and a size sensor only")
     rob.add_argument("runs", nargs="*", type=Path, help="run directories (the baselines are always included)")
     rob.add_argument("--episodes", type=int, default=3, help="evaluation seeds per policy and condition")

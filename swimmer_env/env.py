@@ -170,6 +170,7 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
         self.dt = self._core.dt
         self.substeps = self._core.batch.substeps
         self.render_mode = render_mode
+        self.metadata = {**self.metadata, "render_fps": self.steps_per_period}  # one natural period per second
         self.observation_space = spaces.Box(*self._core.observation_bounds, dtype=np.float32)
         self.action_space = spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float32)
         self._last_psi = 0.0
@@ -215,7 +216,7 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
         from .render import SwimmerRenderer
 
         if self._renderer is None:
-            self._renderer = SwimmerRenderer(self.params)
+            self._renderer = SwimmerRenderer(self.params, self.steps_per_period)
         return self._renderer.draw(self.state, self.time, self._last_psi, self.on_hull)
 
     def close(self) -> None:
