@@ -152,6 +152,7 @@ def best_result(study, problem: Problem, seeds: int = 3) -> dict[str, Any]:
             "b0": vehicle.b0,
             "stiffness": vehicle.stiffness,
             "psi_max": vehicle.psi_max,
+            "deformation_inertia": vehicle.deformation_inertia,
         },
         "gait": z.tolist(),
         "mean_speed": float(np.mean(metrics.mean_speed)),

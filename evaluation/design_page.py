@@ -21,6 +21,7 @@ python train.py --config configs/ppo_speed_generalist.yaml --seed N --out traine
 python train.py --config configs/ppo_speed_generalist_blind.yaml --seed N --out trained/ppo_speed_generalist_blind/seedN
 python evaluate.py designs trained/ppo_speed_generalist/seed* trained/ppo_speed_generalist_blind/seed* trained/ppo_speed_fast/seed* --out docs/design/designs
 python evaluate.py codesign --model printed --objective speed --out docs/design/codesign_printed_speed      # and cot; and --model consistent
+python evaluate.py designs ... --points 5 --off-grid 5 --generations 60 --size 32 --out docs/design/designs  # (the settings used)
 python -m evaluation.design_page
 ```"""
 
@@ -76,14 +77,42 @@ def _optimum_range(record: dict[str, Any]) -> str:
     )
 
 
+def _resting_size_effect(record: dict[str, Any]) -> str:
+    """How much the resting size moves the optimum at a fixed nozzle (the largest spread over the grid)."""
+    by_nozzle: dict[float, list[float]] = {}
+    for d in record["designs"]:
+        if d["kind"] == "grid" and d["valid"]:
+            by_nozzle.setdefault(d["values"]["exit_area"], []).append(d["optimum"])
+    spread = max((max(v) - min(v)) / max(v) for v in by_nozzle.values() if len(v) > 1)
+    return (
+        f"- At a fixed nozzle the resting size moves the direct optimum by at most {100 * spread:.1f} % over the grid:"
+        " with k_s = m_b and psi_max = 0.025 k_s the model scales with b0, and the nozzle area sets the speed."
+    )
+
+
+def _specialists(record: dict[str, Any]) -> list[str]:
+    """Policies trained on one vehicle (their runs do not randomise the design) across the grid."""
+    lines = []
+    for group in record["groups"]:
+        if group in (record["generalist"],) or group.endswith("_blind"):
+            continue
+        s = record["summaries"][group]["grid"]
+        lines.append(
+            f"- {group}, trained on the paper's vehicle alone, averages {_fmt(s['mean'])} of the optimum over the grid"
+            f" (worst {_fmt(s['worst'])}): a policy does not carry over to other vehicles unless it was trained on them."
+        )
+    return lines
+
+
 def _codesign_lines(reports: list[dict[str, Any]]) -> list[str]:
     lines = []
     for r in reports:
         d, bounds = r["codesign"]["design"], r["bounds"]
+        near = {name: 0.05 * (high - low) for name, (low, high) in bounds.items()}  # within 5 % of the range
         at = [
-            f"{name} at its {'lower' if math.isclose(d[name], low, rel_tol=0.02) else 'upper'} bound"
+            f"{name} at its {'lower' if abs(d[name] - low) <= near[name] else 'upper'} bound"
             for name, (low, high) in bounds.items()
-            if math.isclose(d[name], low, rel_tol=0.02) or math.isclose(d[name], high, rel_tol=0.02)
+            if abs(d[name] - low) <= near[name] or abs(d[name] - high) <= near[name]
         ]
         where = "; ".join(at) if at else "inside the bounds"
         lines.append(
@@ -108,7 +137,8 @@ def write_design_page(root: Path = DOCS / "design", page: Path = DOCS / "design.
     lines += ["## Co-design: the vehicle and its gait together", ""]
     for path in sorted(root.glob("codesign_*/codesign.md")):
         lines += [path.read_text().rstrip(), ""]
-    lines += ["## What a designer takes from this", "", _optimum_range(record), *_codesign_lines(reports)]
+    lines += ["## What a designer takes from this", "", _optimum_range(record), _resting_size_effect(record)]
+    lines += [*_codesign_lines(reports), *_specialists(record)]
     gen, blind = record["generalist"], [g for g in record["groups"] if g.endswith("_blind")]
     for b in blind:
         g, o = record["summaries"][gen]["grid"], record["summaries"][b]["grid"]

@@ -69,7 +69,7 @@ def test_codesign_scores_penalise_invalid_designs_and_unsteady_gaits():
 def test_codesign_command_runs_two_studies_and_reports(tmp_path):
     out = tmp_path / "cd"
     cmd = [sys.executable, str(ROOT / "evaluate.py"), "codesign", "--trials", "8", "--popsize", "4"]
-    cmd += ["--harmonics", "1", "--periods", "24", "--out", str(out)]
+    cmd += ["--harmonics", "1", "--periods", "24", "--out", str(out), "--storage", f"sqlite:///{tmp_path / 'cd.db'}"]
     result = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
     assert result.returncode == 0, result.stderr[-3000:]
     report = json.loads((out / "codesign.json").read_text())
@@ -137,3 +137,13 @@ def test_the_committed_design_claims_follow_from_the_committed_data():
             for group in record["groups"]:
                 run = d["runs"][group]
                 assert run["over_optimum"] == pytest.approx(run["mean"] / d["optimum"], nan_ok=True)
+
+
+def test_the_design_and_robustness_pages_are_made_from_the_committed_results(tmp_path):
+    from evaluation.design_page import write_design_page
+    from evaluation.robustness import write_page
+
+    write_design_page(ROOT / "docs" / "design", tmp_path / "design.md")
+    assert (tmp_path / "design.md").read_text() == (ROOT / "docs" / "design.md").read_text()
+    write_page(ROOT / "docs" / "robustness", tmp_path / "robustness.md")
+    assert (tmp_path / "robustness.md").read_text() == (ROOT / "docs" / "robustness.md").read_text()
