@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 import sys
+from pathlib import Path
 from typing import Any
 
 from swimmer_env.params import SwimmerParams
 
+from .claims import TARGET_WORDS
 from .design_report import write_report
 from .designs import _space, grid_designs, group_runs, measure_designs, other_designs
 from .optimum import best_direct_speed
@@ -32,7 +34,7 @@ def _optimizer_check(designs, facts: dict[str, Any]) -> None:
     facts["optimizer_check"] = {
         "batched_optimum_nominal": nominal.results["optimum"],
         "committed_optimum_nominal": committed.speed,
-        "committed_source": str(committed.source),
+        "committed_source": str(committed.source.relative_to(Path(__file__).resolve().parent.parent)),
         "ratio": nominal.results["optimum"] / committed.speed,
     }
 
@@ -63,7 +65,7 @@ def run_designs_command(args) -> int:
     _optimizer_check(designs, facts)
     claims = write_report(args.out, designs, list(groups), generalist, facts)
     for claim in claims:
-        print(f"- {claim.statement}: {claim.value} ({claim.comparison}): {claim.verdict}")
+        print(f"- {claim.statement}: {claim.value} ({claim.comparison}): {TARGET_WORDS[claim.verdict]}")
     if "optimizer_check" in facts:
         print(f"- batched optimum / committed optimum on the paper's vehicle: {facts['optimizer_check']['ratio']:.4f}")
     print(f"wrote {args.out}/designs.md, designs.json, designs.png")
