@@ -37,7 +37,7 @@ def test_frames_show_the_jet_the_refill_and_the_strip_chart():
 
 
 @pytest.mark.slow
-def test_video_command_writes_a_gif_and_says_what_mp4_needs(tmp_path):
+def test_video_command_writes_a_gif_and_says_what_mp4_needs(tmp_path, capsys):
     out = tmp_path / "swim.gif"
     cmd = [sys.executable, str(ROOT / "evaluate.py"), "video", str(ROOT / "trained" / "ppo_speed" / "seed0")]
     result = subprocess.run([*cmd, "--periods", "2", "--out", str(out)], capture_output=True, text=True, timeout=300)
