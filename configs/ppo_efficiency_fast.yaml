@@ -1,6 +1,8 @@
 # PPO, efficiency reward (the env's default energy weight), with the hyperparameters of
 # configs/ppo_speed_fast.yaml (tuned for time to solve the speed task). --stop-at judges speed, so this
-# config trains for its n_timesteps budget.
+# config trains for its n_timesteps budget. Measured (docs/time_to_solve.md, "The efficiency counterparts"):
+# with these speed-tuned hyperparameters all three seeds collapse to the zero gait (mean u ~ 0): the energy
+# term wins before a stroke is found. It needs its own study; configs/ppo_efficiency.yaml is the one to use.
 algo: ppo
 env:
   id: SizeChangingSwimmer-v0

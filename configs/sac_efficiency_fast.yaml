@@ -1,6 +1,7 @@
 # SAC, efficiency reward (the env's default energy weight), with the hyperparameters of
 # configs/sac_speed_fast.yaml (tuned for time to solve the speed task). --stop-at judges speed, so this
-# config trains for its n_timesteps budget.
+# config trains for its n_timesteps budget. Not trained or measured here (its PPO counterpart collapses to
+# the zero gait, docs/time_to_solve.md).
 algo: sac
 env:
   id: SizeChangingSwimmer-v0

@@ -2,7 +2,7 @@
 the fast configs as computed claims (``evaluation.claims``) and the profile.
 
     python -m evaluation.time_to_solve_report docs/time_to_solve/time_to_solve.json docs/time_to_solve.md \
-        [docs/time_to_solve/compare/compare.json]
+        [docs/time_to_solve/compare/compare.json [docs/time_to_solve/compare_efficiency/compare.json]]
 """
 
 from __future__ import annotations
@@ -149,7 +149,9 @@ def _profile_lines(profile: dict[str, Any]) -> list[str]:
     return [*lines, ""]
 
 
-def write_markdown(report: dict[str, Any], path: Path, compare: dict[str, Any] | None = None) -> None:
+def write_markdown(
+    report: dict[str, Any], path: Path, compare: dict[str, Any] | None = None, efficiency: dict[str, Any] | None = None
+) -> None:
     lines = [
         "# Time to solve",
         "",
@@ -179,6 +181,7 @@ def write_markdown(report: dict[str, Any], path: Path, compare: dict[str, Any] |
         targets_table(time_to_solve_claims(report)),
         "",
         *_compare_lines(report, compare),
+        *efficiency_lines(efficiency),
         "## Where the time goes",
         "",
         "Buckets overlap where one holds another (collect_rollouts holds the environment, the acting forward",
@@ -188,6 +191,31 @@ def write_markdown(report: dict[str, Any], path: Path, compare: dict[str, Any] |
     for profile in report.get("profiles", []):
         lines += _profile_lines(profile)
     path.write_text("\n".join(lines).rstrip() + "\n")
+
+
+def efficiency_lines(compare: dict[str, Any] | None) -> list[str]:
+    """The efficiency counterparts (``evaluate.py compare`` of configs/ppo_efficiency.yaml's runs and the
+    fast config's): each group's mean speed and cost of transport, and whether it swims at all."""
+    if compare is None:
+        return []
+    lines = [
+        "## The efficiency counterparts",
+        "",
+        "`configs/ppo_efficiency_fast.yaml` takes the fast speed config's hyperparameters unchanged (no study",
+        "tuned it). `python evaluate.py compare trained/ppo_efficiency/seed* trained/ppo_efficiency_fast/seed*`",
+        "([time_to_solve/compare_efficiency/compare.md](time_to_solve/compare_efficiency/compare.md)):",
+        "",
+        "| policy | seeds | mean u | COT | swims (mean u > 1e-3) |",
+        "|---|---|---|---|---|",
+    ]
+    for p in compare["policies"]:
+        if p["kind"] == "learned":
+            cot = p["cost_of_transport"]
+            cot_text = f"{cot:.4g}" if cot == cot else "-"
+            lines.append(
+                f"| {p['name']} | {p['n_models']} | {p['mean_speed']:.4g} | {cot_text} | {p['mean_speed'] > 1e-3} |"
+            )
+    return [*lines, ""]
 
 
 def _compare_lines(report: dict[str, Any], compare: dict[str, Any] | None) -> list[str]:
@@ -211,6 +239,5 @@ def _compare_lines(report: dict[str, Any], compare: dict[str, Any] | None) -> li
 
 
 if __name__ == "__main__":
-    compare_path = Path(sys.argv[3]) if len(sys.argv) > 3 else None
-    compare_record = json.loads(compare_path.read_text()) if compare_path else None
-    write_markdown(json.loads(Path(sys.argv[1]).read_text()), Path(sys.argv[2]), compare_record)
+    records = [json.loads(Path(p).read_text()) for p in sys.argv[3:5]] + [None, None]
+    write_markdown(json.loads(Path(sys.argv[1]).read_text()), Path(sys.argv[2]), records[0], records[1])

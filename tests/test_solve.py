@@ -225,3 +225,24 @@ def test_a_time_to_solve_sweep_minimizes_and_reports(tmp_path):
     assert result.returncode == 0, result.stderr[-3000:]
     assert "training seconds to the stop target (lower is better)" in (report / "trials.md").read_text()
     assert json.loads((report / "study.json").read_text())["direction"] == "minimize"
+
+
+def test_the_efficiency_section_says_whether_each_group_swims():
+    from evaluation.time_to_solve_report import efficiency_lines
+
+    compare = {
+        "policies": [
+            {"name": "zero", "kind": "baseline", "n_models": 1, "mean_speed": 0.0, "cost_of_transport": float("nan")},
+            {"name": "a (PPO)", "kind": "learned", "n_models": 3, "mean_speed": 1.9, "cost_of_transport": 0.0012},
+            {
+                "name": "b (PPO)",
+                "kind": "learned",
+                "n_models": 3,
+                "mean_speed": -6e-5,
+                "cost_of_transport": float("nan"),
+            },
+        ]
+    }
+    rows = [line for line in efficiency_lines(compare) if line.startswith("| a") or line.startswith("| b")]
+    assert rows == ["| a (PPO) | 3 | 1.9 | 0.0012 | True |", "| b (PPO) | 3 | -6e-05 | - | False |"]
+    assert efficiency_lines(None) == []
