@@ -29,6 +29,11 @@ class Claim:
         return asdict(self)
 
 
+def cell(value: float) -> str:
+    """A table cell of the generated pages: 4 significant digits, "-" for a missing or non-finite value."""
+    return f"{value:.4g}" if isinstance(value, (int, float)) and math.isfinite(value) else "-"
+
+
 def _fmt(value: float, unit: str = "") -> str:
     return f"{value:.4g}{(' ' + unit) if unit else ''}"
 

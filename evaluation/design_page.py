@@ -8,12 +8,11 @@ them (every number here is read from those files).
 from __future__ import annotations
 
 import json
-import math
 import sys
 from pathlib import Path
 from typing import Any
 
-from .claims import TARGET_WORDS
+from .claims import TARGET_WORDS, cell
 
 DOCS = Path(__file__).resolve().parent.parent / "docs"
 COMMANDS = """```bash
@@ -24,10 +23,6 @@ python evaluate.py codesign --model printed --objective speed --out docs/design/
 python evaluate.py designs ... --points 5 --off-grid 5 --generations 60 --size 32 --out docs/design/designs  # (the settings used)
 python -m evaluation.design_page
 ```"""
-
-
-def _fmt(value: float) -> str:
-    return f"{value:.4g}" if isinstance(value, (int, float)) and math.isfinite(value) else "-"
 
 
 def _generalist_section(record: dict[str, Any]) -> list[str]:
@@ -43,7 +38,7 @@ def _generalist_section(record: dict[str, Any]) -> list[str]:
     ]
     for group, kinds in record["summaries"].items():
         for kind, s in kinds.items():
-            lines.append(f"| {group} | {kind} | {s['designs']} | {_fmt(s['mean'])} | {_fmt(s['worst'])} |")
+            lines.append(f"| {group} | {kind} | {s['designs']} | {cell(s['mean'])} | {cell(s['worst'])} |")
     lines += ["", "| target | judged by | measured | verdict |", "|---|---|---|---|"]
     lines += [
         f"| {c['statement']} | {c['comparison']} | {c['value']} | {TARGET_WORDS.get(c['verdict'], c['verdict'])} |"
@@ -53,9 +48,9 @@ def _generalist_section(record: dict[str, Any]) -> list[str]:
     if check:
         lines += [
             "",
-            f"The batched per-design optimizer on the paper's vehicle finds {_fmt(check['batched_optimum_nominal'])}"
-            f" against the committed single-vehicle optimum {_fmt(check['committed_optimum_nominal'])} (ratio"
-            f" {_fmt(check['ratio'])}): a ratio run / optimum above 1 means the policy beat this optimizer.",
+            f"The batched per-design optimizer on the paper's vehicle finds {cell(check['batched_optimum_nominal'])}"
+            f" against the committed single-vehicle optimum {cell(check['committed_optimum_nominal'])} (ratio"
+            f" {cell(check['ratio'])}): a ratio run / optimum above 1 means the policy beat this optimizer.",
         ]
     return [
         *lines,
@@ -72,8 +67,8 @@ def _optimum_range(record: dict[str, Any]) -> str:
     low, high = min(grid, key=lambda d: d["optimum"]), max(grid, key=lambda d: d["optimum"])
     label = lambda d: ", ".join(f"{k} = {v:.3g}" for k, v in d["values"].items())  # noqa: E731
     return (
-        f"- Over the grid the direct optimum runs from {_fmt(low['optimum'])} ({label(low)}) to "
-        f"{_fmt(high['optimum'])} ({label(high)}): a factor {_fmt(high['optimum'] / low['optimum'])}."
+        f"- Over the grid the direct optimum runs from {cell(low['optimum'])} ({label(low)}) to "
+        f"{cell(high['optimum'])} ({label(high)}): a factor {cell(high['optimum'] / low['optimum'])}."
     )
 
 
@@ -98,8 +93,8 @@ def _specialists(record: dict[str, Any]) -> list[str]:
             continue
         s = record["summaries"][group]["grid"]
         lines.append(
-            f"- {group}, trained on the paper's vehicle alone, averages {_fmt(s['mean'])} of the optimum over the grid"
-            f" (worst {_fmt(s['worst'])}): a policy does not carry over to other vehicles unless it was trained on them."
+            f"- {group}, trained on the paper's vehicle alone, averages {cell(s['mean'])} of the optimum over the grid"
+            f" (worst {cell(s['worst'])}): a policy does not carry over to other vehicles unless it was trained on them."
         )
     return lines
 
@@ -116,8 +111,8 @@ def _codesign_lines(reports: list[dict[str, Any]]) -> list[str]:
         ]
         where = "; ".join(at) if at else "inside the bounds"
         lines.append(
-            f"- {r['model']} model, objective {r['objective']}: the chosen vehicle has exit_area {_fmt(d['exit_area'])},"
-            f" b0 {_fmt(d['b0'])} ({where}); margin over the paper's vehicle with its own best gait {_fmt(r['margin'])}."
+            f"- {r['model']} model, objective {r['objective']}: the chosen vehicle has exit_area {cell(d['exit_area'])},"
+            f" b0 {cell(d['b0'])} ({where}); margin over the paper's vehicle with its own best gait {cell(r['margin'])}."
         )
     return lines
 
@@ -143,8 +138,8 @@ def write_design_page(root: Path = DOCS / "design", page: Path = DOCS / "design.
     for b in blind:
         g, o = record["summaries"][gen]["grid"], record["summaries"][b]["grid"]
         lines.append(
-            f"- Observing the design: {gen} averages {_fmt(g['mean'])} of each vehicle's optimum (worst {_fmt(g['worst'])}),"
-            f" the blind {b} {_fmt(o['mean'])} (worst {_fmt(o['worst'])})."
+            f"- Observing the design: {gen} averages {cell(g['mean'])} of each vehicle's optimum (worst {cell(g['worst'])}),"
+            f" the blind {b} {cell(o['mean'])} (worst {cell(o['worst'])})."
         )
     page.write_text("\n".join(lines) + "\n")
 

@@ -10,7 +10,7 @@ from typing import Any
 
 import numpy as np
 
-from .claims import Claim, above, targets_table
+from .claims import Claim, above, cell, targets_table
 from .designs import Design, summary
 from .plotting import plt, save
 
@@ -89,10 +89,6 @@ def plot_heatmaps(path: Path, designs: list[Design], groups: list[str]) -> None:
     save(fig, path)
 
 
-def _cell(value: float) -> str:
-    return f"{value:.4g}" if math.isfinite(value) else "-"
-
-
 def _design_table(designs: list[Design], groups: list[str]) -> list[str]:
     head = "| kind | design | direct optimum (family) | cosine at omega_n | bang-bang | " + " | ".join(groups) + " |"
     lines = [head, "|" + "---|" * (5 + len(groups))]
@@ -101,10 +97,10 @@ def _design_table(designs: list[Design], groups: list[str]) -> list[str]:
             lines.append(f"| {d.kind} | {d.label} | not a valid vehicle |" + " |" * (2 + len(groups)))
             continue
         r = d.results
-        runs = " | ".join(f"{_cell(r['runs'][g]['mean'])} ({_cell(r['runs'][g]['over_optimum'])})" for g in groups)
+        runs = " | ".join(f"{cell(r['runs'][g]['mean'])} ({cell(r['runs'][g]['over_optimum'])})" for g in groups)
         lines.append(
-            f"| {d.kind} | {d.label} | {_cell(r['optimum'])} ({r['optimum_family']}) | {_cell(r['cosine'])} | "
-            f"{_cell(r['bang_bang'])} | {runs} |"
+            f"| {d.kind} | {d.label} | {cell(r['optimum'])} ({r['optimum_family']}) | {cell(r['cosine'])} | "
+            f"{cell(r['bang_bang'])} | {runs} |"
         )
     return lines
 
@@ -118,7 +114,7 @@ def _summary_table(designs: list[Design], groups: list[str]) -> list[str]:
         cells = []
         for kind in ("grid", "off-grid", "robustness"):
             s = summary(designs, kind, g)
-            cells += [_cell(s["mean"]), _cell(s["worst"])]
+            cells += [cell(s["mean"]), cell(s["worst"])]
         lines.append(f"| {g} | " + " | ".join(cells) + " |")
     return lines
 

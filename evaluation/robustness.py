@@ -7,7 +7,6 @@ runner and the one metrics function.
 from __future__ import annotations
 
 import json
-import math
 from collections import OrderedDict
 from pathlib import Path
 from typing import Any
@@ -17,6 +16,7 @@ import numpy as np
 from agents.baselines import BangBangPolicy, CosinePolicy
 from swimmer_env.sensing import SensedGait
 
+from .claims import cell
 from .designs import group_runs
 from .plotting import plt, save
 from .vehicle import Vehicle
@@ -83,10 +83,6 @@ def run_robustness(run_dirs: list[Path], seeds: list[int]) -> dict[str, Any]:
     return {"seeds": seeds, "policies": results}
 
 
-def _cell(value: float) -> str:
-    return f"{value:.4g}" if math.isfinite(value) else "-"
-
-
 def markdown(report: dict[str, Any]) -> str:
     names = list(report["policies"])
     head = "| condition | " + " | ".join(names) + " |"
@@ -105,7 +101,7 @@ def markdown(report: dict[str, Any]) -> str:
         for name in names:
             row = report["policies"][name][i]
             cells.append(
-                f"{_cell(row['mean_speed'])} ({_cell(row['speed_over_nominal'])}), COT {_cell(row['cost_of_transport'])}"
+                f"{cell(row['mean_speed'])} ({cell(row['speed_over_nominal'])}), COT {cell(row['cost_of_transport'])}"
             )
         lines.append(f"| {label} | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
