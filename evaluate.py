@@ -20,6 +20,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # the evaluation package beside this file
 
+from swimmer_env.models import model_names, models
+
 
 def _error(message: str) -> int:
     print(f"error: {message}", file=sys.stderr)
@@ -269,9 +271,8 @@ def _design_parsers(sub) -> None:
 
 
 def _model_argument(parser: argparse.ArgumentParser) -> None:
-    from swimmer_env.params import MODELS
-
-    parser.add_argument("--model", choices=list(MODELS), default="printed", help="the physics (default: printed)")
+    choices = ", ".join(f"{m.name}: {m.description}" for m in models())
+    parser.add_argument("--model", choices=model_names(), default="printed", help=f"the physics model ({choices})")
 
 
 def _periods(text: str) -> int:

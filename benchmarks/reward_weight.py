@@ -20,14 +20,16 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from agents.baselines import CosinePolicy
 from swimmer_env import SwimmerParams
-from swimmer_env.core import DEFAULT_ENERGY_COST_WEIGHT, DEFAULT_MAX_EPISODE_STEPS
+from swimmer_env.core import DEFAULT_MAX_EPISODE_STEPS
 from swimmer_env.metrics import measure
+from swimmer_env.models import get_model, model_names
 
 WEIGHT_FRACTION = 0.5
 
 
 def cosine_cost_of_transport(seeds=(0, 1, 2), model: str = "printed") -> float:
-    """The resonant cosine's cost of transport, averaged over env-seeded episodes (the batched runner)."""
+    """The resonant cosine's cost of transport, averaged over env-seeded episodes (the batched runner);
+    every model's weight was derived over the same 32-period episode."""
     metrics = measure(CosinePolicy(), SwimmerParams(model=model), list(seeds), DEFAULT_MAX_EPISODE_STEPS)
     return float(metrics.cost_of_transport.mean())
 
@@ -39,13 +41,10 @@ def derived_weight(model: str = "printed") -> float:
 if __name__ == "__main__":
     import argparse
 
-    from swimmer_env.params import MODELS
-
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--model", choices=list(MODELS), default="printed")
+    parser.add_argument("--model", choices=model_names(), default="printed")
     model = parser.parse_args().model
     cot = cosine_cost_of_transport(model=model)
     report = {"model": model, "cosine_cost_of_transport": cot, "derived_weight": WEIGHT_FRACTION / cot}
-    if model == "printed":
-        report["default_weight"] = DEFAULT_ENERGY_COST_WEIGHT
+    report["registered_weight"] = get_model(model).energy_cost_weight  # swimmer_env.models
     print(json.dumps(report))

@@ -75,7 +75,7 @@ def _fmt(value: float) -> str:
 
 
 def _budget_table(budget: dict[str, dict[str, float]]) -> list[str]:
-    keys = [*budget["printed"]]
+    keys = [*next(iter(budget.values()))]
     lines = ["| channel | " + " | ".join(budget) + " |", "|" + "---|" * (len(budget) + 1)]
     lines += [f"| {key} | " + " | ".join(_fmt(b[key]) for b in budget.values()) + " |" for key in keys]
     return lines
@@ -92,7 +92,7 @@ def _closure_table(rows: list[dict[str, Any]]) -> list[str]:
 
 def _halving_ratios(rows: list[dict[str, Any]]) -> dict[str, str]:
     out = {}
-    for model in ("printed", "consistent"):
+    for model in dict.fromkeys(r["model"] for r in rows):
         values = [abs(r["residual"]) for r in rows if r["model"] == model]
         out[model] = " and ".join(f"{a / b:.3g}" for a, b in itertools.pairwise(values))
     return out

@@ -13,12 +13,13 @@ import numpy as np
 
 from agents.baselines import CosinePolicy
 from swimmer_env.core import DEFAULT_STEPS_PER_PERIOD
+from swimmer_env.models import models
 from swimmer_env.params import SwimmerParams
 from swimmer_env.runner import Run, run_gait
 
 from .energy_page import page
 from .plotting import plt, save
-from .reproduce import DEFAULT_RATIOS, MODELS, PULSED_PERIODS, reproduce_model
+from .reproduce import DEFAULT_RATIOS, PULSED_PERIODS, reproduce_model
 
 CHANNELS = ("power_in", "power_drag", "power_friction", "power_jet", "power_refill", "power_inflow")
 FINE = 256  # samples per natural period for the per-term decomposition
@@ -78,9 +79,10 @@ def audit_closure() -> list[dict[str, Any]]:
     """The residual of 32 periods of the resonant cosine against int abs(psi bdot), at several
     sub-step counts, for both models (the consistent one's is integration error)."""
     rows = []
-    for name, overrides in MODELS.items():
+    for model in models():
+        name = model.name
         for substeps in (8, 16, 32):
-            run = _cosine_run(SwimmerParams(**overrides), DEFAULT_STEPS_PER_PERIOD, substeps)
+            run = _cosine_run(SwimmerParams(model=name), DEFAULT_STEPS_PER_PERIOD, substeps)
             work = float(np.abs(run["power_in"][:, 0]).sum() * run.dt)
             residual = float(run["energy_residual"][:, 0].sum())
             rows.append(
@@ -90,9 +92,10 @@ def audit_closure() -> list[dict[str, Any]]:
 
 
 def plot_channels(path: Path) -> None:
-    fig, axes = plt.subplots(1, 2, figsize=(12, 4.2), sharex=True)
-    for ax, (name, overrides) in zip(axes, MODELS.items(), strict=True):
-        run = _cosine_run(SwimmerParams(**overrides), FINE, 1)
+    fig, axes = plt.subplots(1, len(models()), figsize=(6 * len(models()), 4.2), sharex=True)
+    for ax, model in zip(axes, models(), strict=True):
+        name = model.name
+        run = _cosine_run(SwimmerParams(model=name), FINE, 1)
         last = _last_period(run)
         t = (run["t"][last, 0] - run["t"][last, 0][0]) / (2 * np.pi)
         for channel in (*CHANNELS, "energy_residual"):
@@ -110,9 +113,9 @@ def plot_channels(path: Path) -> None:
 
 def run_energy(out: Path, ratios=DEFAULT_RATIOS, periods: int = PULSED_PERIODS) -> dict[str, Any]:
     out.mkdir(parents=True, exist_ok=True)
-    claims = {name: reproduce_model(overrides, ratios, periods)[1] for name, overrides in MODELS.items()}
+    claims = {m.name: reproduce_model({"model": m.name}, ratios, periods)[1] for m in models()}
     result = {
-        "cycle_budget": {name: cycle_budget(SwimmerParams(**o)) for name, o in MODELS.items()},
+        "cycle_budget": {m.name: cycle_budget(SwimmerParams(model=m.name)) for m in models()},
         "printed_surplus": printed_surplus(SwimmerParams()),
         "audit_closure": audit_closure(),
         "claims": {name: [c.as_dict() for c in rows] for name, rows in claims.items()},

@@ -15,13 +15,17 @@ import numpy as np
 from agents.baselines import CosinePolicy, ZeroPolicy
 from swimmer_env import integrate as kernel
 from swimmer_env.metrics import steady_metrics
+from swimmer_env.models import ENERGY_TERMS, PRINTED, models
 from swimmer_env.params import SwimmerParams
 from swimmer_env.reference import emptying_time
 from swimmer_env.runner import Run, run_gait
 
 from .reproduce_claims import paper_claims
+from .reproduce_report import markdown, plot_escape, plot_pulsed
 
-ESCAPE_SECONDS = 8.0 / 1.57125  # the escape's duration, 5.09 s: 8 time units of the printed model's calibration
+ESCAPE_SECONDS = (
+    8.0 / PRINTED.natural_frequency_rad_s
+)  # the escape's duration, 5.09 s: 8 time units of the printed model's calibration
 ESCAPE_SAMPLE = 0.005  # time units per recorded step (2 RK4 sub-steps each)
 DEFAULT_RATIOS = tuple(np.round(np.arange(0.5, 2.0001, 0.1), 2))
 COARSE_RATIOS = (0.5, 1.0, 1.5, 2.0)
@@ -31,17 +35,6 @@ SAMPLES_PER_CYCLE = 64
 
 def _inflated_state(params: SwimmerParams) -> np.ndarray:
     return np.array([[0.0, 0.0, params.inflated_minor_axis, 0.0]])
-
-
-def with_start(run: Run, name: str) -> np.ndarray:
-    """Swimmer 0's record with its start value first (time 0)."""
-    start = {
-        "t": 0.0,
-        "x": run.start_state[0, kernel.X],
-        "u": run.start_state[0, kernel.U],
-        "b": run.start_state[0, kernel.B],
-    }
-    return np.concatenate([[start[name]], run[name][:, 0]])
 
 
 def _escape_duration(params: SwimmerParams) -> float:
@@ -67,7 +60,7 @@ def escape(params: SwimmerParams) -> tuple[dict[str, Any], Run]:
     """psi = 0 from the inflated start: peak speed, emptying time, force impulses, added-mass share."""
     run = _escape_run(params)
     left = math.isfinite(run.stopped_at[0])
-    t, u, b = (with_start(run, name) for name in ("t", "u", "b"))
+    t, u, b = (run.with_start(name) for name in ("t", "u", "b"))
     n_valid = int(np.searchsorted(t, run.stopped_at[0] if left else _escape_duration(params), side="right"))
     jet, added, drag = (run[name][: n_valid - 1, 0] for name in ("thrust_jet", "force_added_mass", "force_drag"))
     jetting = jet > 1e-3 * jet.max()
@@ -168,14 +161,16 @@ def pulsed(
     return [_pulsed_row(params, r, run) for r, run in runs.items()], runs
 
 
-MODELS = {"printed": {}, "consistent": {"model": "consistent"}}
-TERMS_ALONE = {
-    "printed": {},
-    "jet back-pressure alone": {"jet_back_pressure": True},
-    "added-mass suction alone": {"added_mass_suction": True},
-    "refill momentum alone": {"refill_momentum": 1.0},
-    "consistent (all three)": {"model": "consistent"},
-}
+def terms_alone_variants() -> dict[str, dict[str, Any]]:
+    """The printed model, each energy term of ``swimmer_env.models`` alone, and each model with terms."""
+    variants: dict[str, dict[str, Any]] = {PRINTED.name: {}}
+    for term in ENERGY_TERMS:
+        variants[f"{term.label} alone"] = {term.name: term.on}
+    for model in models():
+        if model.terms:
+            which = "all three" if model.energy_consistent else ", ".join(t.replace("_", " ") for t in model.terms)
+            variants[f"{model.name} ({which})"] = {"model": model.name}
+    return variants
 
 
 def _model_record(params: SwimmerParams) -> dict[str, Any]:
@@ -222,7 +217,7 @@ def reproduce_model(overrides: dict[str, Any], ratios, periods: int) -> tuple[di
 def terms_alone(ratios, periods: int) -> list[dict[str, Any]]:
     """Each energy term alone, in a compact table: the escape and the pulsed sweep (hull on)."""
     rows = []
-    for name, overrides in TERMS_ALONE.items():
+    for name, overrides in terms_alone_variants().items():
         params = SwimmerParams(**overrides)
         esc, _ = escape(params)
         sweep, _ = pulsed(params, ratios, periods)
@@ -250,12 +245,12 @@ def terms_alone(ratios, periods: int) -> list[dict[str, Any]]:
 def run_reproduction(
     out: Path, ratios=DEFAULT_RATIOS, periods: int = PULSED_PERIODS, plots: bool = True
 ) -> dict[str, Any]:
-    from .reproduce_report import markdown, plot_escape, plot_pulsed
-
     out.mkdir(parents=True, exist_ok=True)
     records, claims, runs = {}, {}, {}
-    for name, overrides in MODELS.items():
-        records[name], claims[name], runs[name] = reproduce_model(overrides, ratios, periods)
+    for model in models():
+        records[model.name], claims[model.name], runs[model.name] = reproduce_model(
+            {"model": model.name}, ratios, periods
+        )
     result = {"models": records, "terms_alone": terms_alone(ratios, periods)}
     (out / "reproduction.json").write_text(json.dumps(result, indent=2, allow_nan=False, default=lambda v: None))
     (out / "reproduction.md").write_text(markdown(result, claims))

@@ -8,9 +8,10 @@ from typing import Any
 
 import numpy as np
 
+from swimmer_env.models import model_names
+
 from .claims import Claim
 from .plotting import plt, save
-from .reproduce import with_start
 
 ESCAPE_ROWS = [
     ("peak_speed", "peak speed u"),
@@ -151,8 +152,12 @@ def _series(rows: list[dict[str, Any]], key: str) -> np.ndarray:
     return np.array([np.nan if r[key] is None else r[key] for r in rows], dtype=float)
 
 
-STYLES = {("printed", True): "-", ("printed", False): "--", ("consistent", True): "-", ("consistent", False): "--"}
-COLORS = {"printed": "C0", "consistent": "C3"}
+HULL_STYLES = {True: "-", False: "--"}
+MODEL_COLORS = ("C0", "C3", "C2", "C4", "C5")  # by registry order: printed, consistent, any other
+
+
+def model_color(name: str) -> str:
+    return MODEL_COLORS[model_names().index(name) % len(MODEL_COLORS)]
 
 
 def plot_escape(path: Path, runs: dict[str, dict], records: dict[str, Any]) -> None:
@@ -161,13 +166,13 @@ def plot_escape(path: Path, runs: dict[str, dict], records: dict[str, Any]) -> N
         params = model_runs["params"]
         for hull, key in ((True, "escape_hull"), (False, "escape_free")):
             run = model_runs[key]
-            t = with_start(run, "t")
+            t = run.with_start("t")
             keep = t <= run.stopped_at[0]
             t_s = t[keep] / params.natural_frequency_rad_s
             label = f"{name}, hull {'on' if hull else 'off'}"
-            style = dict(ls=STYLES[(name, hull)], color=COLORS[name], label=label)
-            ax_speed.plot(t_s, with_start(run, "u")[keep] * params.natural_frequency_rad_s, **style)
-            ax_mass.plot(t_s, params.internal_mass_kg(with_start(run, "b")[keep]), **style)
+            style = dict(ls=HULL_STYLES[hull], color=model_color(name), label=label)
+            ax_speed.plot(t_s, run.with_start("u")[keep] * params.natural_frequency_rad_s, **style)
+            ax_mass.plot(t_s, params.internal_mass_kg(run.with_start("b")[keep]), **style)
     ax_speed.axhline(10.0, color="k", ls=":", lw=0.8, label="paper: > 10 L/s")
     params = runs["printed"]["params"]
     ax_mass.axhline(
@@ -192,13 +197,13 @@ def plot_pulsed(out: Path, runs: dict[str, dict], records: dict[str, Any]) -> No
         params = model_runs["params"]
         for ratio, style in ((1.0, "-"), (2.0, ":")):
             if ratio in model_runs["pulsed"]:
-                t, u = with_start(model_runs["pulsed"][ratio], "t"), with_start(model_runs["pulsed"][ratio], "u")
+                t, u = model_runs["pulsed"][ratio].with_start("t"), model_runs["pulsed"][ratio].with_start("u")
                 keep = t <= 20 * 2 * math.pi
                 ax.plot(
                     t[keep] / params.natural_frequency_rad_s,
                     u[keep] * params.natural_frequency_rad_s,
                     style,
-                    color=COLORS[name],
+                    color=model_color(name),
                     label=f"{name}, omega/omega_n = {ratio}",
                 )
     ax.set(
@@ -214,17 +219,21 @@ def plot_pulsed(out: Path, runs: dict[str, dict], records: dict[str, Any]) -> No
         sweep = record["pulsed"]["hull_on"]
         ratios = [r["frequency_ratio"] for r in sweep]
         ax_u.plot(
-            ratios, _series(sweep, "mean_speed_body_lengths_per_s"), "o-", color=COLORS[name], label=f"{name}, hull on"
+            ratios,
+            _series(sweep, "mean_speed_body_lengths_per_s"),
+            "o-",
+            color=model_color(name),
+            label=f"{name}, hull on",
         )
         ax_u.plot(
             ratios,
             _series(record["pulsed"]["hull_off"], "mean_speed_body_lengths_per_s"),
             "s--",
-            color=COLORS[name],
+            color=model_color(name),
             label=f"{name}, hull off, rest start",
         )
         ax_eta.plot(
-            ratios, _series(sweep, "efficiency_eta"), "o-", color=COLORS[name], label=f"{name}: eta = P_tow / P_in"
+            ratios, _series(sweep, "efficiency_eta"), "o-", color=model_color(name), label=f"{name}: eta = P_tow / P_in"
         )
     ax_u.plot([1.0], [4.0], "k*", ms=12, label="paper: ~4 L/s at omega_n")
     ax_u.axhline(2.5, color="k", ls=":", lw=0.8, label="paper: ~2.5 L/s below omega_n")

@@ -13,29 +13,33 @@ import numpy as np
 from . import integrate as kernel
 from .batch import DEFAULT_RESET_NOISE, START_STATES, StepQuantities, SwimmerBatch, observation_bounds
 from .design import DesignSpace
+from .models import BASE_SUBSTEPS, DEFAULT_STEPS_PER_PERIOD, PRINTED, TERM_NAMES, get_model, substeps_for
 from .params import PARAM_NAMES, SwimmerParams
 from .quantities import INFO_QUANTITIES, MEAN_COLUMN, StepQuantity
 
 REWARDS = ("speed", "efficiency")
 # Weight of the mean positive input power in the efficiency reward: 0.5 / COT of the resonant gait
-# psi = psi_max cos(omega_n t) at the default control rate (COT = mean (psi bdot)^+ / mean u = 1.850e-3
-# in steady state, from `python benchmarks/reward_weight.py`; a test recomputes it). For that gait the
-# energy term is half the forward term, so the reward u (1 - w COT) values a gait by its speed, discounted
-# by its cost of transport in units of twice the cosine's.
-DEFAULT_ENERGY_COST_WEIGHT = 270.0
-DEFAULT_STEPS_PER_PERIOD = 16
-DEFAULT_SUBSTEPS = 8
-# With the jet back-pressure on, the outflow relaxes to its Bernoulli rate about 16 times per time unit
-# near the inflated start; 16 sub-steps keep one control step within 1e-6 of solve_ivp there.
-BACK_PRESSURE_SUBSTEPS = 16
+# psi = psi_max cos(omega_n t) at the default control rate, each model's own (``swimmer_env.models``;
+# printed: COT = 1.850e-3 in steady state, so 270; `python benchmarks/reward_weight.py`, and a test
+# recomputes it). For that gait the energy term is half the forward term, so the reward u (1 - w COT)
+# values a gait by its speed, discounted by its cost of transport in units of twice the cosine's.
+DEFAULT_ENERGY_COST_WEIGHT = PRINTED.energy_cost_weight
+DEFAULT_SUBSTEPS = BASE_SUBSTEPS
+DEFAULT_EPISODE_PERIODS = PRINTED.episode_periods
+DEFAULT_MAX_EPISODE_STEPS = PRINTED.max_episode_steps  # 32 natural periods
 
 
 def default_substeps(params: Sequence[SwimmerParams]) -> int:
-    """RK4 sub-steps per control step when none are given: 8, or 16 with the jet back-pressure."""
-    return BACK_PRESSURE_SUBSTEPS if any(p.jet_back_pressure for p in params) else DEFAULT_SUBSTEPS
+    """RK4 sub-steps per control step when none are given: the most any swimmer's energy terms need
+    (8; 16 with the jet back-pressure)."""
+    return max(substeps_for({name: getattr(p, name) for name in TERM_NAMES}) for p in params)
 
 
-DEFAULT_MAX_EPISODE_STEPS = 32 * DEFAULT_STEPS_PER_PERIOD  # 32 natural periods
+def default_energy_cost_weight(params: SwimmerParams) -> float:
+    """The efficiency reward's weight when none is given: the vehicle's physics model's."""
+    return get_model(params.model).energy_cost_weight
+
+
 RESET_OPTIONS = ("start", "noise", "params")
 
 
@@ -216,7 +220,7 @@ class SwimmerCore:
         self,
         num_swimmers: int,
         reward: str = "speed",
-        energy_cost_weight: float = DEFAULT_ENERGY_COST_WEIGHT,
+        energy_cost_weight: float | None = None,
         steps_per_period: int = DEFAULT_STEPS_PER_PERIOD,
         substeps: int | None = None,
         params: SwimmerParams | Sequence[SwimmerParams] | None = None,
@@ -228,6 +232,8 @@ class SwimmerCore:
         """``control_interval`` (for analyses, not the env) replaces 2 pi / omega_n / steps_per_period;
         ``design_ranges`` and ``observe_design``: ``swimmer_env.design``."""
         param_list = resolve_param_list(params, param_overrides)
+        if energy_cost_weight is None:
+            energy_cost_weight = default_energy_cost_weight(param_list[0])
         check_reward_settings(reward, energy_cost_weight)
         self.reward = reward
         self.energy_cost_weight = float(energy_cost_weight)

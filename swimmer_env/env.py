@@ -1,4 +1,4 @@
-"""SizeChangingSwimmer-v0: the Gymnasium environment, a thin shell over ``swimmer_env.core`` (N = 1)."""
+"""SizeChangingSwimmer-v0 and -v1: the Gymnasium environment, a thin shell over ``swimmer_env.core`` (N = 1)."""
 
 from __future__ import annotations
 
@@ -79,8 +79,9 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
 
     * `reward="speed"` (default): the mean forward speed over the control step, displacement / dt.
     * `reward="efficiency"`: the same minus `energy_cost_weight` times the mean positive input power
-      (psi bdot)^+ over the step. The default weight 270 = 0.5 / COT of the resonant cosine gait
-      (COT = 1.85e-3): for that gait the energy term is half the forward term.
+      (psi bdot)^+ over the step. The default weight is the physics model's, 0.5 / COT of its resonant
+      cosine gait (printed: 270, COT = 1.85e-3; consistent: 71): for that gait the energy term is half the
+      forward term.
 
     Both terms are in `info` (`reward_forward`, `reward_energy`) whichever reward is used.
 
@@ -94,9 +95,10 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
 
     ## Episode End
 
-    * Truncation: after 512 steps (32 natural periods at the default 16 steps per period), set by
-      `max_episode_steps` in the registration (pass `max_episode_steps=` to `gymnasium.make`; change it
-      with `steps_per_period` to keep 32 periods).
+    * Truncation: set by `max_episode_steps` in the registration: v0 after 512 steps (32 natural periods
+      at the default 16 steps per period), v1 after 1024 (64 periods: the consistent model's transient is
+      slower). Pass `max_episode_steps=` to `gymnasium.make`; change it with `steps_per_period` to keep
+      the periods.
     * Termination: the state would leave the model's valid range (only reachable with the hull off, or
       with extreme parameters): b <= b_min, b >= 1, |bdot| > bdot_max or |u| > u_max. The last valid
       state is returned and `info["termination_reason"]` says which bound.
@@ -106,7 +108,7 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
     | Argument             | Default          | Meaning                                                        |
     |----------------------|------------------|----------------------------------------------------------------|
     | `reward`             | `"speed"`        | `"speed"` or `"efficiency"`                                   |
-    | `energy_cost_weight` | 270.0            | weight of the mean positive input power (efficiency reward)    |
+    | `energy_cost_weight` | `None`           | weight of the mean positive input power (None: the model's, 270 / 71) |
     | `steps_per_period`   | 16               | control steps per natural period; dt = 2 pi / omega_n / this   |
     | `substeps`           | `None`           | RK4 sub-steps per control step (None: 8; 16 with the jet back-pressure) |
     | `params`             | `None`           | a `SwimmerParams`; or pass its fields as keywords:             |
@@ -119,7 +121,7 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
     | `hull`               | `True`           | rigid hull at b = b0                                           |
     | `body_length`        | 0.18             | L in metres (reporting only)                                  |
     | `natural_frequency_rad_s` | `None`      | the time unit in rad/s (reporting only; the model's calibration) |
-    | `model`              | `"printed"`      | `"printed"` or `"consistent"` (the energy-consistent variant)  |
+    | `model`              | `"printed"`      | a physics model of `swimmer_env.models`: `"printed"` or `"consistent"` (v1's) |
     | `jet_back_pressure`  | `None`           | the jet's pressure on the wall (None: as the model)            |
     | `added_mass_suction` | `None`           | (1/2) dm_a/db u^2 on the wall (None: as the model)             |
     | `refill_momentum`    | `None`           | kappa in [0, 1], refill water brought to speed (None: the model's) |
@@ -129,9 +131,14 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
 
     ## Version History
 
-    * v0: initial version; ``model="consistent"`` and the energy audit's info keys added (the printed
-      model's trajectories unchanged bit for bit); ``design_ranges``, ``observe_design`` and the
-      ``params`` reset option (defaults unchanged).
+    * v0: the printed model, to reproduce the paper. Initial version; ``model="consistent"`` and the energy
+      audit's info keys added (the printed model's trajectories unchanged bit for bit); ``design_ranges``,
+      ``observe_design`` and the ``params`` reset option (defaults unchanged); ``energy_cost_weight``
+      defaults to the model's (unchanged for the printed model).
+    * v1: the energy-consistent model (``model="consistent"``) with its own defaults: energy-cost weight 71,
+      64-period episodes (1024 steps), 16 sub-steps. Use it for energy and efficiency work (eta <= 1).
+      Gymnasium warns that v0 is "out of date" when v1 is registered; here they are two physics models,
+      and ``import swimmer_env`` silences that warning.
     """
 
     metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array"], "render_fps": DEFAULT_STEPS_PER_PERIOD}
@@ -140,7 +147,7 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
         self,
         render_mode: str | None = None,
         reward: str = "speed",
-        energy_cost_weight: float = DEFAULT_ENERGY_COST_WEIGHT,
+        energy_cost_weight: float | None = None,
         steps_per_period: int = DEFAULT_STEPS_PER_PERIOD,
         substeps: int | None = None,
         params: SwimmerParams | None = None,

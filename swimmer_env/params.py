@@ -9,6 +9,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, fields
 
+from .models import ENERGY_TERMS, get_model, model_names
+
 # Upper bound of the minor semi-axis: at b = 1 the prolate body has become a sphere (B = L). The model
 # assumes a slender prolate ellipsoid (1D internal flow, inscribed-sphere added mass), so it is not
 # valid beyond that.
@@ -20,29 +22,6 @@ MIN_EXIT_LOCATION = 0.264893
 
 # Default excitation bound as a fraction of the stiffness: the paper's ||psi|| = 0.025 k_s (eq. 16).
 PSI_MAX_PER_STIFFNESS = 0.025
-
-# Dimensional natural frequency of the paper's vehicle [rad/s]. The paper sets k_s "to achieve
-# approximately the same emptying time as the experiment, T ~ 1 s". The model's own emptying time
-# (inflated start, psi = 0, hull on, to the first contact with the hull) is 1.57125 time units for the
-# default parameters, so 1 s of emptying means omega_n = 1.57125 rad/s. `calibrated_natural_frequency()`
-# in `swimmer_env.reference` recomputes it and a test checks that this constant agrees.
-DEFAULT_NATURAL_FREQUENCY_RAD_S = 1.57125
-
-# The physics variants (``model``) and the three energy terms each preset switches on: the jet's
-# back-pressure on the wall, the added-mass suction on the wall, and the fraction kappa of refill water
-# brought to the body's speed (see the README and docs/energy.md).
-MODELS: dict[str, dict[str, bool | float]] = {
-    "printed": {"jet_back_pressure": False, "added_mass_suction": False, "refill_momentum": 0.0},
-    "consistent": {"jet_back_pressure": True, "added_mass_suction": True, "refill_momentum": 1.0},
-}
-# The consistent model empties more slowly (the jet's back-pressure resists deflation and it approaches
-# b0 only asymptotically): the time to expel 99 % of the excess water, 9.58739 time units, is its
-# calibration of 1 s (``swimmer_env.reference.calibrated_natural_frequency`` recomputes it; a test checks).
-CONSISTENT_NATURAL_FREQUENCY_RAD_S = 9.58739
-CALIBRATED_NATURAL_FREQUENCY_RAD_S = {
-    "printed": DEFAULT_NATURAL_FREQUENCY_RAD_S,
-    "consistent": CONSISTENT_NATURAL_FREQUENCY_RAD_S,
-}
 
 
 def deformation_inertia_from_exit_location(exit_location: float) -> float:
@@ -97,7 +76,7 @@ class SwimmerParams:
     """Dimensional value of the time unit [rad/s]: 1 time unit = 1/natural_frequency_rad_s seconds.
     For the default stiffness this is the vehicle's omega_n; used for body lengths per second.
     None: the calibration of ``model`` (its emptying time is 1 s)."""
-    model: str = "printed"  # "printed" (the paper's equations) or "consistent" (the energy-consistent variant)
+    model: str = "printed"  # a key of the physics-model registry, swimmer_env.models ("printed", "consistent")
     jet_back_pressure: bool | None = None  # None: as the model; the jet's pressure on the wall (deformation eq.)
     added_mass_suction: bool | None = None  # None: as the model; (1/2) dm_a/db u^2 on the wall (deformation eq.)
     refill_momentum: float | None = None  # None: as the model; kappa in [0, 1], refill water brought to speed
@@ -146,17 +125,16 @@ class SwimmerParams:
                 object.__setattr__(self, f.name, float(value))
 
     def _resolve_model(self) -> None:
-        """Fill the energy terms and the time unit from the model's preset where they are None."""
-        _check("model", self.model, self.model in MODELS, f"one of {list(MODELS)}")
-        preset = MODELS[self.model]
+        """Fill the energy terms and the time unit from the model's registry entry where they are None."""
+        _check("model", self.model, self.model in model_names(), f"one of {list(model_names())}")
+        model = get_model(self.model)
+        for term, value in model.term_values.items():
+            if getattr(self, term) is None:
+                object.__setattr__(self, term, value)
         for name in ("jet_back_pressure", "added_mass_suction"):
-            if getattr(self, name) is None:
-                object.__setattr__(self, name, preset[name])
             _check(
                 name, getattr(self, name), isinstance(getattr(self, name), bool), "True, False or None (the model's)"
             )
-        if self.refill_momentum is None:
-            object.__setattr__(self, "refill_momentum", preset["refill_momentum"])
         kappa = self.refill_momentum
         ok = (
             isinstance(kappa, (int, float)) and not isinstance(kappa, bool) and math.isfinite(kappa) and 0 <= kappa <= 1
@@ -168,12 +146,12 @@ class SwimmerParams:
             "a number in [0, 1] (kappa: the fraction of refill water brought to speed) or None",
         )
         if self.natural_frequency_rad_s is None:
-            object.__setattr__(self, "natural_frequency_rad_s", CALIBRATED_NATURAL_FREQUENCY_RAD_S[self.model])
+            object.__setattr__(self, "natural_frequency_rad_s", model.natural_frequency_rad_s)
 
     @property
     def energy_consistent(self) -> bool:
         """All three energy terms on with kappa = 1: the audit closes and eta <= 1 in steady swimming."""
-        return self.jet_back_pressure and self.added_mass_suction and self.refill_momentum == 1.0
+        return all(getattr(self, term.name) == term.on for term in ENERGY_TERMS)
 
     # --- derived quantities -------------------------------------------------------------------
     @property

@@ -10,6 +10,7 @@ from collections.abc import Callable
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from .models import get_model
 from .params import SwimmerParams
 
 
@@ -129,20 +130,13 @@ def reference_solve(
     return y, on_hull
 
 
-# The water expelled at the moment that calibrates the time unit: the printed model empties completely
-# (its first hull contact); the consistent model approaches b0 only asymptotically (the back-pressure
-# slows the last of the outflow and the suction holds the wall off the hull while the body moves), so
-# its emptying is taken at 99 % of the excess internal water expelled.
-EMPTYING_FRACTION = {"printed": 1.0, "consistent": 0.99}
-
-
 def emptying_time(params: SwimmerParams | None = None, fraction: float | None = None) -> float:
     """Time (nondimensional) from the inflated start (3.5x resting mass, psi = 0, at rest) until
-    ``fraction`` of the excess internal water is expelled (default: the model's EMPTYING_FRACTION;
-    1 is the first return to the resting size b0, with the hull the first contact); NaN when that much
+    ``fraction`` of the excess internal water is expelled (default: the model's calibration rule,
+    ``swimmer_env.models``; 1 is the first return to the resting size b0, with the hull the first contact); NaN when that much
     is not expelled within 40 natural periods."""
     params = params or SwimmerParams()
-    fraction = EMPTYING_FRACTION[params.model] if fraction is None else fraction
+    fraction = get_model(params.model).emptying_fraction if fraction is None else fraction
     y0 = np.array([0.0, 0.0, params.inflated_minor_axis, 0.0])
     excess = params.inflated_minor_axis**2 - params.b0**2
 

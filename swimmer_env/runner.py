@@ -96,6 +96,12 @@ class Run:
     def valid(self) -> np.ndarray:
         return self.status == kernel.STATUS_VALID
 
+    def with_start(self, name: str, swimmer: int = 0) -> np.ndarray:
+        """One swimmer's record of t, x, u or b with its start value first (time 0); a whole run only."""
+        start = {"t": 0.0, "x": kernel.X, "u": kernel.U, "b": kernel.B}[name]
+        first = start if name == "t" else self.start_state[swimmer, start]
+        return np.concatenate([[first], self.records[name][:, swimmer]])
+
     @property
     def window(self) -> slice:
         """The steady window as a slice of the recorded rows."""

@@ -1,6 +1,9 @@
-"""Small helpers shared by the tests: run the kernel for one swimmer."""
+"""Small helpers shared by the tests: run the kernel for one swimmer; warnings as errors."""
 
 from __future__ import annotations
+
+import contextlib
+import warnings
 
 import numpy as np
 
@@ -37,3 +40,14 @@ def kernel_run(
         status,
     )
     return state[0], bool(contact[0]), int(status[0]), means[0], bool(touched[0])
+
+
+@contextlib.contextmanager
+def warnings_as_errors():
+    """Every warning an error, except Gymnasium's "v0 is out of date": v0 and v1 are two physics models."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        warnings.filterwarnings(
+            "ignore", message=r".*SizeChangingSwimmer-v0 is out of date", category=DeprecationWarning
+        )
+        yield

@@ -3,7 +3,6 @@ references: scipy's solve_ivp with the variant's terms, the audit's closure over
 convergence order, and eta <= 1."""
 
 import math
-import warnings
 
 import gymnasium as gym
 import numpy as np
@@ -18,7 +17,7 @@ from swimmer_env.params import SwimmerParams
 from swimmer_env.reference import calibrated_natural_frequency, reference_solve
 from swimmer_env.runner import run_gait
 
-from .helpers import kernel_run
+from .helpers import kernel_run, warnings_as_errors
 
 DT = 2 * math.pi / 16
 CONSISTENT = SwimmerParams(model="consistent")
@@ -170,8 +169,7 @@ def test_model_parameters_and_errors():
 def test_consistent_env_passes_both_checkers_and_reports_the_audit():
     from gymnasium.utils.env_checker import check_env
 
-    with warnings.catch_warnings():
-        warnings.simplefilter("error")
+    with warnings_as_errors():
         env = gym.make("SizeChangingSwimmer-v0", model="consistent")
         check_env(env.unwrapped)
         sb3_checker = pytest.importorskip("stable_baselines3.common.env_checker")

@@ -1,7 +1,6 @@
 import math
 import subprocess
 import sys
-import warnings
 
 import gymnasium as gym
 import numpy as np
@@ -10,7 +9,9 @@ from gymnasium.utils.env_checker import check_env as gym_check_env
 
 import swimmer_env
 from swimmer_env import SizeChangingSwimmerEnv, SwimmerParams
+from swimmer_env.models import models
 from tests.golden import INFO_KEYS as V0_INFO_KEYS
+from tests.helpers import warnings_as_errors
 
 INFO_KEYS = set(V0_INFO_KEYS)  # the keys documented before the energy audit was added
 
@@ -30,19 +31,36 @@ def rollout(env, actions, seed=0, options=None):
     return np.array(out), np.array(rewards), infos
 
 
-def test_gymnasium_checker_passes_without_warnings():
-    with warnings.catch_warnings():
-        warnings.simplefilter("error")
-        env = gym.make("SizeChangingSwimmer-v0", render_mode="rgb_array")
+ENV_IDS = [m.env_id for m in models() if m.env_id is not None]
+
+
+@pytest.mark.parametrize("env_id", ENV_IDS)
+def test_gymnasium_checker_passes_without_warnings(env_id):
+    with warnings_as_errors():
+        env = gym.make(env_id, render_mode="rgb_array")
         gym_check_env(env.unwrapped)
         env.close()
 
 
-def test_sb3_checker_passes_without_warnings():
+@pytest.mark.parametrize("env_id", ENV_IDS)
+def test_sb3_checker_passes_without_warnings(env_id):
     sb3_checker = pytest.importorskip("stable_baselines3.common.env_checker")
-    with warnings.catch_warnings():
-        warnings.simplefilter("error")
-        sb3_checker.check_env(gym.make("SizeChangingSwimmer-v0"), warn=True)
+    with warnings_as_errors():
+        sb3_checker.check_env(gym.make(env_id), warn=True)
+
+
+def test_env_ids_come_from_the_model_registry():
+    """v0 is the printed model with the printed defaults; v1 the consistent one with its own."""
+    for model in models():
+        env = gym.make(model.env_id)
+        assert env.unwrapped.params.model == model.name
+        assert env.spec.max_episode_steps == model.max_episode_steps
+        assert env.unwrapped.energy_cost_weight == model.energy_cost_weight
+        assert env.unwrapped.substeps == model.substeps
+        vec = gym.make_vec(model.env_id, num_envs=2, vectorization_mode="vector_entry_point")
+        assert vec.unwrapped.core.params[0].model == model.name
+        assert vec.unwrapped.core.max_episode_steps == model.max_episode_steps
+    assert gym.make("SizeChangingSwimmer-v0").spec.kwargs == {}  # v0 unchanged: no registered keywords
 
 
 @pytest.mark.slow
@@ -220,3 +238,5 @@ def test_default_energy_weight_is_what_its_derivation_gives():
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     assert swimmer_env.DEFAULT_ENERGY_COST_WEIGHT == pytest.approx(module.derived_weight(), rel=0.01)
+    for model in models():  # each registered weight is what the derivation gives for its model
+        assert model.energy_cost_weight == pytest.approx(module.derived_weight(model.name), rel=0.01)

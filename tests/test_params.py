@@ -3,8 +3,8 @@ import math
 import pytest
 
 from swimmer_env import dynamics
+from swimmer_env.models import get_model
 from swimmer_env.params import (
-    DEFAULT_NATURAL_FREQUENCY_RAD_S,
     SwimmerParams,
     deformation_inertia_from_exit_location,
     friction_factor_from_reynolds,
@@ -60,7 +60,7 @@ def test_friction_factor_helper_eq14():
 
 def test_dimensional_time_scale_matches_the_models_emptying_time():
     # the constant used for L/s must be what the model's own emptying time gives (T = 1 s)
-    assert emptying_time() == pytest.approx(DEFAULT_NATURAL_FREQUENCY_RAD_S, rel=2e-5)
+    assert emptying_time() == pytest.approx(get_model("printed").natural_frequency_rad_s, rel=2e-5)
     assert calibrated_natural_frequency() == pytest.approx(SwimmerParams().natural_frequency_rad_s, rel=2e-5)
 
 
