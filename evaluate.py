@@ -5,7 +5,7 @@ python evaluate.py reproduce --out docs/reproduction [--coarse]
 python evaluate.py energy --out docs/energy
 python evaluate.py compare RUN_DIR... [--episodes N] [--out DIR]
 python evaluate.py sweep --grid NAME=START:STOP:COUNT ... [--gait cosine|bangbang|RUN_DIR]
-python evaluate.py optimize | pareto | study ...
+python evaluate.py optimize | pareto | optima | study ...
 python evaluate.py designs RUN_DIR... [--points 5] [--out DIR]
 python evaluate.py codesign [--objective speed|cot] [--model printed|consistent] [--storage URL]
 python evaluate.py robustness RUN_DIR... [--episodes 3] [--out DIR]
@@ -294,7 +294,20 @@ def _periods_argument(parser: argparse.ArgumentParser) -> None:
     )
 
 
+def optima(args: argparse.Namespace) -> int:
+    from evaluation.direct_optima import write_optima
+
+    document = write_optima(args.out)
+    for entry in document["optima"]:
+        o = entry["optimum"]
+        print(f"- {entry['vehicle']['params']['model']}: {o['speed']:.4f} ({o['family']}, {o['source']})")
+    print(f"wrote {args.out}")
+    return 0
+
+
 def _optimize_parsers(sub) -> None:
+    from agents.optima import OPTIMA_FILE
+
     opt = sub.add_parser("optimize", help="direct optimization of the excitation (no RL)")
     opt.add_argument("--family", choices=["fourier", "piecewise", "bangbang", "all"], default="all")
     opt.add_argument("--objective", choices=["speed", "weighted"], default="speed")
@@ -318,6 +331,12 @@ def _optimize_parsers(sub) -> None:
     _model_argument(par)
     _periods_argument(par)
     par.set_defaults(handler=pareto)
+
+    opa = sub.add_parser(
+        "optima", help="the committed direct optima (docs/direct_optima.json) from docs/**/optimize.json"
+    )
+    opa.add_argument("--out", type=Path, default=OPTIMA_FILE)
+    opa.set_defaults(handler=optima)
 
 
 def main(argv: list[str] | None = None) -> int:

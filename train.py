@@ -54,7 +54,7 @@ def _stop_arguments(parser: argparse.ArgumentParser) -> None:
     )
 
 
-def _stop_target(config: dict, args: argparse.Namespace):
+def _stop_target(config, args: argparse.Namespace):
     """The --stop-at target for the config's vehicle, or None; ValueError for a bad one."""
     if args.stop_at is None:
         if args.stop_every is not None:
@@ -62,7 +62,7 @@ def _stop_target(config: dict, args: argparse.Namespace):
         return None
     from agents.solve import stop_target
 
-    every = args.stop_every if args.stop_every is not None else config["eval"]["stop_every"] or config["eval"]["freq"]
+    every = args.stop_every if args.stop_every is not None else config.eval.stop_interval
     return stop_target(config, args.stop_at, every)
 
 
@@ -119,7 +119,7 @@ def _study_plan(command: str, args: argparse.Namespace):
             raise ValueError("--time-limit must be > 0 and --stop-every >= 0")
         if args.trial_seeds:
             parse_seeds(args.trial_seeds)
-        every = args.stop_every or config["eval"]["stop_every"] or config["eval"]["freq"]
+        every = args.stop_every or config.eval.stop_interval
         stop_target(config, args.stop_at, every, args.time_limit)
     raw = apply_overrides(yaml.safe_load(Path(args.config).read_text()), args.set)
     if command == "sweep":
@@ -201,11 +201,11 @@ def _resume(args: argparse.Namespace) -> int:
     stop = _stop_target(config, args)
     with zipfile.ZipFile(run_dir / "model.zip") as archive:
         done = int(json.loads(archive.read("data")).get("num_timesteps", 0))
-    remaining = args.timesteps if args.timesteps is not None else config["n_timesteps"] - done
+    remaining = args.timesteps if args.timesteps is not None else config.n_timesteps - done
     if remaining <= 0:
-        print(f"{run_dir}: already trained {done} of {config['n_timesteps']} steps; pass --timesteps to go on")
+        print(f"{run_dir}: already trained {done} of {config.n_timesteps} steps; pass --timesteps to go on")
         return 0
-    seed = config["seeds"][0]
+    seed = config.seeds[0]
     return train(config, run_dir, seed, remaining, not args.no_progress, args.verbose, resume=True, stop=stop).status
 
 
@@ -216,10 +216,10 @@ def _fresh(args: argparse.Namespace) -> int:
 
     config = load_config(args.config, args.set)
     stop = _stop_target(config, args)
-    seed = args.seed if args.seed is not None else config["seeds"][0]
+    seed = args.seed if args.seed is not None else config.seeds[0]
     if seed < 0:
         raise ValueError("--seed must be >= 0")
-    timesteps = args.timesteps if args.timesteps is not None else config["n_timesteps"]
+    timesteps = args.timesteps if args.timesteps is not None else config.n_timesteps
     if timesteps < 1:
         raise ValueError("--timesteps must be >= 1")
     out = Path(args.out) if args.out else Path("runs") / Path(args.config).stem / f"seed{seed}"

@@ -22,15 +22,19 @@ from __future__ import annotations
 
 import copy
 import typing
-from dataclasses import MISSING, dataclass, field, fields
+from dataclasses import MISSING, asdict, dataclass, field, fields, is_dataclass, replace
 from pathlib import Path
 from typing import Any, Literal
 
+import gymnasium as gym
 import yaml
 
+from swimmer_env import ENV_ID
 from swimmer_env.core import REWARDS
 from swimmer_env.env import SizeChangingSwimmerEnv
+from swimmer_env.models import env_ids
 from swimmer_env.params import SwimmerParams
+from swimmer_env.wrappers import WRAPPERS
 
 from .schema import RANGES, Field, SchemaError, check, field_schema
 
@@ -49,11 +53,35 @@ RANGES.update(
         "substeps": (1, None, False, False),
     }
 )
-ACTIVATIONS = ("tanh", "relu", "elu", "leaky_relu", "gelu", "silu")
-ENV_IDS = (
-    "SizeChangingSwimmer-v0",
-    "swimmer_env:SizeChangingSwimmer-v0",
-)  # policy_kwargs.activation_fn: torch.nn names
+ACTIVATIONS = ("tanh", "relu", "elu", "leaky_relu", "gelu", "silu")  # policy_kwargs.activation_fn: torch.nn names
+
+
+@dataclass
+class EnvConfig:
+    """``env``: a registered id (``swimmer_env.models``: v0 printed, v1 consistent) and its keywords as
+    written in the file (``max_episode_steps`` included)."""
+
+    id: str = ENV_ID
+    kwargs: dict = field(default_factory=dict)
+
+    @property
+    def registered_kwargs(self) -> dict[str, Any]:
+        return dict(gym.spec(self.id).kwargs)
+
+    @property
+    def env_kwargs(self) -> dict[str, Any]:
+        """The SizeChangingSwimmerEnv keywords: the id's registered ones, then the file's (no time limit)."""
+        merged = {**self.registered_kwargs, **self.kwargs}
+        merged.pop("max_episode_steps", None)
+        return merged
+
+    @property
+    def max_episode_steps(self) -> int:
+        return int(self.kwargs.get("max_episode_steps", gym.spec(self.id).max_episode_steps))
+
+    @property
+    def reward(self) -> str:
+        return self.env_kwargs.get("reward", "speed")
 
 
 @dataclass
@@ -65,24 +93,36 @@ class EvalSchedule:
     episodes: int = 5
     stop_every: int | None = None
 
+    @property
+    def stop_interval(self) -> int:
+        return self.stop_every or self.freq
+
 
 @dataclass
 class Experiment:
     """The top level of a config file (its keys and their types are this dataclass's fields)."""
 
     algo: Literal["ppo", "sac"]
-    env: dict
+    env: EnvConfig
     n_timesteps: int
     n_envs: int = 1
     seeds: list = field(default_factory=lambda: [0])
-    normalize: bool | dict = False
+    normalize: bool | dict = False  # validated: False, or VecNormalize's keywords
     policy: Literal["MlpPolicy"] = "MlpPolicy"
     policy_kwargs: dict = field(default_factory=dict)
     hyperparams: dict = field(default_factory=dict)
-    eval: dict = field(default_factory=dict)
+    eval: EvalSchedule = field(default_factory=EvalSchedule)
     checkpoint_freq: int = 50000
     vec_env: Literal["native", "dummy"] = "native"
     wrappers: list = field(default_factory=list)  # [{ObservationNoise: {std: 0.05}}, ActionDelay, ...]
+
+    def as_dict(self) -> dict[str, Any]:
+        """The config as YAML writes it (what ``validate`` reads back)."""
+        return asdict(self)
+
+    def with_seed(self, seed: int, total_timesteps: int) -> Experiment:
+        """The resolved config of one run: its seed first, its total steps."""
+        return replace(self, seeds=[seed] + [s for s in self.seeds if s != seed], n_timesteps=total_timesteps)
 
 
 REQUIRED = tuple(f.name for f in fields(Experiment) if f.default is MISSING and f.default_factory is MISSING)
@@ -115,8 +155,9 @@ def parse_schedule(value: Any) -> Any:
 
 # --- schemas, each read from the code the section feeds ---------------------------------------------
 def _dataclass_schema(cls: type) -> dict[str, Field]:
+    """One Field per dataclass field; a nested dataclass is a mapping checked by its own schema."""
     hints = typing.get_type_hints(cls)
-    return {f.name: Field(hints[f.name], f.name) for f in fields(cls)}
+    return {f.name: Field(dict if is_dataclass(hints[f.name]) else hints[f.name], f.name) for f in fields(cls)}
 
 
 def env_schema() -> dict[str, Field]:
@@ -166,27 +207,25 @@ def _section(source: str, prefix: str, mapping: Any, schema: dict[str, Field]) -
     return out
 
 
-def _env(source: str, env: Any) -> dict[str, Any]:
-    env = _section(source, "env.", env, {"id": Field(Literal[ENV_IDS], "id"), "kwargs": Field(dict, "kwargs")})
-    env.setdefault("id", ENV_IDS[0])
-    env["kwargs"] = _section(source, "env.kwargs.", env.get("kwargs", {}), env_schema())
+def _env(source: str, env: Any) -> EnvConfig:
+    ids = tuple(env_ids())
+    env = _section(source, "env.", env, {"id": Field(Literal[ids], "id"), "kwargs": Field(dict, "kwargs")})
+    config = EnvConfig(env.get("id", ENV_ID), _section(source, "env.kwargs.", env.get("kwargs", {}), env_schema()))
     try:  # the env's own validation (parameter ranges and their relations), as one line
-        SizeChangingSwimmerEnv(**{k: v for k, v in env["kwargs"].items() if k != "max_episode_steps"})
+        SizeChangingSwimmerEnv(**config.env_kwargs)
     except (ValueError, TypeError) as error:
         message = str(error)
         allowed = None if "allowed" in message else "the values in the env's Arguments table (README)"
         raise ConfigError(source, "env.kwargs", message, allowed) from None
-    return env
+    return config
 
 
-def _wrappers(source: str, config: dict[str, Any]) -> list[dict[str, dict]]:
+def _wrappers(source: str, items: list, env_config: EnvConfig, vec_env: str) -> list[dict[str, dict]]:
     """``wrappers:``: names of ``swimmer_env.wrappers`` or {name: keywords}, applied in order to each single
     env; each is checked by building it (its constructor's own validation)."""
-    from swimmer_env.wrappers import WRAPPERS
-
-    items, resolved = config["wrappers"], []
+    resolved = []
     allowed = f"a list of {sorted(WRAPPERS)} names or {{name: {{keyword: value}}}} mappings"
-    env = SizeChangingSwimmerEnv(**{k: v for k, v in config["env"]["kwargs"].items() if k != "max_episode_steps"})
+    env = SizeChangingSwimmerEnv(**env_config.env_kwargs)
     for i, item in enumerate(items):
         name, kwargs = (
             (item, {})
@@ -202,7 +241,7 @@ def _wrappers(source: str, config: dict[str, Any]) -> list[dict[str, dict]]:
                 source, f"wrappers[{i}].{name}", str(error).split("\n")[0], "the wrapper's keywords (README)"
             ) from None
         resolved.append({name: dict(kwargs)})
-    if resolved and config["vec_env"] == "native":
+    if resolved and vec_env == "native":
         raise ConfigError(
             source, "wrappers", "the native VecEnv has no single envs to wrap", "vec_env: dummy with wrappers"
         )
@@ -215,8 +254,8 @@ def _seeds(source: str, seeds: list) -> list[int]:
     return seeds
 
 
-def _hyperparams(source: str, config: dict[str, Any]) -> dict[str, Any]:
-    hyper = _section(source, "hyperparams.", config["hyperparams"], hyperparam_schema(config["algo"]))
+def _hyperparams(source: str, raw: dict[str, Any], algo: str, n_envs: int) -> dict[str, Any]:
+    hyper = _section(source, "hyperparams.", raw, hyperparam_schema(algo))
     unit = hyper.get("train_freq")
     if isinstance(unit, tuple):
         from stable_baselines3.common.type_aliases import TrainFrequencyUnit
@@ -225,15 +264,25 @@ def _hyperparams(source: str, config: dict[str, Any]) -> dict[str, Any]:
         if unit[1] not in units or unit[0] < 1:
             raise ConfigError(source, "hyperparams.train_freq", f"got {list(unit)!r}", f"[n >= 1, one of {units}]")
         hyper["train_freq"] = list(unit)  # YAML-friendly; training turns it into SB3's tuple
-    if config["algo"] == "ppo" and hyper.get("n_steps", 2048) * config["n_envs"] < 2:
+    if algo == "ppo" and hyper.get("n_steps", 2048) * n_envs < 2:
         raise ConfigError(
             source, "hyperparams.n_steps", "n_steps x n_envs = 1", "n_steps x n_envs > 1 (PPO normalizes advantages)"
         )
     return hyper
 
 
-def validate(raw: Any, source: str) -> dict[str, Any]:
-    """A complete, validated config (defaults filled in), or ConfigError naming the file and key."""
+def _normalize(source: str, normalize: bool | dict) -> bool | dict:
+    if isinstance(normalize, dict):
+        return _section(source, "normalize.", normalize, normalize_schema())
+    return {"norm_obs": True, "norm_reward": True} if normalize else False
+
+
+# the keys validate checks on their own (their schema comes from the code each feeds)
+NESTED = {"env", "eval", "seeds", "normalize", "policy_kwargs", "hyperparams", "wrappers"}
+
+
+def validate(raw: Any, source: str) -> Experiment:
+    """A complete, validated Experiment (defaults filled in), or ConfigError naming the file and key."""
     if not isinstance(raw, dict):
         raise ConfigError(
             source,
@@ -244,28 +293,20 @@ def validate(raw: Any, source: str) -> dict[str, Any]:
     for key in REQUIRED:
         if key not in raw:
             raise ConfigError(source, key, "missing", "required keys: " + ", ".join(REQUIRED))
-    config = _section(source, "", copy.deepcopy(raw), _dataclass_schema(Experiment))
-    defaults = {
-        f.name: f.default if f.default is not MISSING else f.default_factory()
-        for f in fields(Experiment)
-        if f.name not in REQUIRED
-    }
-    config = {**defaults, **config}
-    config["seeds"] = _seeds(source, config["seeds"])
-    config["env"] = _env(source, config["env"])
-    config["wrappers"] = _wrappers(source, config)
-    normalize = config["normalize"]
-    if isinstance(normalize, dict):
-        config["normalize"] = _section(source, "normalize.", normalize, normalize_schema())
-    elif normalize:
-        config["normalize"] = {"norm_obs": True, "norm_reward": True}
-    config["eval"] = {
-        **vars(EvalSchedule()),
-        **_section(source, "eval.", config["eval"], _dataclass_schema(EvalSchedule)),
-    }
-    config["policy_kwargs"] = _section(source, "policy_kwargs.", config["policy_kwargs"], policy_schema(config["algo"]))
-    config["hyperparams"] = _hyperparams(source, config)
-    return config
+    top = _section(source, "", copy.deepcopy(raw), _dataclass_schema(Experiment))
+    seeds = _seeds(source, top.get("seeds", [0]))
+    env = _env(source, top["env"])
+    algo, n_envs = top["algo"], top.get("n_envs", 1)
+    return Experiment(
+        **{key: value for key, value in top.items() if key not in NESTED},
+        env=env,
+        seeds=seeds,
+        eval=EvalSchedule(**_section(source, "eval.", top.get("eval", {}), _dataclass_schema(EvalSchedule))),
+        normalize=_normalize(source, top.get("normalize", False)),
+        policy_kwargs=_section(source, "policy_kwargs.", top.get("policy_kwargs", {}), policy_schema(algo)),
+        hyperparams=_hyperparams(source, top.get("hyperparams", {}), algo, n_envs),
+        wrappers=_wrappers(source, top.get("wrappers", []), env, top.get("vec_env", "native")),
+    )
 
 
 def parse_override(text: str) -> tuple[list[str], Any]:
@@ -300,7 +341,7 @@ def apply_overrides(raw: dict[str, Any], overrides: list[str]) -> dict[str, Any]
     return raw
 
 
-def load_config(path: str | Path, overrides: list[str] | None = None) -> dict[str, Any]:
+def load_config(path: str | Path, overrides: list[str] | None = None) -> Experiment:
     """Read, override and validate a config file. Raises ConfigError with a one-line message."""
     source = str(path)
     try:

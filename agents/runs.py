@@ -15,21 +15,20 @@ from typing import Any
 import numpy as np
 import yaml
 
-import swimmer_env  # noqa: F401
+import swimmer_env  # noqa: F401  (registers the env ids)
+from swimmer_env.design import DesignSpace
+from swimmer_env.params import PARAM_NAMES, SwimmerParams
+from swimmer_env.vector import SwimmerVecEnv
+from swimmer_env.wrappers import WRAPPERS, observed_indices
 
-from .config import validate
+from .config import Experiment, algorithm_class, validate
 
 MODEL_FILE = "model.zip"
 VECNORMALIZE_FILE = "vecnormalize.pkl"
 CONFIG_FILE = "config.yaml"
 
 
-def env_make_kwargs(config: dict[str, Any]) -> dict[str, Any]:
-    """Keywords for gymnasium.make from the config's env.kwargs (max_episode_steps included)."""
-    return dict(config["env"]["kwargs"])
-
-
-def make_vec_env_from_config(config: dict[str, Any], n_envs: int, seed: int, monitor_dir: str | None = None):
+def make_vec_env_from_config(config: Experiment, n_envs: int, seed: int, monitor_dir: str | None = None):
     """The (unnormalized) VecEnv a config asks for, with Monitor/VecMonitor episode statistics. The native
     VecEnv gives the infos SB3 uses (``terminal_observation``, ``TimeLimit.truncated``,
     ``termination_reason``), not the per-step physics table: building 20-key dicts for every env at every
@@ -37,20 +36,19 @@ def make_vec_env_from_config(config: dict[str, Any], n_envs: int, seed: int, mon
     from stable_baselines3.common.env_util import make_vec_env
     from stable_baselines3.common.vec_env import DummyVecEnv, VecMonitor
 
-    kwargs = env_make_kwargs(config)
-    wrappers = config.get("wrappers") or []
-    if config.get("vec_env", "dummy") == "native":
-        from swimmer_env.vector import SwimmerVecEnv
-
-        venv = SwimmerVecEnv(n_envs, info_mode="minimal", **kwargs)  # max_episode_steps: the registration's (512)
+    wrappers = config.wrappers
+    if config.vec_env == "native":
+        venv = SwimmerVecEnv(
+            n_envs, info_mode="minimal", max_episode_steps=config.env.max_episode_steps, **config.env.env_kwargs
+        )
         venv.seed(seed)
         filename = str(Path(monitor_dir) / "vec") if monitor_dir else None
         return VecMonitor(venv, filename=filename)
     return make_vec_env(
-        config["env"]["id"],
+        config.env.id,
         n_envs=n_envs,
         seed=seed,
-        env_kwargs=kwargs,
+        env_kwargs=config.env.kwargs,
         monitor_dir=monitor_dir,
         vec_env_cls=DummyVecEnv,
         wrapper_class=_wrap(wrappers) if wrappers else None,
@@ -59,7 +57,6 @@ def make_vec_env_from_config(config: dict[str, Any], n_envs: int, seed: int, mon
 
 def _wrap(wrappers: list[dict[str, dict]]):
     """make_vec_env's wrapper_class: the config's ``wrappers`` in order (around Monitor)."""
-    from swimmer_env.wrappers import WRAPPERS
 
     def wrap(env):
         for item in wrappers:
@@ -70,8 +67,8 @@ def _wrap(wrappers: list[dict[str, dict]]):
     return wrap
 
 
-def save_config(config: dict[str, Any], path: Path) -> None:
-    path.write_text(yaml.safe_dump(config, sort_keys=False))
+def save_config(config: Experiment, path: Path) -> None:
+    path.write_text(yaml.safe_dump(config.as_dict(), sort_keys=False))
 
 
 @dataclass
@@ -80,7 +77,7 @@ class TrainedRun:
 
     path: Path
     model: Any
-    config: dict[str, Any]
+    config: Experiment
     obs_mean: np.ndarray | None
     obs_var: np.ndarray | None
     clip_obs: float
@@ -88,7 +85,7 @@ class TrainedRun:
 
     @property
     def name(self) -> str:
-        return f"{self.config['algo']}:{self.path.name}"
+        return f"{self.config.algo}:{self.path.name}"
 
     def normalize_obs(self, obs: np.ndarray) -> np.ndarray:
         """The frozen VecNormalize transform the model was trained with (identity without it)."""
@@ -99,8 +96,8 @@ class TrainedRun:
 
     @property
     def env_kwargs(self) -> dict[str, Any]:
-        """The env keywords the run was trained with (without the time limit)."""
-        return {k: v for k, v in self.config["env"]["kwargs"].items() if k != "max_episode_steps"}
+        """The env keywords the run was trained with (its env id's and its config's; no time limit)."""
+        return self.config.env.env_kwargs
 
     def actions(self, swimmers) -> np.ndarray:
         """The deterministic policy as a batched gait of ``swimmer_env.runner`` (with ``observe_design``,
@@ -110,10 +107,8 @@ class TrainedRun:
         if design is not None:
             features = np.stack([design.observation(p) for p in swimmers.params])
             observations = np.concatenate([observations, features], axis=1)
-        for item in self.config.get("wrappers") or []:  # a policy trained without some sensors
+        for item in self.config.wrappers:  # a policy trained without some sensors
             if "PartialObservation" in item:
-                from swimmer_env.wrappers import observed_indices
-
                 observed = item["PartialObservation"].get("observed", ("b", "bdot"))
                 observations = observations[:, observed_indices(observed, observations.shape[1])]
         actions, _ = self.predict(observations, deterministic=True)
@@ -125,9 +120,6 @@ class TrainedRun:
         kwargs = self.env_kwargs
         if not kwargs.get("observe_design"):
             return None
-        from swimmer_env.design import DesignSpace
-        from swimmer_env.params import PARAM_NAMES, SwimmerParams
-
         base = SwimmerParams(**{k: v for k, v in kwargs.items() if k in PARAM_NAMES})
         return DesignSpace(base, kwargs["design_ranges"])
 
@@ -142,14 +134,12 @@ def load_run(path: str | Path, model_file: str = MODEL_FILE) -> TrainedRun:
     """Load model, VecNormalize statistics (frozen) and resolved config from a run directory."""
     import pickle
 
-    from .config import algorithm_class
-
     path = Path(path)
     config_path = path / CONFIG_FILE
     if not config_path.is_file():
         raise FileNotFoundError(f"{path}: not a run directory (no {CONFIG_FILE})")
     config = validate(yaml.safe_load(config_path.read_text()), str(config_path))
-    model = algorithm_class(config["algo"]).load(path / model_file, device="cpu")
+    model = algorithm_class(config.algo).load(path / model_file, device="cpu")
     mean = var = None
     clip_obs, epsilon = 10.0, 1e-8
     vecnorm_path = path / VECNORMALIZE_FILE

@@ -1,5 +1,5 @@
 """``train.py --stop-at F``: stop training once the deterministic policy swims at F times the best direct
-speed of its vehicle (``evaluation.optimum``), judged every K steps by one batched rollout.
+speed of its vehicle (``agents.optima``), judged every K steps by one batched rollout.
 
 Each check runs the current policy, with the training VecNormalize statistics frozen at that moment, on
 ``swimmers`` swimmers (seeds 0..swimmers-1, the env's seeded start) of the training vehicle for as many
@@ -19,6 +19,12 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+
+from swimmer_env.vehicle import Vehicle
+
+from .config import Experiment
+from .optima import best_direct_speed
+from .runs import TrainedRun
 
 STOP_FILE = "stop.json"
 CHECK_SWIMMERS = 4
@@ -53,48 +59,37 @@ class StopRecord:
         path.write_text(json.dumps(asdict(self), indent=2) + "\n")
 
 
-def stop_target(config: dict[str, Any], fraction: float, every: int, time_limit_s: float | None = None) -> StopTarget:
+def stop_target(config: Experiment, fraction: float, every: int, time_limit_s: float | None = None) -> StopTarget:
     """The target for a config's vehicle; ValueError for a fraction outside (0, 2] or a vehicle without a
     committed optimum."""
-    from evaluation.optimum import best_direct_speed
-    from evaluation.vehicle import Vehicle
-
-    from .runs import env_make_kwargs
-
     if not (math.isfinite(fraction) and 0.0 < fraction <= 2.0):
         raise ValueError(f"--stop-at {fraction}: expected a fraction of the direct optimum in (0, 2]")
     if every < 1:
         raise ValueError(f"--stop-every {every}: expected >= 1 env steps")
-    if env_make_kwargs(config).get("design_ranges"):
+    if config.env.env_kwargs.get("design_ranges"):
         raise ValueError("--stop-at judges one vehicle; this config randomises the design (env.kwargs.design_ranges)")
     try:
-        optimum = best_direct_speed(Vehicle.from_env_kwargs(env_make_kwargs(config)))
+        optimum = best_direct_speed(Vehicle.from_env_kwargs(config.env.env_kwargs))
     except LookupError as error:
         raise ValueError(f"--stop-at: {error}") from None
-    return StopTarget(
-        fraction, optimum.speed, optimum.family, str(optimum.source), optimum.periods, every, time_limit_s
-    )
+    return StopTarget(fraction, optimum.speed, optimum.family, optimum.source, optimum.periods, every, time_limit_s)
 
 
-def policy_speed(model, venv, config: dict[str, Any], periods: int, swimmers: int = CHECK_SWIMMERS) -> tuple:
+def policy_speed(model, venv, config: Experiment, periods: int, swimmers: int = CHECK_SWIMMERS) -> tuple:
     """(mean steady speed over swimmers, all steady) of ``model``'s deterministic policy on the config's
     vehicle, observations normalized with ``venv``'s current statistics (when it is a VecNormalize)."""
-    from evaluation.vehicle import Vehicle
-
-    from .runs import TrainedRun, env_make_kwargs
-
     rms = getattr(venv, "obs_rms", None) if getattr(venv, "norm_obs", False) else None
     mean = None if rms is None else np.array(rms.mean, dtype=np.float64)
     var = None if rms is None else np.array(rms.var, dtype=np.float64)
     clip, epsilon = float(getattr(venv, "clip_obs", 10.0)), float(getattr(venv, "epsilon", 1e-8))
     gait = TrainedRun(Path("."), model, config, mean, var, clip, epsilon)
-    vehicle = Vehicle.from_env_kwargs(env_make_kwargs(config), periods)
+    vehicle = Vehicle.from_env_kwargs(config.env.env_kwargs, periods)
     metrics, _ = vehicle.measure(gait, list(range(swimmers)), record="window")
     speed = float(np.mean(metrics.mean_speed))
     return (speed if math.isfinite(speed) else float("nan")), bool(np.all(metrics.steady))
 
 
-def stop_callback(target: StopTarget, config: dict[str, Any], run_dir: Path):
+def stop_callback(target: StopTarget, config: Experiment, run_dir: Path):
     """An SB3 callback that checks the target every ``target.every`` steps and ends training when met."""
     from stable_baselines3.common.callbacks import BaseCallback
 

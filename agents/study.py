@@ -24,7 +24,9 @@ from typing import Any
 
 import yaml
 
-from .config import ConfigError, set_path, validate
+from .config import ConfigError, Experiment, set_path, validate
+from .solve import stop_target, time_to_solve_score
+from .training import train
 
 DISTRIBUTION_TYPES = ("float", "int", "categorical")
 # what a sweep optimizes: (direction, label); the objective is stored on the study for its report
@@ -228,10 +230,8 @@ def trial_objective(
     its last periodic evaluation's mean return (reporting every evaluation for pruning), or with ``stop``
     (``{"fraction", "every", "time_limit_s", "seeds"}``, ``every`` 0 for the config's eval.stop_every or eval.freq) by
     its time to solve (``agents.solve.time_to_solve_score``, averaged over ``seeds``)."""
-    import optuna
+    import optuna  # the train extra
     from stable_baselines3.common.callbacks import BaseCallback
-
-    from .training import train
 
     class ReportToTrial(BaseCallback):
         def __init__(self, trial) -> None:
@@ -255,11 +255,11 @@ def trial_objective(
         except ConfigError as error:
             raise optuna.TrialPruned(f"invalid sampled config: {error}") from None
         if seed is None:
-            seed = config["seeds"][0]
+            seed = config.seeds[0]
         run_dir = runs_root / f"trial_{trial.number}"
         trial.set_user_attr("run_dir", str(run_dir))
         trial.set_user_attr("seed", seed)
-        steps = total_timesteps or config["n_timesteps"]
+        steps = total_timesteps or config.n_timesteps
         if stop is not None:
             return _time_to_solve(config, run_dir, seed, steps, stop, trial)
         result = train(config, run_dir, seed, steps, progress=False, verbose=0, after_eval=ReportToTrial(trial))
@@ -273,13 +273,10 @@ def trial_objective(
     return objective
 
 
-def _time_to_solve(config: dict[str, Any], run_dir: Path, seed: int, steps: int, stop: dict[str, Any], trial):
+def _time_to_solve(config: Experiment, run_dir: Path, seed: int, steps: int, stop: dict[str, Any], trial):
     """The mean time-to-solve score over the trial's seeds (``stop["seeds"]``, default the config's
     first), one run directory per seed; every seed's outcome is kept on the trial."""
-    from .solve import stop_target, time_to_solve_score
-    from .training import train
-
-    every = int(stop["every"]) or config["eval"]["stop_every"] or config["eval"]["freq"]
+    every = int(stop["every"]) or config.eval.stop_interval
     target = stop_target(config, stop["fraction"], every, stop["time_limit_s"])
     seeds = stop.get("seeds") or [seed]
     scores, reached, timesteps = [], [], []

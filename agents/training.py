@@ -9,6 +9,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from .config import Experiment, algorithm_class, parse_schedule
+from .runs import MODEL_FILE, VECNORMALIZE_FILE, make_vec_env_from_config, save_config
+from .solve import STOP_FILE, describe, stop_callback
+
 
 @dataclass
 class TrainResult:
@@ -19,10 +23,10 @@ class TrainResult:
     stop: Any = None  # with a stop target: its agents.solve.StopRecord (every check, whether reached)
 
 
-def _policy_kwargs(config: dict[str, Any]) -> dict[str, Any]:
+def _policy_kwargs(config: Experiment) -> dict[str, Any]:
     import torch.nn as nn
 
-    kwargs = dict(config["policy_kwargs"])
+    kwargs = dict(config.policy_kwargs)
     activations = {
         "tanh": nn.Tanh,
         "relu": nn.ReLU,
@@ -36,10 +40,8 @@ def _policy_kwargs(config: dict[str, Any]) -> dict[str, Any]:
     return kwargs
 
 
-def _hyperparams(config: dict[str, Any]) -> dict[str, Any]:
-    from agents.config import parse_schedule
-
-    params = dict(config["hyperparams"])
+def _hyperparams(config: Experiment) -> dict[str, Any]:
+    params = dict(config.hyperparams)
     for key in ("learning_rate", "clip_range"):
         if key in params:
             params[key] = parse_schedule(params[key])
@@ -48,12 +50,10 @@ def _hyperparams(config: dict[str, Any]) -> dict[str, Any]:
     return params
 
 
-def build_model(config: dict[str, Any], venv, seed: int, tensorboard_log: str | None, verbose: int = 0):
+def build_model(config: Experiment, venv, seed: int, tensorboard_log: str | None, verbose: int = 0):
     """The SB3 model a validated config asks for, on ``venv``."""
-    from agents.config import algorithm_class
-
-    return algorithm_class(config["algo"])(
-        config["policy"],
+    return algorithm_class(config.algo)(
+        config.policy,
         venv,
         seed=seed,
         device="cpu",
@@ -64,16 +64,14 @@ def build_model(config: dict[str, Any], venv, seed: int, tensorboard_log: str | 
     )
 
 
-def _environments(config: dict[str, Any], run_dir: Path, seed: int, resume: bool):
+def _environments(config: Experiment, run_dir: Path, seed: int, resume: bool):
     """The training VecEnv (normalized as the config says, statistics restored on resume) and the
     evaluation VecEnv (frozen normalization)."""
     from stable_baselines3.common.vec_env import VecNormalize
 
-    from agents.runs import VECNORMALIZE_FILE, make_vec_env_from_config
-
-    venv = make_vec_env_from_config(config, config["n_envs"], seed, str(run_dir / "monitor"))
-    eval_env = make_vec_env_from_config(config, config["eval"]["episodes"], seed + 10_000)  # episodes side by side
-    normalize = config["normalize"]
+    venv = make_vec_env_from_config(config, config.n_envs, seed, str(run_dir / "monitor"))
+    eval_env = make_vec_env_from_config(config, config.eval.episodes, seed + 10_000)  # episodes side by side
+    normalize = config.normalize
     if normalize:
         if resume and (run_dir / VECNORMALIZE_FILE).is_file():
             venv = VecNormalize.load(str(run_dir / VECNORMALIZE_FILE), venv)
@@ -83,11 +81,8 @@ def _environments(config: dict[str, Any], run_dir: Path, seed: int, resume: bool
     return venv, eval_env
 
 
-def _load_for_resume(config: dict[str, Any], run_dir: Path, venv):
-    from agents.config import algorithm_class
-    from agents.runs import MODEL_FILE
-
-    model = algorithm_class(config["algo"]).load(
+def _load_for_resume(config: Experiment, run_dir: Path, venv):
+    model = algorithm_class(config.algo).load(
         run_dir / MODEL_FILE, env=venv, device="cpu", tensorboard_log=str(run_dir / "tb")
     )
     buffer = run_dir / "replay_buffer.pkl"
@@ -96,16 +91,14 @@ def _load_for_resume(config: dict[str, Any], run_dir: Path, venv):
     return model
 
 
-def _callbacks(config: dict[str, Any], run_dir: Path, eval_env, after_eval: Any, stop: Any, verbose: int = 0):
+def _callbacks(config: Experiment, run_dir: Path, eval_env, after_eval: Any, stop: Any, verbose: int = 0):
     from stable_baselines3.common.callbacks import CallbackList, CheckpointCallback, EvalCallback
 
-    from agents.solve import stop_callback
-
-    n_envs = config["n_envs"]
+    n_envs = config.n_envs
     eval_callback = EvalCallback(
         eval_env,
-        n_eval_episodes=config["eval"]["episodes"],
-        eval_freq=max(config["eval"]["freq"] // n_envs, 1),
+        n_eval_episodes=config.eval.episodes,
+        eval_freq=max(config.eval.freq // n_envs, 1),
         best_model_save_path=str(run_dir),
         log_path=str(run_dir / "eval"),
         deterministic=True,
@@ -113,10 +106,10 @@ def _callbacks(config: dict[str, Any], run_dir: Path, eval_env, after_eval: Any,
         callback_after_eval=after_eval,
     )
     checkpoints = CheckpointCallback(
-        save_freq=max(config["checkpoint_freq"] // n_envs, 1),
+        save_freq=max(config.checkpoint_freq // n_envs, 1),
         save_path=str(run_dir / "checkpoints"),
         name_prefix="model",
-        save_vecnormalize=bool(config["normalize"]),
+        save_vecnormalize=bool(config.normalize),
     )
     callbacks = [eval_callback, checkpoints]
     stopper = None
@@ -126,18 +119,16 @@ def _callbacks(config: dict[str, Any], run_dir: Path, eval_env, after_eval: Any,
     return eval_callback, stopper, CallbackList(callbacks)
 
 
-def _save(model, venv, config: dict[str, Any], run_dir: Path) -> None:
-    from agents.runs import MODEL_FILE, VECNORMALIZE_FILE
-
+def _save(model, venv, config: Experiment, run_dir: Path) -> None:
     model.save(run_dir / MODEL_FILE)
-    if config["normalize"]:
+    if config.normalize:
         venv.save(str(run_dir / VECNORMALIZE_FILE))
     if hasattr(model, "save_replay_buffer"):
         model.save_replay_buffer(run_dir / "replay_buffer.pkl")  # for --resume; not part of trained/
 
 
 def train(
-    config: dict[str, Any],
+    config: Experiment,
     run_dir: Path,
     seed: int,
     total_timesteps: int,
@@ -151,17 +142,12 @@ def train(
     run after every periodic evaluation (the Optuna pruning hook); ``stop`` (an ``agents.solve.StopTarget``)
     ends training once the policy reaches it. KeyboardInterrupt saves and returns status 130;
     ``optuna.TrialPruned`` raised by the hook saves and propagates."""
-    import torch
-
-    from agents.runs import MODEL_FILE, save_config
-    from agents.solve import STOP_FILE, describe
+    import torch  # the train extra
 
     torch.set_num_threads(1)
     (run_dir / "monitor").mkdir(parents=True, exist_ok=True)
-    config = dict(config)
     if not resume:
-        config["seeds"] = [seed] + [s for s in config["seeds"] if s != seed]
-        config["n_timesteps"] = total_timesteps
+        config = config.with_seed(seed, total_timesteps)
     save_config(config, run_dir / "config.yaml")
     venv, eval_env = _environments(config, run_dir, seed, resume)
     model = (

@@ -64,8 +64,8 @@ def ppo_steps_per_second(vec_env: str, timesteps: int) -> float:
 
     torch.set_num_threads(1)
     config = load_config(ROOT / "configs" / "ppo_speed.yaml", [f"vec_env={vec_env}", "n_envs=16"])
-    venv = VecNormalize(make_vec_env_from_config(config, 16, 0), **config["normalize"])
-    hyper = dict(config["hyperparams"])
+    venv = VecNormalize(make_vec_env_from_config(config, 16, 0), **config.normalize)
+    hyper = dict(config.hyperparams)
     model = PPO("MlpPolicy", venv, seed=0, device="cpu", policy_kwargs={"net_arch": [64, 64]}, **hyper)
     start = time.perf_counter()
     model.learn(timesteps)

@@ -168,7 +168,7 @@ def profile_run(config: str, algo: str, seed: int, fraction: float, work: Path) 
 def _algo(config: str) -> str:
     from agents.config import load_config
 
-    return load_config(config)["algo"]
+    return load_config(config).algo
 
 
 def _print_summary(summaries: list[dict[str, Any]], reference: dict[str, Any]) -> None:

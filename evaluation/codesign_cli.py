@@ -9,13 +9,13 @@ from pathlib import Path
 from typing import Any
 
 from agents.baselines import CosinePolicy
+from agents.optima import best_direct_speed
 from swimmer_env.core import DEFAULT_STEPS_PER_PERIOD
 from swimmer_env.metrics import measure
 from swimmer_env.params import SwimmerParams
+from swimmer_env.vehicle import Vehicle
 
 from .codesign import DESIGN_BOUNDS, Problem, best_result, open_study, run_rounds
-from .optimum import best_direct_speed
-from .vehicle import Vehicle
 
 
 def _floor(model: str, periods: int) -> float:

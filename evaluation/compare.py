@@ -16,13 +16,15 @@ from typing import Any
 
 import numpy as np
 
-from agents.baselines import BangBangPolicy, CosinePolicy, ZeroPolicy
+from agents.baselines import CosinePolicy
+from agents.gaits import GAITS
+from agents.runs import load_run
 from swimmer_env.metrics import SteadyMetrics
 from swimmer_env.params import SwimmerParams
 from swimmer_env.runner import Run
+from swimmer_env.vehicle import EPISODE_PERIODS, Vehicle
 
 from .compare_plots import plot_compare
-from .vehicle import EPISODE_PERIODS, Vehicle
 
 SWEEP_RATIOS = tuple(np.round(np.arange(0.5, 2.0001, 0.1), 2))
 METRIC_LABELS = OrderedDict(
@@ -79,11 +81,12 @@ def cosine_sweep(vehicle: Vehicle, seed: int) -> tuple[float, list[dict[str, flo
 
 def baselines(vehicle: Vehicle, seeds: list[int]) -> tuple[list[PolicyResult], list[dict[str, float]]]:
     ratio, sweep = cosine_sweep(vehicle, seeds[0])
+    cosine, bangbang, zero = (GAITS[name] for name in ("cosine", "bangbang", "zero"))
     gaits = [
-        ("cosine at omega_n", CosinePolicy(1.0), {"frequency_ratio": 1.0}),
-        (f"best cosine (ratio {ratio:.1f})", CosinePolicy(ratio), {"frequency_ratio": ratio}),
-        ("bang-bang", BangBangPolicy(), {}),
-        ("zero", ZeroPolicy(), {}),
+        (cosine.label, cosine.make(frequency_ratio=1.0), {"frequency_ratio": 1.0}),
+        (f"best cosine (ratio {ratio:.1f})", cosine.make(frequency_ratio=ratio), {"frequency_ratio": ratio}),
+        (bangbang.label, bangbang.make(), {}),
+        (zero.label, zero.make(), {}),
     ]
     results = []
     for name, gait, details in gaits:
@@ -98,10 +101,10 @@ def learned(name: str, runs: list, seeds: list[int], vehicle: Vehicle) -> Policy
         metrics, recorded = vehicle.measure(run, seeds)
         per_model.append(metrics)
         example = example or recorded
-    algos = sorted({r.config["algo"].upper() for r in runs})
+    algos = sorted({r.config.algo.upper() for r in runs})
     details = {
         "algo": "/".join(algos),
-        "reward": runs[0].config["env"]["kwargs"].get("reward", "speed"),
+        "reward": runs[0].config.env.reward,
         "runs": [str(r.path) for r in runs],
     }
     return PolicyResult(f"{name} ({details['algo']})", "learned", per_model, example, details)
@@ -110,8 +113,6 @@ def learned(name: str, runs: list, seeds: list[int], vehicle: Vehicle) -> Policy
 def _groups_by_vehicle(
     run_dirs: list[Path], model_file: str, periods: int = EPISODE_PERIODS
 ) -> OrderedDict[Vehicle, OrderedDict[str, list]]:
-    from agents.runs import load_run
-
     by_vehicle: OrderedDict[Vehicle, OrderedDict[str, list]] = OrderedDict()
     for path in run_dirs:
         run = load_run(path, model_file)

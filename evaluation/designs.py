@@ -20,6 +20,7 @@ from typing import Any
 import numpy as np
 
 from agents.baselines import BangBangPolicy, CosinePolicy
+from agents.runs import load_run
 from swimmer_env.design import DesignSpace
 from swimmer_env.params import PARAM_NAMES, SwimmerParams
 
@@ -124,8 +125,6 @@ def measure_designs(
 
 
 def group_runs(run_dirs: list[Path], model_file: str = "model.zip") -> OrderedDict[str, list]:
-    from agents.runs import load_run
-
     groups: OrderedDict[str, list] = OrderedDict()
     for path in run_dirs:
         groups.setdefault(_group_name(Path(path)), []).append(load_run(path, model_file))

@@ -6,13 +6,13 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from agents.optima import best_direct_speed
 from swimmer_env.params import SwimmerParams
+from swimmer_env.vehicle import Vehicle
 
 from .claims import TARGET_WORDS
 from .design_report import write_report
 from .designs import _space, grid_designs, group_runs, measure_designs, other_designs
-from .optimum import best_direct_speed
-from .vehicle import Vehicle
 
 
 def _generalist(groups, requested: str | None) -> str:

@@ -13,9 +13,9 @@ from agents.baselines import BangBangPolicy, FourierGait, PiecewiseGait
 from swimmer_env.core import DEFAULT_ENERGY_COST_WEIGHT, DEFAULT_STEPS_PER_PERIOD
 from swimmer_env.params import SwimmerParams
 from swimmer_env.runner import run_gait
+from swimmer_env.vehicle import Vehicle
 
 from .optimize import optimize_fourier, optimize_piecewise, sweep_bang_bang
-from .optimum import vehicle_record
 from .pareto import (
     bang_bang_family,
     cosine_family,
@@ -25,7 +25,6 @@ from .pareto import (
     run_pareto,
 )
 from .plotting import plt, save
-from .vehicle import Vehicle
 
 
 def _gait_trace(kind: str, spec: dict[str, Any], params: SwimmerParams, periods: int = 32) -> dict[str, np.ndarray]:
@@ -113,7 +112,7 @@ def run_optimize_command(args) -> int:
         "weight": weight,
         "model": args.model,
         "periods": args.periods,
-        "vehicle": vehicle_record(Vehicle(params)),
+        "vehicle": Vehicle(params).record(),
     }
     traces = {}
     if args.family in ("bangbang", "all"):

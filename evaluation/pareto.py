@@ -11,7 +11,9 @@ from typing import Any
 import numpy as np
 
 from agents.baselines import CosinePolicy
+from agents.runs import load_run
 from swimmer_env.params import SwimmerParams
+from swimmer_env.vehicle import Vehicle
 
 from .optimize import measure_gaits, optimize_fourier, sweep_bang_bang
 from .plotting import plt, save
@@ -124,20 +126,16 @@ def optimizer_family(
 def learned_family(run_dirs: list[Path], episodes: int = 3, periods: int = 32) -> dict[str, list[dict[str, Any]]]:
     """Each run's steady metrics on its own vehicle (the mean over ``episodes`` seeds), grouped in one
     family per algorithm: ``learned (PPO)``, ``learned (SAC)``."""
-    from agents.runs import load_run
-
-    from .vehicle import Vehicle
-
     families: dict[str, list[dict[str, Any]]] = {}
     for path in run_dirs:
         run = load_run(path)
         vehicle = Vehicle.from_env_kwargs(run.env_kwargs, periods)
         metrics, _ = vehicle.measure(run, list(range(1000, 1000 + episodes)), "window")
-        families.setdefault(f"learned ({run.config['algo'].upper()})", []).append(
+        families.setdefault(f"learned ({run.config.algo.upper()})", []).append(
             {
                 "run": str(path),
-                "reward": run.config["env"]["kwargs"].get("reward", "speed"),
-                "energy_cost_weight": run.config["env"]["kwargs"].get("energy_cost_weight"),
+                "reward": run.config.env.reward,
+                "energy_cost_weight": run.config.env.kwargs.get("energy_cost_weight"),
                 "mean_speed": float(np.mean(metrics.mean_speed)),
                 "cost_of_transport": float(np.mean(metrics.cost_of_transport)),
                 "efficiency_eta": float(np.mean(metrics.efficiency_eta)),

@@ -13,13 +13,13 @@ from typing import Any
 
 import numpy as np
 
-from agents.baselines import BangBangPolicy, CosinePolicy
+from agents.gaits import GAITS
 from swimmer_env.sensing import SensedGait
+from swimmer_env.vehicle import Vehicle
 
 from .claims import cell
 from .designs import group_runs
 from .plotting import plt, save
-from .vehicle import Vehicle
 
 NOISE_LEVELS = (0.0, 0.025, 0.05, 0.1)
 DELAYS = (0, 1, 2, 3)
@@ -52,12 +52,12 @@ def policies(run_dirs: list[Path]) -> OrderedDict[str, tuple[list, list[Vehicle]
     group of runs."""
     default = Vehicle.from_env_kwargs({})
     out: OrderedDict[str, tuple[list, list[Vehicle], list[float]]] = OrderedDict()
-    out["cosine at omega_n"] = ([CosinePolicy()], [default], [0.0])
-    out["bang-bang"] = ([BangBangPolicy()], [default], [0.0])
+    for name in ("cosine", "bangbang"):
+        out[GAITS[name].label] = ([GAITS[name].make()], [default], [0.0])
     for name, runs in group_runs(run_dirs).items():
         vehicles = [Vehicle.from_env_kwargs(r.env_kwargs) for r in runs]
         unknown = [float(r.obs_mean[0]) if r.obs_mean is not None else 0.0 for r in runs]
-        out[f"{name} ({runs[0].config['algo'].upper()})"] = (runs, vehicles, unknown)
+        out[f"{name} ({runs[0].config.algo.upper()})"] = (runs, vehicles, unknown)
     return out
 
 

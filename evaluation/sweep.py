@@ -19,7 +19,8 @@ from typing import Any
 
 import numpy as np
 
-from agents.baselines import BangBangPolicy, CosinePolicy
+from agents.gaits import GAITS, SWEEPABLE
+from agents.runs import load_run
 from swimmer_env.core import DEFAULT_STEPS_PER_PERIOD
 from swimmer_env.metrics import SteadyMetrics, measure
 from swimmer_env.params import SwimmerParams
@@ -73,10 +74,12 @@ def _grid_points(grids: list[tuple[str, np.ndarray]], gait: str, hull: bool, mod
     names = [g[0] for g in grids]
     if len(set(names)) != len(names):
         raise ValueError("each --grid name may appear once")
-    if gait not in ("cosine", "bangbang") and not Path(gait).is_dir():
-        raise ValueError(f"--gait {gait!r}: expected cosine, bangbang or a run directory")
-    if "frequency_ratio" in names and gait != "cosine":
-        raise ValueError("frequency_ratio only applies to --gait cosine")
+    if gait not in SWEEPABLE and not Path(gait).is_dir():
+        raise ValueError(f"--gait {gait!r}: expected one of {list(SWEEPABLE)} or a run directory")
+    for axis in sorted(set(names) & {"frequency_ratio", "amplitude"}):
+        takes = [g for g in SWEEPABLE if axis in GAITS[g].sweep_axes]
+        if gait not in takes:
+            raise ValueError(f"{axis} only applies to --gait {' or '.join(takes)}")
     points = [dict(zip(names, point, strict=True)) for point in itertools.product(*[g[1] for g in grids])]
     param_list, ratio, amplitude = [], np.ones(len(points)), np.ones(len(points))
     for k, point in enumerate(points):
@@ -93,12 +96,9 @@ def _grid_points(grids: list[tuple[str, np.ndarray]], gait: str, hull: bool, mod
 
 
 def _gait(gait: str, ratio: np.ndarray, amplitude: np.ndarray):
-    if gait == "cosine":
-        return CosinePolicy(ratio, amplitude)
-    if gait == "bangbang":
-        return BangBangPolicy(amplitude)
-    from agents.runs import load_run
-
+    if gait in SWEEPABLE:
+        axes = {"frequency_ratio": ratio, "amplitude": amplitude}
+        return GAITS[gait].make(**{axis: axes[axis] for axis in GAITS[gait].sweep_axes})
     return load_run(gait)
 
 

@@ -12,6 +12,10 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from agents.optima import best_direct_speed
+from swimmer_env.params import SwimmerParams
+from swimmer_env.vehicle import Vehicle
+
 from .claims import Claim, above, below, targets_table
 
 # the targets of the fast configs: (config, its slow counterpart, the least ratio of medians)
@@ -221,11 +225,6 @@ def efficiency_lines(compare: dict[str, Any] | None) -> list[str]:
 def _compare_lines(report: dict[str, Any], compare: dict[str, Any] | None) -> list[str]:
     if compare is None:
         return []
-    from swimmer_env.params import SwimmerParams
-
-    from .optimum import best_direct_speed
-    from .vehicle import Vehicle
-
     optimum = best_direct_speed(Vehicle(SwimmerParams())).speed  # the fast configs' vehicle: the default one
     return [
         "## The agents the fast configs produced",

@@ -11,25 +11,22 @@ from typing import Any
 
 import numpy as np
 
-from agents.baselines import BangBangPolicy, CosinePolicy
+from agents.gaits import BASELINES, GAITS
+from agents.runs import load_run
 from swimmer_env.render import draw_lane, font
 from swimmer_env.runner import run_gait
+from swimmer_env.vehicle import Vehicle
 
-from .vehicle import Vehicle
-
-BASELINES = {"cosine": ("cosine at omega_n", CosinePolicy), "bangbang": ("bang-bang", BangBangPolicy)}
 LANE_HEIGHT, WIDTH = 80, 480
 
 
 def lanes(run_dirs: list[Path], baselines: list[str], periods: int, seed: int = 0) -> list[dict[str, Any]]:
     """Every policy's recorded episode on its own vehicle (baselines on the first run's, or the default)."""
-    from agents.runs import load_run
-
     runs = [load_run(path) for path in run_dirs]
     vehicle = Vehicle.from_env_kwargs(runs[0].env_kwargs if runs else {}, periods)
     policies = [
         (
-            f"{r.config['algo'].upper()} {Path(r.path).parent.name}/{Path(r.path).name}",
+            f"{r.config.algo.upper()} {Path(r.path).parent.name}/{Path(r.path).name}",
             r,
             Vehicle.from_env_kwargs(r.env_kwargs, periods),
         )
@@ -37,9 +34,8 @@ def lanes(run_dirs: list[Path], baselines: list[str], periods: int, seed: int = 
     ]
     for key in baselines:
         if key not in BASELINES:
-            raise ValueError(f"--baselines: {key!r} is not one of {sorted(BASELINES)}")
-        label, gait = BASELINES[key]
-        policies.append((label, gait(), vehicle))
+            raise ValueError(f"--baselines: {key!r} is not one of {list(BASELINES)}")
+        policies.append((GAITS[key].label, GAITS[key].make(), vehicle))
     out = []
     for label, gait, v in policies:
         run = run_gait(

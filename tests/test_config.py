@@ -16,8 +16,8 @@ CONFIGS = sorted((ROOT / "configs").glob("*.yaml"))
 @pytest.mark.parametrize("path", CONFIGS, ids=[p.stem for p in CONFIGS])
 def test_shipped_configs_are_valid(path):
     config = load_config(path)
-    assert config["algo"] in ("ppo", "sac")
-    assert len(config["seeds"]) >= 3
+    assert config.algo in ("ppo", "sac")
+    assert len(config.seeds) >= 3
 
 
 def test_the_four_benchmark_configs_exist():
@@ -100,9 +100,9 @@ def test_overrides_are_applied_and_typed(tmp_path):
     config = load_config(
         ROOT / "configs" / "ppo_speed.yaml", ["hyperparams.learning_rate=1e-4", "env.kwargs.hull=false", "n_envs=2"]
     )
-    assert config["hyperparams"]["learning_rate"] == 1e-4
-    assert config["env"]["kwargs"]["hull"] is False
-    assert config["n_envs"] == 2
+    assert config.hyperparams["learning_rate"] == 1e-4
+    assert config.env.kwargs["hull"] is False
+    assert config.n_envs == 2
     with pytest.raises(ConfigError, match=r"hyperparams\.bogus"):
         load_config(ROOT / "configs" / "ppo_speed.yaml", ["hyperparams.bogus=1"])
 
@@ -135,7 +135,7 @@ def test_sb3_shapes_are_accepted(tmp_path):
     raw["hyperparams"].update(train_freq=[1, "episode"])
     path = tmp_path / "sac.yaml"
     path.write_text(yaml.safe_dump(raw))
-    assert load_config(path)["hyperparams"]["train_freq"] == [1, "episode"]
+    assert load_config(path).hyperparams["train_freq"] == [1, "episode"]
     raw["hyperparams"]["train_freq"] = [1, "fortnight"]
     path.write_text(yaml.safe_dump(raw))
     with pytest.raises(
@@ -145,7 +145,7 @@ def test_sb3_shapes_are_accepted(tmp_path):
     for value in ("auto", "auto_0.1", 0.05):
         raw["hyperparams"]["train_freq"], raw["hyperparams"]["ent_coef"] = 1, value
         path.write_text(yaml.safe_dump(raw))
-        assert load_config(path)["hyperparams"]["ent_coef"] == value
+        assert load_config(path).hyperparams["ent_coef"] == value
 
 
 NOT_A_VALUE = "zzz-not-a-value"
@@ -213,8 +213,8 @@ def test_fuzzed_configs_that_validate_also_build():
                 config = validate(_mutated(raw, leaf, value), str(path))
             except ConfigError:
                 continue
-            config["n_envs"] = min(config["n_envs"], 2)
-            venv = make_vec_env_from_config(config, config["n_envs"], 0)
+            config.n_envs = min(config.n_envs, 2)
+            venv = make_vec_env_from_config(config, config.n_envs, 0)
             build_model(config, venv, 0, None)
             built += 1
     assert built > 20

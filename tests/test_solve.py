@@ -13,11 +13,12 @@ pytest.importorskip("stable_baselines3")
 
 from agents import solve
 from agents.config import load_config
+from agents.optima import OPTIMA_FILE, best_direct_speed
 from agents.runs import TrainedRun
 from agents.solve import StopRecord, StopTarget, policy_speed, stop_target, time_to_solve_score
-from evaluation.optimum import DOCS, best_direct_speed, recorded_vehicle
-from evaluation.vehicle import Vehicle
+from evaluation.direct_optima import DOCS, optima_document, recorded_vehicle
 from swimmer_env.params import SwimmerParams
+from swimmer_env.vehicle import Vehicle
 
 ROOT = Path(__file__).parents[1]
 sys.path.insert(0, str(ROOT))
@@ -47,10 +48,13 @@ def test_the_direct_optimum_is_the_best_committed_family_for_that_vehicle():
 
 def test_older_optimize_files_are_their_models_default_vehicle_and_new_ones_name_theirs():
     assert recorded_vehicle({"model": "consistent"}) == Vehicle(SwimmerParams(model="consistent"))
-    from evaluation.optimum import vehicle_record
-
     vehicle = Vehicle(SwimmerParams(exit_area=0.03, b0=0.25), 32, 4)
-    assert recorded_vehicle({"vehicle": json.loads(json.dumps(vehicle_record(vehicle)))}) == vehicle
+    assert recorded_vehicle({"vehicle": json.loads(json.dumps(vehicle.record()))}) == vehicle
+
+
+def test_the_committed_direct_optima_file_is_current():
+    """docs/direct_optima.json is what `python evaluate.py optima` makes of the committed optimize.json files."""
+    assert json.loads(OPTIMA_FILE.read_text()) == json.loads(json.dumps(optima_document()))
 
 
 def test_bad_stop_targets_are_one_line_errors():
@@ -93,7 +97,7 @@ def _tiny_ppo(config):
     from agents.runs import make_vec_env_from_config
     from agents.training import build_model
 
-    venv = VecNormalize(make_vec_env_from_config(config, 2, 0), **config["normalize"])
+    venv = VecNormalize(make_vec_env_from_config(config, 2, 0), **config.normalize)
     venv.obs_rms.mean[:] = [1.0, 0.21, 0.01]  # statistics that are not the identity
     venv.obs_rms.var[:] = [4.0, 0.0004, 0.04]
     return build_model(config, venv, 0, None), venv

@@ -100,7 +100,7 @@ def test_configs_take_a_wrappers_list_checked_by_building_it(tmp_path):
         "wrappers=[{ObservationNoise: {std: 0.05}}, {ActionDelay: {steps: 2}}, PartialObservation]",
     ]
     config = load_config(base, good)
-    assert config["wrappers"] == [
+    assert config.wrappers == [
         {"ObservationNoise": {"std": 0.05}},
         {"ActionDelay": {"steps": 2}},
         {"PartialObservation": {}},

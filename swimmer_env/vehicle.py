@@ -1,17 +1,17 @@
 """What a policy is measured on: a vehicle (model parameters and control rate) and its episode length, as
-the env keywords of a run describe it. No plotting here: train.py's stop checks import it."""
+the env keywords of a run describe it; how a results file records it."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 from typing import Any
 
-from swimmer_env.core import DEFAULT_STEPS_PER_PERIOD
-from swimmer_env.metrics import SteadyMetrics, steady_metrics
-from swimmer_env.params import PARAM_NAMES, SwimmerParams
-from swimmer_env.runner import Run, run_gait
+from .core import DEFAULT_EPISODE_PERIODS, DEFAULT_STEPS_PER_PERIOD
+from .metrics import SteadyMetrics, steady_metrics
+from .params import PARAM_NAMES, SwimmerParams
+from .runner import Run, run_gait
 
-EPISODE_PERIODS = 32  # natural periods per evaluation episode, as the env's time limit
+EPISODE_PERIODS = DEFAULT_EPISODE_PERIODS  # natural periods per evaluation episode, as v0's time limit
 
 
 @dataclass(frozen=True)
@@ -53,3 +53,11 @@ class Vehicle:
             record=record,
         )
         return steady_metrics(run), run
+
+    def record(self) -> dict[str, Any]:
+        """How a results file (optimize.json, the direct optima) records the vehicle."""
+        return {"params": asdict(self.params), "steps_per_period": self.steps_per_period, "substeps": self.substeps}
+
+    @classmethod
+    def from_record(cls, record: dict[str, Any]) -> Vehicle:
+        return cls(SwimmerParams(**record["params"]), record["steps_per_period"], record["substeps"])
