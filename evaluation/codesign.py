@@ -29,13 +29,14 @@ import numpy as np
 from agents.baselines import FourierGait
 from swimmer_env.core import DEFAULT_STEPS_PER_PERIOD
 from swimmer_env.metrics import measure
+from swimmer_env.parameters import DESIGN_BOUNDS as DESIGN_SPACE
 from swimmer_env.params import SwimmerParams
 
 from .optimize import COEFFICIENT_BOUND, RATIO_BOUNDS
 
 OBJECTIVES = {"speed": "maximize", "cot": "minimize"}
 PENALTY = {"speed": -1.0, "cot": 1.0}  # worse than any swimming gait
-DESIGN_BOUNDS = {"exit_area": (0.02, 0.10), "b0": (0.15, 0.30)}
+DESIGN_BOUNDS = {name: DESIGN_SPACE[name] for name in ("exit_area", "b0")}  # the parameter table's
 
 
 @dataclass(frozen=True)

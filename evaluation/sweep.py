@@ -13,36 +13,27 @@ import csv
 import itertools
 import json
 import time
-from dataclasses import fields
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from agents.gaits import GAITS, SWEEPABLE
+from agents.gaits import GAITS
+from agents.gaits import SWEEPABLE as SWEEPABLE_GAITS
 from agents.runs import load_run
 from swimmer_env.core import DEFAULT_STEPS_PER_PERIOD
 from swimmer_env.metrics import SteadyMetrics, measure
+from swimmer_env.parameters import BY_NAME, SWEEPABLE
 from swimmer_env.params import SwimmerParams
 
 from .plotting import plt, save
 
 GAIT_KEYS = ("frequency_ratio", "amplitude")
-PARAM_KEYS = tuple(
-    f.name
-    for f in fields(SwimmerParams)
-    if f.name
-    not in ("hull", "body_length", "natural_frequency_rad_s", "model", "jet_back_pressure", "added_mass_suction")
-)
+PARAM_KEYS = SWEEPABLE  # the parameter table's sweepable fields
 UNITS = {
-    "exit_area": "nozzle area A_e / L^2",
-    "b0": "resting minor semi-axis B0 / L",
+    **{name: BY_NAME[name].axis_label for name in SWEEPABLE},
     "frequency_ratio": "omega / omega_n",
     "amplitude": "psi / psi_max",
-    "drag_coefficient": "drag coefficient C_D",
-    "friction_factor": "friction factor C_F",
-    "stiffness": "stiffness k_s (rho L^3 omega_ref^2)",
-    "psi_max": "excitation bound psi_max",
 }
 
 
@@ -74,10 +65,10 @@ def _grid_points(grids: list[tuple[str, np.ndarray]], gait: str, hull: bool, mod
     names = [g[0] for g in grids]
     if len(set(names)) != len(names):
         raise ValueError("each --grid name may appear once")
-    if gait not in SWEEPABLE and not Path(gait).is_dir():
-        raise ValueError(f"--gait {gait!r}: expected one of {list(SWEEPABLE)} or a run directory")
+    if gait not in SWEEPABLE_GAITS and not Path(gait).is_dir():
+        raise ValueError(f"--gait {gait!r}: expected one of {list(SWEEPABLE_GAITS)} or a run directory")
     for axis in sorted(set(names) & {"frequency_ratio", "amplitude"}):
-        takes = [g for g in SWEEPABLE if axis in GAITS[g].sweep_axes]
+        takes = [g for g in SWEEPABLE_GAITS if axis in GAITS[g].sweep_axes]
         if gait not in takes:
             raise ValueError(f"{axis} only applies to --gait {' or '.join(takes)}")
     points = [dict(zip(names, point, strict=True)) for point in itertools.product(*[g[1] for g in grids])]
@@ -96,7 +87,7 @@ def _grid_points(grids: list[tuple[str, np.ndarray]], gait: str, hull: bool, mod
 
 
 def _gait(gait: str, ratio: np.ndarray, amplitude: np.ndarray):
-    if gait in SWEEPABLE:
+    if gait in SWEEPABLE_GAITS:
         axes = {"frequency_ratio": ratio, "amplitude": amplitude}
         return GAITS[gait].make(**{axis: axes[axis] for axis in GAITS[gait].sweep_axes})
     return load_run(gait)

@@ -29,18 +29,10 @@ from typing import Any
 
 import numpy as np
 
+from .parameters import RANDOMISABLE
 from .params import PSI_MAX_PER_STIFFNESS, SwimmerParams
 
-# The fields that can differ between the swimmers of one batch, with their default scale.
-RANDOMISABLE: dict[str, str] = {
-    "b0": "uniform",
-    "exit_area": "uniform",
-    "drag_coefficient": "log",
-    "friction_factor": "uniform",
-    "stiffness": "log",
-    "psi_max": "log",
-    "refill_momentum": "uniform",
-}
+# The fields that can differ between the swimmers of one batch, with their default scale: the parameter table.
 SCALES = ("uniform", "log")
 MAX_REDRAWS = 1000
 ENVELOPE_POINTS = 5  # grid points per randomised field for the observation box

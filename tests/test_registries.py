@@ -16,8 +16,10 @@ from evaluation.compare import baselines
 from evaluation.energy_report import run_energy
 from evaluation.reproduce import COARSE_RATIOS, run_reproduction, terms_alone_variants
 from evaluation.sweep import run_sweep
+from swimmer_env.design import RANDOMISABLE
 from swimmer_env.models import PhysicsModel, get_model, model_names, models, temporary_model
-from swimmer_env.params import SwimmerParams
+from swimmer_env.parameters import PARAMETERS, markdown_rows
+from swimmer_env.params import PARAM_NAMES, SwimmerParams
 from swimmer_env.reference import calibrated_natural_frequency
 from swimmer_env.vehicle import Vehicle
 
@@ -93,3 +95,13 @@ def test_gaits_are_named_by_key_and_labels_are_only_labels():
         get_gait("bang-bang")
     with pytest.raises(ValueError, match="unknown parameter"):
         get_gait("zero").make(amplitude=1.0)
+
+
+def test_the_parameter_table_is_the_swimmer_params_fields():
+    assert tuple(p.name for p in PARAMETERS) == PARAM_NAMES
+    assert RANDOMISABLE == {p.name: p.scale for p in PARAMETERS if p.randomisable}
+    assert len(markdown_rows()) == len(PARAMETERS) + 2
+    for p in PARAMETERS:  # the documented default is the dataclass's where it is a plain value
+        value = getattr(SwimmerParams(), p.name)
+        if p.default in ("0.2", "0.05", "0.25", "0.18", "True", "printed"):
+            assert str(value) == p.default, p.name
