@@ -119,8 +119,7 @@ def run_codesign_command(args) -> int:
     report["margin"] = _margin(args.objective, report["codesign"], report["paper_vehicle"])
     if args.objective == "speed":
         committed = best_direct_speed(Vehicle(SwimmerParams(model=args.model)))
-        source = committed.source.relative_to(Path(__file__).resolve().parent.parent)
-        report["committed_optimum_paper_vehicle"], report["committed_source"] = committed.speed, str(source)
+        report["committed_optimum_paper_vehicle"], report["committed_source"] = committed.speed, committed.source
     (args.out / "codesign.json").write_text(json.dumps(report, indent=2, default=float) + "\n")
     (args.out / "codesign.md").write_text(_markdown(report))
     print(_markdown(report))

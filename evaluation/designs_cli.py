@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import sys
-from pathlib import Path
 from typing import Any
 
 from agents.optima import best_direct_speed
@@ -34,7 +33,7 @@ def _optimizer_check(designs, facts: dict[str, Any]) -> None:
     facts["optimizer_check"] = {
         "batched_optimum_nominal": nominal.results["optimum"],
         "committed_optimum_nominal": committed.speed,
-        "committed_source": str(committed.source.relative_to(Path(__file__).resolve().parent.parent)),
+        "committed_source": committed.source,
         "ratio": nominal.results["optimum"] / committed.speed,
     }
 

@@ -120,7 +120,7 @@ def test_sac_round_trip(tmp_path):
         "n_envs=1",
     )
     run = load_run(out)
-    assert run.config["algo"] == "sac" and run.config["env"]["kwargs"]["reward"] == "efficiency"
+    assert run.config.algo == "sac" and run.config.env.reward == "efficiency"
     actions, _ = run.predict(np.array([[0.0, 0.2, 0.0]], np.float32))
     assert actions.shape == (1, 1) and np.all(np.abs(actions) <= 1)
 
