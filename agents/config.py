@@ -220,9 +220,10 @@ def _env(source: str, env: Any) -> EnvConfig:
     return config
 
 
-def _wrappers(source: str, items: list, env_config: EnvConfig, vec_env: str) -> list[dict[str, dict]]:
-    """``wrappers:``: names of ``swimmer_env.wrappers`` or {name: keywords}, applied in order to each single
-    env; each is checked by building it (its constructor's own validation)."""
+def _wrappers(source: str, items: list, env_config: EnvConfig) -> list[dict[str, dict]]:
+    """``wrappers:``: names of ``swimmer_env.sensing.SENSORS`` or {name: keywords}, applied in order to each
+    env (the Gymnasium wrappers with ``vec_env: dummy``, the same stages inside the native VecEnv); each is
+    checked by building its wrapper (the constructor's own validation)."""
     resolved = []
     allowed = f"a list of {sorted(WRAPPERS)} names or {{name: {{keyword: value}}}} mappings"
     env = SizeChangingSwimmerEnv(**env_config.env_kwargs)
@@ -241,10 +242,6 @@ def _wrappers(source: str, items: list, env_config: EnvConfig, vec_env: str) -> 
                 source, f"wrappers[{i}].{name}", str(error).split("\n")[0], "the wrapper's keywords (README)"
             ) from None
         resolved.append({name: dict(kwargs)})
-    if resolved and vec_env == "native":
-        raise ConfigError(
-            source, "wrappers", "the native VecEnv has no single envs to wrap", "vec_env: dummy with wrappers"
-        )
     return resolved
 
 
@@ -305,7 +302,7 @@ def validate(raw: Any, source: str) -> Experiment:
         normalize=_normalize(source, top.get("normalize", False)),
         policy_kwargs=_section(source, "policy_kwargs.", top.get("policy_kwargs", {}), policy_schema(algo)),
         hyperparams=_hyperparams(source, top.get("hyperparams", {}), algo, n_envs),
-        wrappers=_wrappers(source, top.get("wrappers", []), env, top.get("vec_env", "native")),
+        wrappers=_wrappers(source, top.get("wrappers", []), env),
     )
 
 

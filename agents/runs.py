@@ -18,8 +18,9 @@ import yaml
 import swimmer_env  # noqa: F401  (registers the env ids)
 from swimmer_env.design import DesignSpace
 from swimmer_env.params import PARAM_NAMES, SwimmerParams
+from swimmer_env.sensing import Sensing
 from swimmer_env.vector import SwimmerVecEnv
-from swimmer_env.wrappers import WRAPPERS, observed_indices
+from swimmer_env.wrappers import WRAPPERS
 
 from .config import Experiment, algorithm_class, validate
 
@@ -39,7 +40,11 @@ def make_vec_env_from_config(config: Experiment, n_envs: int, seed: int, monitor
     wrappers = config.wrappers
     if config.vec_env == "native":
         venv = SwimmerVecEnv(
-            n_envs, info_mode="minimal", max_episode_steps=config.env.max_episode_steps, **config.env.env_kwargs
+            n_envs,
+            info_mode="minimal",
+            sensing=wrappers,
+            max_episode_steps=config.env.max_episode_steps,
+            **config.env.env_kwargs,
         )
         venv.seed(seed)
         filename = str(Path(monitor_dir) / "vec") if monitor_dir else None
@@ -107,12 +112,16 @@ class TrainedRun:
         if design is not None:
             features = np.stack([design.observation(p) for p in swimmers.params])
             observations = np.concatenate([observations, features], axis=1)
-        for item in self.config.wrappers:  # a policy trained without some sensors
-            if "PartialObservation" in item:
-                observed = item["PartialObservation"].get("observed", ("b", "bdot"))
-                observations = observations[:, observed_indices(observed, observations.shape[1])]
+        observations = self.sensing.select(observations)  # a policy trained without some sensors
         actions, _ = self.predict(observations, deterministic=True)
         return np.asarray(actions, dtype=np.float64).reshape(-1)
+
+    @cached_property
+    def sensing(self) -> Sensing:
+        """The sensing the run was trained with (its config's ``wrappers:``). The analyses apply its
+        observation layout (``Sensing.select``: which sensors exist) and measure with perfect sensors and no
+        delay; ``evaluate.py robustness`` applies noise and delay on purpose."""
+        return Sensing(self.config.wrappers)
 
     @cached_property
     def observed_design(self):

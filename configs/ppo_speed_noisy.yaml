@@ -32,7 +32,7 @@ eval:
   freq: 200000
   episodes: 4
 checkpoint_freq: 1000000
-vec_env: dummy  # the wrappers act on single envs
+vec_env: dummy  # how the committed agents were trained; native applies the same sensing, step for step
 wrappers:
   - ObservationNoise: {std: 0.05}  # 5 % of each observation's typical range
   - ActionDelay: {steps: 1}

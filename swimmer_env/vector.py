@@ -31,6 +31,7 @@ from .core import (
 )
 from .env import SizeChangingSwimmerEnv
 from .params import SwimmerParams
+from .sensing import Sensing
 
 
 class VectorCore(SwimmerCore):
@@ -101,15 +102,24 @@ if _SB3VecEnv is not None:
         ``"minimal"`` gives only what SB3 needs (``terminal_observation``, ``TimeLimit.truncated``,
         ``termination_reason``): faster for thousands of environments, with the per-step physics in
         ``self.step_quantities`` (arrays) instead.
+
+        ``sensing``: a config's ``wrappers:`` list (``swimmer_env.sensing``), applied as the Gymnasium
+        wrappers of the same names would be to each single env, drawing from each environment's own
+        generator in the same order: equal to ``DummyVecEnv`` over wrapped single envs step for step.
         """
 
-        def __init__(self, num_envs: int, info_mode: str = "full", **kwargs: Any) -> None:
+        def __init__(self, num_envs: int, info_mode: str = "full", sensing: Sequence = (), **kwargs: Any) -> None:
             if info_mode not in ("full", "minimal"):
                 raise ValueError(f"info_mode must be 'full' or 'minimal', got {info_mode!r}")
             self.core = VectorCore(num_envs, **kwargs)
             self.info_mode = info_mode
             self.render_mode = None
-            super().__init__(self.core.num_envs, self.core.single_observation_space, self.core.single_action_space)
+            self.sensing = Sensing(sensing)
+            raw = self.core.single_observation_space
+            self._low, self._high = raw.low.astype(np.float64), raw.high.astype(np.float64)
+            columns = self.sensing.observation_columns(raw.shape[0])
+            observation_space = spaces.Box(raw.low[columns], raw.high[columns], dtype=np.float32)
+            super().__init__(self.core.num_envs, observation_space, self.core.single_action_space)
             self.metadata = SizeChangingSwimmerEnv.metadata
             self._actions: np.ndarray | None = None
             self._needs_reset = True
@@ -135,7 +145,17 @@ if _SB3VecEnv is not None:
             self._reset_options()
             self.reset_infos = [self.core.reset_info(i) for i in range(self.num_envs)]
             self._needs_reset = False
-            return self.core.observations()
+            self.sensing.start(np.zeros((self.num_envs, 1), np.float32))
+            return self._sensed(np.arange(self.num_envs))
+
+        def _sensed(self, indices: np.ndarray) -> np.ndarray:
+            """The observations of those environments through the sensing chain (all of them when none)."""
+            observations = self.core.observations()[indices]
+            if not self.sensing:
+                return observations
+            params = [self.core.params[i] for i in indices]
+            rngs = [self.core.rngs[i] for i in indices]
+            return self.sensing.observe(observations, params, rngs, self._low, self._high)
 
         def step_async(self, actions: np.ndarray) -> None:
             self._actions = actions
@@ -143,8 +163,11 @@ if _SB3VecEnv is not None:
         def step_wait(self):
             if self._needs_reset:
                 raise RuntimeError("call reset() before step()")
-            out, truncated = self.core.step_envs(self._actions)
-            obs = self.core.observations()
+            actions = self._actions
+            if self.sensing:
+                actions = self.sensing.act(np.asarray(actions, dtype=np.float32).reshape(self.num_envs, 1))
+            out, truncated = self.core.step_envs(actions)
+            obs = self._sensed(np.arange(self.num_envs)) if self.sensing else self.core.observations()
             terminated = out.terminated
             dones = terminated | truncated
             infos = self._infos(out)
@@ -156,7 +179,8 @@ if _SB3VecEnv is not None:
                 self.core.reset_envs(done_idx)
                 for i in done_idx:
                     self.reset_infos[i] = self.core.reset_info(i)
-                obs[done_idx] = self.core.observations()[done_idx]
+                obs[done_idx] = self._sensed(done_idx)
+                self.sensing.reset(done_idx)
             return obs, out.reward.astype(np.float32), dones, infos
 
         def _infos(self, out: StepOutput) -> list[dict[str, Any]]:

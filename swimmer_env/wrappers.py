@@ -12,7 +12,6 @@ missing sensors. Each works with ``Wrapper(env)`` alone, draws its randomness fr
 
 from __future__ import annotations
 
-from collections import deque
 from collections.abc import Sequence
 from typing import Any
 
@@ -20,8 +19,11 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
+from . import sensing
 from .params import SwimmerParams
-from .sensing import COMPONENTS, typical_range
+from .sensing import typical_range
+
+__all__ = ["WRAPPERS", "ActionDelay", "ObservationNoise", "PartialObservation", "observed_indices", "typical_range"]
 
 
 def _swimmer_params(env: gym.Env) -> SwimmerParams:
@@ -31,61 +33,53 @@ def _swimmer_params(env: gym.Env) -> SwimmerParams:
 class ObservationNoise(gym.ObservationWrapper, gym.utils.RecordConstructorArgs):
     """Additive Gaussian noise on u, b, bdot: ``std`` (one number or one per component) is a fraction of
     each component's typical range (``relative=True``, the default: 0.02 is 2 %), or absolute. Noisy
-    observations are clipped to the observation space."""
+    observations are clipped to the observation space (``swimmer_env.sensing.ObservationNoise``)."""
 
     def __init__(self, env: gym.Env, std: float | Sequence[float] = 0.02, relative: bool = True) -> None:
         gym.utils.RecordConstructorArgs.__init__(self, std=std, relative=relative)
         gym.ObservationWrapper.__init__(self, env)
-        values = (
-            np.broadcast_to(np.asarray(std, dtype=float), (3,)).copy() if np.ndim(std) == 0 else np.asarray(std, float)
-        )
-        if values.shape != (3,) or not np.all(np.isfinite(values)) or np.any(values < 0):
-            raise ValueError(f"ObservationNoise std must be a number >= 0 or three of them (u, b, bdot), got {std!r}")
-        if not isinstance(relative, bool):
-            raise ValueError(f"ObservationNoise relative must be True or False, got {relative!r}")
-        self.std, self.relative = values, relative
+        self.sensor = sensing.ObservationNoise(std, relative)
+        self.std, self.relative = self.sensor.std, self.sensor.relative
 
     def noise_scale(self) -> np.ndarray:
         """The absolute standard deviation of each of u, b, bdot for the current vehicle."""
-        return self.std * typical_range(_swimmer_params(self.env)) if self.relative else self.std
+        return self.sensor.scale([_swimmer_params(self.env)])[0]
 
     def observation(self, observation: np.ndarray) -> np.ndarray:
-        noisy = observation.astype(np.float64).copy()
-        noisy[:3] += self.noise_scale() * self.np_random.standard_normal(3)
         space = self.observation_space
-        return np.clip(noisy, space.low, space.high).astype(np.float32)
+        params = [_swimmer_params(self.env)]
+        return self.sensor.observe(observation[None], params, [self.np_random], space.low, space.high)[0]
 
 
 class ActionDelay(gym.Wrapper, gym.utils.RecordConstructorArgs):
     """``steps`` control steps of actuator latency (zero-order hold): the command given at step k acts
-    at step k + steps; the first ``steps`` steps of each episode apply psi = 0."""
+    at step k + steps; the first ``steps`` steps of each episode apply psi = 0
+    (``swimmer_env.sensing.ActionDelay``)."""
 
     def __init__(self, env: gym.Env, steps: int = 1) -> None:
         gym.utils.RecordConstructorArgs.__init__(self, steps=steps)
         gym.Wrapper.__init__(self, env)
-        if not (isinstance(steps, (int, np.integer)) and not isinstance(steps, bool) and steps >= 0):
-            raise ValueError(f"ActionDelay steps must be an integer >= 0, got {steps!r}")
-        self.steps = int(steps)
-        self._pending: deque[np.ndarray] = deque()
+        self.sensor = sensing.ActionDelay(steps)
+        self.steps = self.sensor.steps
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
-        self._pending = deque(np.zeros(self.action_space.shape, np.float32) for _ in range(self.steps))
+        self.sensor.start(np.zeros((1, *self.action_space.shape), np.float32))
         return self.env.reset(seed=seed, options=options)
 
     def step(self, action: np.ndarray):
-        self._pending.append(np.asarray(action, dtype=np.float32).copy())
-        return self.env.step(self._pending.popleft())
+        return self.env.step(self.sensor.push(np.asarray(action, dtype=np.float32)[None])[0])
 
 
 class PartialObservation(gym.ObservationWrapper, gym.utils.RecordConstructorArgs):
     """Observe only ``observed`` of (u, b, bdot) (default: b and bdot, no speed sensor); the design
-    components that ``observe_design`` appends are kept."""
+    components that ``observe_design`` appends are kept (``swimmer_env.sensing.PartialObservation``)."""
 
     def __init__(self, env: gym.Env, observed: Sequence[str] = ("b", "bdot")) -> None:
         gym.utils.RecordConstructorArgs.__init__(self, observed=observed)
         gym.ObservationWrapper.__init__(self, env)
-        self._keep = observed_indices(observed, env.observation_space.shape[0])
-        self.observed = tuple(COMPONENTS[i] for i in self._keep if i < 3)
+        self.sensor = sensing.PartialObservation(observed)
+        self.observed = self.sensor.observed
+        self._keep = self.sensor.columns(env.observation_space.shape[0])
         low, high = env.observation_space.low[self._keep], env.observation_space.high[self._keep]
         self.observation_space = spaces.Box(low, high, dtype=np.float32)
 
@@ -96,10 +90,9 @@ class PartialObservation(gym.ObservationWrapper, gym.utils.RecordConstructorArgs
 def observed_indices(observed: Sequence[str] | str, size: int) -> np.ndarray:
     """The observation columns ``PartialObservation`` keeps: the observed of u, b, bdot in that order, then
     every design column (3 .. size - 1)."""
-    names = [observed] if isinstance(observed, str) else list(observed)
-    if not names or len(set(names)) != len(names) or not set(names) <= set(COMPONENTS):
-        raise ValueError(f"PartialObservation observed must be distinct names among {COMPONENTS}, got {observed!r}")
-    return np.array([i for i, n in enumerate(COMPONENTS) if n in names] + list(range(3, size)))
+    return sensing.PartialObservation(observed).columns(size)
 
 
+# the Gymnasium wrappers, by the names of the sensing registry (a config's ``wrappers:`` list)
 WRAPPERS = {cls.__name__: cls for cls in (ObservationNoise, ActionDelay, PartialObservation)}
+assert set(WRAPPERS) == set(sensing.SENSORS)

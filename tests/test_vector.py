@@ -107,6 +107,49 @@ def test_sb3_vec_env_equals_dummy_vec_env(design):
     assert dones_seen >= n
 
 
+SENSING_CHAINS = {
+    "noise and delay": [{"ObservationNoise": {"std": 0.05}}, {"ActionDelay": {"steps": 2}}],
+    "delay then partial": [{"ActionDelay": {"steps": 1}}, {"PartialObservation": {"observed": ["b", "bdot"]}}],
+    "noise then partial": [{"ObservationNoise": {"std": [0.1, 0.0, 0.02]}}, "PartialObservation"],
+}
+
+
+@pytest.mark.parametrize("chain", list(SENSING_CHAINS), ids=list(SENSING_CHAINS))
+def test_sb3_vec_env_with_sensing_equals_dummy_vec_env_over_wrapped_envs(chain):
+    """One implementation of sensing: the native VecEnv's stages equal the Gymnasium wrappers on each single
+    env (the same draws from each env's generator), through episode ends and auto-resets."""
+    from stable_baselines3.common.env_util import make_vec_env
+
+    from swimmer_env.vector import SwimmerVecEnv
+    from swimmer_env.wrappers import WRAPPERS
+
+    items, n, kwargs = SENSING_CHAINS[chain], 3, {"max_episode_steps": 25}
+
+    def wrap(env):
+        for item in items:
+            name, keywords = (item, {}) if isinstance(item, str) else next(iter(item.items()))
+            env = WRAPPERS[name](env, **keywords)
+        return env
+
+    native = SwimmerVecEnv(n, sensing=items, **kwargs)
+    dummy = make_vec_env("SizeChangingSwimmer-v0", n_envs=n, env_kwargs=kwargs, wrapper_class=wrap)
+    assert native.observation_space == dummy.observation_space
+    native.seed(3)
+    dummy.seed(3)
+    np.testing.assert_array_equal(native.reset(), dummy.reset())
+    rng = np.random.default_rng(4)
+    for _ in range(60):  # two episode ends each
+        actions = rng.uniform(-1, 1, size=(n, 1)).astype(np.float32)
+        o1, r1, d1, i1 = native.step(actions)
+        o2, r2, d2, i2 = dummy.step(actions)
+        np.testing.assert_array_equal(o1, o2)
+        np.testing.assert_array_equal(r1, r2)
+        np.testing.assert_array_equal(d1, d2)
+        for a, b in zip(i1, i2, strict=True):
+            if "terminal_observation" in a:
+                np.testing.assert_array_equal(a["terminal_observation"], b["terminal_observation"])
+
+
 def test_sb3_vec_env_under_vecnormalize_and_vecmonitor():
     from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 

@@ -107,11 +107,12 @@ def test_configs_take_a_wrappers_list_checked_by_building_it(tmp_path):
     ]
     venv = make_vec_env_from_config(config, 2, 0)
     assert venv.observation_space.shape == (2,) and venv.reset().shape == (2, 2)
+    native = make_vec_env_from_config(load_config(base, good[1:]), 2, 0)  # the same sensing, native VecEnv
+    assert native.observation_space.shape == (2,) and native.reset().shape == (2, 2)
     bad = [
         (["vec_env=dummy", "wrappers=[Blur]"], "wrappers[0]"),
         (["vec_env=dummy", "wrappers=[{ActionDelay: {steps: -1}}]"], "steps must be an integer >= 0"),
         (["vec_env=dummy", "wrappers=[{ActionDelay: {lag: 1}}]"], "wrappers[0].ActionDelay"),
-        (["wrappers=[ActionDelay]"], "vec_env: dummy with wrappers"),
     ]
     for overrides, message in bad:
         with pytest.raises(ConfigError, match=message.replace("[", r"\[").replace("]", r"\]")):
