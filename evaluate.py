@@ -5,7 +5,7 @@ python evaluate.py reproduce --out docs/reproduction [--coarse]
 python evaluate.py energy --out docs/energy
 python evaluate.py compare RUN_DIR... [--episodes N] [--out DIR]
 python evaluate.py sweep --grid NAME=START:STOP:COUNT ... [--gait cosine|bangbang|RUN_DIR]
-python evaluate.py optimize | pareto | optima | study ...
+python evaluate.py optimize | pareto | optima | pages | study ...
 python evaluate.py designs RUN_DIR... [--points 5] [--out DIR]
 python evaluate.py codesign [--objective speed|cot] [--model printed|consistent] [--storage URL]
 python evaluate.py robustness RUN_DIR... [--episodes 3] [--out DIR]
@@ -219,7 +219,7 @@ def robustness(args: argparse.Namespace) -> int:
         report = run_robustness(args.runs, list(range(args.seed, args.seed + args.episodes)))
     except (ValueError, FileNotFoundError) as error:
         return _error(str(error))
-    write_report(args.out, report, "python evaluate.py robustness " + " ".join(sys.argv[2:]))
+    write_report(args.out, report, args.command_line)
     print((args.out / "robustness.md").read_text())
     return 0
 
@@ -305,6 +305,27 @@ def optima(args: argparse.Namespace) -> int:
     return 0
 
 
+def pages(args: argparse.Namespace) -> int:
+    """Regenerate pages from the committed results beside them (no simulation)."""
+    from evaluation.design_page import write_design_page
+    from evaluation.robustness import write_page as write_robustness_page
+    from evaluation.time_to_solve_report import write_page as write_time_to_solve_page
+
+    docs = Path(__file__).resolve().parent / "docs"
+    writers = {
+        "design": lambda: write_design_page(docs / "design", docs / "design.md"),
+        "robustness": lambda: write_robustness_page(docs / "robustness", docs / "robustness.md"),
+        "time_to_solve": lambda: write_time_to_solve_page(docs / "time_to_solve", docs / "time_to_solve.md"),
+    }
+    for name in writers if args.page == "all" else [args.page]:
+        writers[name]()
+        print(f"wrote docs/{name}.md")
+    return 0
+
+
+PAGES = ("design", "robustness", "time_to_solve")
+
+
 def _optimize_parsers(sub) -> None:
     from agents.optima import OPTIMA_FILE
 
@@ -332,6 +353,10 @@ def _optimize_parsers(sub) -> None:
     _periods_argument(par)
     par.set_defaults(handler=pareto)
 
+    pag = sub.add_parser("pages", help="regenerate docs/design.md, robustness.md, time_to_solve.md from their data")
+    pag.add_argument("page", choices=[*PAGES, "all"], nargs="?", default="all")
+    pag.set_defaults(handler=pages)
+
     opa = sub.add_parser(
         "optima", help="the committed direct optima (docs/direct_optima.json) from docs/**/optimize.json"
     )
@@ -340,7 +365,9 @@ def _optimize_parsers(sub) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = _parser().parse_args(sys.argv[1:] if argv is None else argv)
+    argv = sys.argv[1:] if argv is None else argv
+    args = _parser().parse_args(argv)
+    args.command_line = " ".join(["python evaluate.py", *argv])  # recorded in the reports that say how they were made
     return args.handler(args)
 
 

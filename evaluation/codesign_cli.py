@@ -100,7 +100,7 @@ def run_codesign_command(args) -> int:
     url = args.storage or f"sqlite:///{default_db.resolve()}"
     storage = make_storage(url)
     report: dict[str, Any] = {
-        "command": "python evaluate.py codesign " + " ".join(sys.argv[2:]),
+        "command": args.command_line,
         "objective": args.objective,
         "model": args.model,
         "trials": args.trials,

@@ -55,7 +55,7 @@ def run_designs_command(args) -> int:
     optimizer = {"harmonics": args.harmonics, "size": args.size, "generations": args.generations}
     facts = measure_designs(designs, groups, seeds, args.periods, optimizer)
     facts |= {
-        "command": "python evaluate.py designs " + " ".join(sys.argv[2:]),
+        "command": args.command_line,
         "periods": args.periods,
         "seeds": seeds,
         "optimizer": optimizer,

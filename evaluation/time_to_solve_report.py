@@ -1,14 +1,12 @@
 """docs/time_to_solve.md from what ``benchmarks/time_to_solve.py`` measured: the table, the targets of
 the fast configs as computed claims (``evaluation.claims``) and the profile.
 
-    python -m evaluation.time_to_solve_report docs/time_to_solve/time_to_solve.json docs/time_to_solve.md \
-        [docs/time_to_solve/compare/compare.json [docs/time_to_solve/compare_efficiency/compare.json]]
+    python evaluate.py pages time_to_solve   (from docs/time_to_solve/: time_to_solve.json and the compare records)
 """
 
 from __future__ import annotations
 
 import json
-import sys
 from pathlib import Path
 from typing import Any
 
@@ -237,6 +235,8 @@ def _compare_lines(report: dict[str, Any], compare: dict[str, Any] | None) -> li
     ]
 
 
-if __name__ == "__main__":
-    records = [json.loads(Path(p).read_text()) for p in sys.argv[3:5]] + [None, None]
-    write_markdown(json.loads(Path(sys.argv[1]).read_text()), Path(sys.argv[2]), records[0], records[1])
+def write_page(folder: Path, page: Path) -> None:
+    """docs/time_to_solve.md from the committed report and the compare records beside it."""
+    records = [folder / name / "compare.json" for name in ("compare", "compare_efficiency")]
+    compare, efficiency = (json.loads(p.read_text()) if p.is_file() else None for p in records)
+    write_markdown(json.loads((folder / "time_to_solve.json").read_text()), page, compare, efficiency)
