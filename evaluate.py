@@ -332,7 +332,9 @@ def _optimize_parsers(sub) -> None:
     opt = sub.add_parser("optimize", help="direct optimization of the excitation (no RL)")
     opt.add_argument("--family", choices=["fourier", "piecewise", "bangbang", "all"], default="all")
     opt.add_argument("--objective", choices=["speed", "weighted"], default="speed")
-    opt.add_argument("--weight", type=float, default=None, help="energy weight of 'weighted' (default: the env's)")
+    opt.add_argument(
+        "--energy-cost-weight", type=float, default=None, help="energy_cost_weight of 'weighted' (default: the model's)"
+    )
     opt.add_argument("--harmonics", type=int, default=3)
     opt.add_argument("--restarts", type=int, default=3)
     opt.add_argument("--maxiter", type=int, default=60, help="differential-evolution generations per restart")
@@ -346,7 +348,11 @@ def _optimize_parsers(sub) -> None:
 
     par = sub.add_parser("pareto", help="speed against cost of transport of every gait family")
     par.add_argument("runs", nargs="*", type=Path, help="trained run directories (learned agents)")
-    par.add_argument("--weights", default="0,100,200,300,450,700", help="energy weights for the direct optimizer")
+    par.add_argument(
+        "--energy-cost-weights",
+        default="0,100,200,300,450,700",
+        help="energy_cost_weight values for the direct optimizer",
+    )
     par.add_argument("--coarse", action="store_true")
     par.add_argument("--out", type=Path, default=Path("runs/pareto"))
     _model_argument(par)

@@ -12,7 +12,7 @@ from .consistent_report import consistent_claims
 
 COMMANDS = """```bash
 python scripts/train_benchmark.py --configs consistent_ppo_speed consistent_ppo_efficiency consistent_sac_speed consistent_sac_efficiency
-python scripts/train_benchmark.py --energy-weights 20,40,100,150,250 --base consistent_ppo_efficiency
+python scripts/train_benchmark.py --energy-cost-weights 20,40,100,150,250 --base consistent_ppo_efficiency
 python evaluate.py compare trained/consistent_{ppo,sac}_{speed,efficiency}/seed{0,1,2} --episodes 5 --periods 64 --out docs/consistent/benchmark
 python evaluate.py optimize --model consistent --harmonics 4 --restarts 4 --maxiter 80 --popsize 12 --phases 144 --periods 64 --out docs/consistent/optimize_speed
 python evaluate.py optimize --model consistent --family piecewise --restarts 4 --maxiter 80 --periods 64 --out docs/consistent/optimize_piecewise

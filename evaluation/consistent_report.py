@@ -135,7 +135,7 @@ def _eta_claims(compare: dict[str, Any], pareto: dict[str, Any]) -> tuple[list[C
 
 
 def _gait(row: dict[str, Any]) -> str:
-    keys = ("amplitude", "frequency_ratio", "phase", "centre", "weight", "energy_cost_weight", "run")
+    keys = ("amplitude", "frequency_ratio", "phase", "centre", "energy_cost_weight", "run")
     return ", ".join(
         f"{k}={row[k]:.3g}" if isinstance(row[k], float) else f"{k}={row[k]}" for k in keys if row.get(k) is not None
     )

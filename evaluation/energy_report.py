@@ -13,6 +13,7 @@ import numpy as np
 
 from agents.baselines import CosinePolicy
 from swimmer_env.core import DEFAULT_STEPS_PER_PERIOD
+from swimmer_env.dynamics import volume_rate
 from swimmer_env.models import models
 from swimmer_env.params import SwimmerParams
 from swimmer_env.runner import Run, run_gait
@@ -62,7 +63,7 @@ def printed_surplus(params: SwimmerParams) -> dict[str, float]:
     run = _cosine_run(params, FINE, 1)
     last = _last_period(run)
     u, b, bdot = (run[name][last, 0] for name in ("u", "b", "bdot"))
-    mdot = 8.0 / 3.0 * np.pi * b * bdot
+    mdot = volume_rate(b, bdot)
     jet = np.where(bdot < 0, 0.5 * np.abs(mdot) * (mdot / params.exit_area) ** 2, 0.0)
     added_mass = -np.pi * b**2 * bdot * u**2
     inflow = np.where(bdot > 0, 0.5 * mdot * u**2, 0.0)

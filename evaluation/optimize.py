@@ -25,7 +25,7 @@ import numpy as np
 from scipy.optimize import differential_evolution, minimize
 
 from agents.baselines import BangBangPolicy, FourierGait, PiecewiseGait
-from swimmer_env.core import DEFAULT_STEPS_PER_PERIOD
+from swimmer_env.core import DEFAULT_STEPS_PER_PERIOD, efficiency_reward
 from swimmer_env.metrics import SteadyMetrics, measure
 from swimmer_env.params import SwimmerParams
 
@@ -33,8 +33,8 @@ RATIO_BOUNDS = (0.25, 2.5)
 COEFFICIENT_BOUND = 3.0
 
 
-def objective_values(metrics: SteadyMetrics, weight: float) -> np.ndarray:
-    value = metrics.mean_speed - weight * metrics.mean_positive_power_in
+def objective_values(metrics: SteadyMetrics, energy_cost_weight: float) -> np.ndarray:
+    value = efficiency_reward(metrics.mean_speed, metrics.mean_power_in_positive, energy_cost_weight)
     return np.where(metrics.valid, value, -np.inf)
 
 
@@ -44,7 +44,7 @@ def measure_gaits(gait, params: SwimmerParams, n: int, periods: int, seed: int) 
     return measure(gait, params, [seed] * n, periods * DEFAULT_STEPS_PER_PERIOD)
 
 
-def population_loss(gait_class, weight: float, params: SwimmerParams, periods: int, seed: int, count=None):
+def population_loss(gait_class, energy_cost_weight: float, params: SwimmerParams, periods: int, seed: int, count=None):
     """The loss differential evolution minimizes: a (D, S) population of gait rows -> (S,) negated
     objectives, every member a swimmer of one batch (a gait that left the valid range scores -1e3)."""
 
@@ -52,7 +52,7 @@ def population_loss(gait_class, weight: float, params: SwimmerParams, periods: i
         z = population.T
         if count is not None:
             count["n"] += len(z)
-        values = objective_values(measure_gaits(gait_class(z), params, len(z), periods, seed), weight)
+        values = objective_values(measure_gaits(gait_class(z), params, len(z), periods, seed), energy_cost_weight)
         return -np.where(np.isfinite(values), values, -1e3)
 
     return batch_loss
@@ -133,7 +133,7 @@ def _polish(batch_loss, bounds, x: list[float], iterations: int):
 
 
 def optimize_fourier(
-    weight: float = 0.0,
+    energy_cost_weight: float = 0.0,
     harmonics: int = 3,
     restarts: int = 3,
     maxiter: int = 60,
@@ -150,7 +150,7 @@ def optimize_fourier(
     count = {"n": 0}
     start = time.perf_counter()
 
-    batch_loss = population_loss(FourierGait, weight, params, periods, seed, count)
+    batch_loss = population_loss(FourierGait, energy_cost_weight, params, periods, seed, count)
 
     x0 = np.zeros(len(bounds))
     x0[0], x0[2] = 1.0, min(1.0, coefficient_bound)  # the cosine at omega_n
@@ -162,7 +162,7 @@ def optimize_fourier(
     spread = float(objectives.max() - objectives.min())
     return FourierResult(
         best=best,
-        objective=float(objective_values(metrics, weight)[0]),
+        objective=float(objective_values(metrics, energy_cost_weight)[0]),
         means=_means_dict(metrics, 0),
         restarts=runs,
         polish={
@@ -179,12 +179,12 @@ def optimize_fourier(
 
 def _means_dict(metrics: SteadyMetrics, i: int) -> dict[str, float]:
     row = metrics.row(i)
-    keys = ("mean_speed", "cost_of_transport", "efficiency_eta", "mean_positive_power_in", "deformation_amplitude")
+    keys = ("mean_speed", "cost_of_transport", "efficiency_eta", "mean_power_in_positive", "deformation_amplitude")
     return {key: float(row[key]) for key in keys}
 
 
 def sweep_bang_bang(
-    weight: float = 0.0,
+    energy_cost_weight: float = 0.0,
     phases: int = 72,
     centres: np.ndarray | None = None,
     amplitudes: np.ndarray | None = None,
@@ -201,10 +201,10 @@ def sweep_bang_bang(
     phase, centre, amplitude = P.ravel(), C.ravel(), A.ravel()
     start = time.perf_counter()
     metrics = measure_gaits(BangBangPolicy(amplitude, phase, centre), params, len(phase), periods, seed)
-    values = objective_values(metrics, weight)
+    values = objective_values(metrics, energy_cost_weight)
     best = int(np.nanargmax(np.where(np.isfinite(values), values, -np.inf)))
     return {
-        "weight": weight,
+        "energy_cost_weight": energy_cost_weight,
         "phase": phase,
         "centre": centre,
         "amplitude": amplitude,
@@ -224,7 +224,7 @@ def sweep_bang_bang(
 
 
 def optimize_piecewise(
-    weight: float = 0.0,
+    energy_cost_weight: float = 0.0,
     segments: int = 12,
     restarts: int = 2,
     maxiter: int = 40,
@@ -240,7 +240,7 @@ def optimize_piecewise(
     bounds = [RATIO_BOUNDS] + [(-1.0, 1.0)] * segments
     start = time.perf_counter()
 
-    batch_loss = population_loss(PiecewiseGait, weight, params, periods, seed)
+    batch_loss = population_loss(PiecewiseGait, energy_cost_weight, params, periods, seed)
 
     x0 = np.concatenate([[1.0], np.where(np.arange(segments) < segments // 2, 1.0, -1.0)])
     # square waves over a grid of frequencies and duty cycles seed the population (random 12-level

@@ -10,7 +10,8 @@ from typing import Any
 import numpy as np
 
 from agents.baselines import BangBangPolicy, FourierGait, PiecewiseGait
-from swimmer_env.core import DEFAULT_ENERGY_COST_WEIGHT, DEFAULT_STEPS_PER_PERIOD
+from swimmer_env.core import DEFAULT_STEPS_PER_PERIOD
+from swimmer_env.models import get_model
 from swimmer_env.params import SwimmerParams
 from swimmer_env.runner import run_gait
 from swimmer_env.vehicle import Vehicle
@@ -39,8 +40,12 @@ def _gait_trace(kind: str, spec: dict[str, Any], params: SwimmerParams, periods:
     return {key: run[key][:, 0] / (params.psi_max if key == "psi" else 1.0) for key in ("t", "psi", "b")}
 
 
-def _bang_bang_section(args, weight: float, params: SwimmerParams) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
-    grid = sweep_bang_bang(weight, args.phases, centres=np.linspace(0.0, 0.1, 11), periods=args.periods, params=params)
+def _bang_bang_section(
+    args, energy_cost_weight: float, params: SwimmerParams
+) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
+    grid = sweep_bang_bang(
+        energy_cost_weight, args.phases, centres=np.linspace(0.0, 0.1, 11), periods=args.periods, params=params
+    )
     print(f"bang-bang with phase: best {grid['best']} (phase grid {grid['phase_resolution']:.3f} rad)")
     report = {
         "best": grid["best"],
@@ -51,16 +56,28 @@ def _bang_bang_section(args, weight: float, params: SwimmerParams) -> tuple[dict
     return report, _gait_trace("bangbang", grid["best"], params, args.periods)
 
 
-def _piecewise_section(args, weight: float, params: SwimmerParams) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
+def _piecewise_section(
+    args, energy_cost_weight: float, params: SwimmerParams
+) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
     restarts, maxiter = max(1, args.restarts // 2), max(1, args.maxiter // 2)
-    report = optimize_piecewise(weight, restarts=restarts, maxiter=maxiter, periods=args.periods, params=params)
+    report = optimize_piecewise(
+        energy_cost_weight, restarts=restarts, maxiter=maxiter, periods=args.periods, params=params
+    )
     print(f"open-loop piecewise-constant (K={report['segments']}): mean u {report['mean_speed']:.5f}")
     return report, _gait_trace("piecewise", {"x": report["best_x"]}, params, args.periods)
 
 
-def _fourier_section(args, weight: float, params: SwimmerParams) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
+def _fourier_section(
+    args, energy_cost_weight: float, params: SwimmerParams
+) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
     result = optimize_fourier(
-        weight, args.harmonics, args.restarts, args.maxiter, args.popsize, periods=args.periods, params=params
+        energy_cost_weight,
+        args.harmonics,
+        args.restarts,
+        args.maxiter,
+        args.popsize,
+        periods=args.periods,
+        params=params,
     )
     restarts = [round(r["objective"], 5) for r in result.restarts]
     print(
@@ -97,7 +114,9 @@ def _plot_best_gaits(
 
 
 def run_optimize_command(args) -> int:
-    weight = 0.0 if args.objective == "speed" else (DEFAULT_ENERGY_COST_WEIGHT if args.weight is None else args.weight)
+    default = get_model(args.model).energy_cost_weight
+    given = args.energy_cost_weight
+    energy_cost_weight = 0.0 if args.objective == "speed" else (default if given is None else given)
     if args.coarse:
         args.restarts, args.maxiter, args.popsize, args.phases, args.harmonics = 1, 10, 6, 36, min(args.harmonics, 2)
     for name in ("harmonics", "restarts", "maxiter", "popsize", "phases"):
@@ -109,18 +128,20 @@ def run_optimize_command(args) -> int:
     params = SwimmerParams(model=args.model)
     report: dict[str, Any] = {
         "objective": args.objective,
-        "weight": weight,
+        "energy_cost_weight": energy_cost_weight,
         "model": args.model,
         "periods": args.periods,
         "vehicle": Vehicle(params).record(),
     }
     traces = {}
     if args.family in ("bangbang", "all"):
-        report["bangbang"], traces["bang-bang (phased)"] = _bang_bang_section(args, weight, params)
+        report["bangbang"], traces["bang-bang (phased)"] = _bang_bang_section(args, energy_cost_weight, params)
     if args.family in ("piecewise", "all"):
-        report["piecewise"], traces["open-loop piecewise-constant"] = _piecewise_section(args, weight, params)
+        report["piecewise"], traces["open-loop piecewise-constant"] = _piecewise_section(
+            args, energy_cost_weight, params
+        )
     if args.family in ("fourier", "all"):
-        report["fourier"], traces["open-loop Fourier"] = _fourier_section(args, weight, params)
+        report["fourier"], traces["open-loop Fourier"] = _fourier_section(args, energy_cost_weight, params)
     (out / "optimize.json").write_text(json.dumps(report, indent=2, default=lambda v: None))
     _plot_best_gaits(out / "best_gaits.png", traces, args.objective, params)
     print(f"wrote {out}/optimize.json and best_gaits.png")
@@ -129,9 +150,12 @@ def run_optimize_command(args) -> int:
 
 def run_pareto_command(args) -> int:
     try:
-        weights = [float(w) for w in args.weights.split(",")]
+        weights = [float(w) for w in args.energy_cost_weights.split(",")]
     except ValueError:
-        print(f"error: --weights {args.weights!r}: expected comma-separated numbers", file=sys.stderr)
+        print(
+            f"error: --energy-cost-weights {args.energy_cost_weights!r}: expected comma-separated numbers",
+            file=sys.stderr,
+        )
         return 2
     if args.coarse:
         amplitudes, ratios = np.linspace(0.2, 1.0, 5), np.linspace(0.5, 2.0, 7)

@@ -103,7 +103,7 @@ def optimizer_family(
     rows = []
     for w in weights:
         result = optimize_fourier(
-            weight=w,
+            energy_cost_weight=w,
             harmonics=harmonics,
             restarts=restarts,
             maxiter=maxiter,
@@ -113,7 +113,7 @@ def optimizer_family(
         )
         rows.append(
             {
-                "weight": w,
+                "energy_cost_weight": w,
                 **result.means,
                 "objective": result.objective,
                 "x": result.best.tolist(),
@@ -190,7 +190,7 @@ def run_pareto(out: Path, families: dict[str, list[dict[str, Any]]]) -> dict[str
             gait = ", ".join(
                 f"{k}={v:.3g}"
                 for k, v in r.items()
-                if k in ("amplitude", "frequency_ratio", "phase", "centre", "weight", "energy_cost_weight")
+                if k in ("amplitude", "frequency_ratio", "phase", "centre", "energy_cost_weight", "energy_cost_weight")
                 and v is not None
             )
             gait = gait or r.get("run", "")

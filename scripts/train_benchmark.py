@@ -4,9 +4,9 @@ loadable part of each run (model.zip, vecnormalize.pkl, config.yaml, train_time.
 trained/<config>/seed<N>/. No replay buffers or checkpoints are copied.
 
     python scripts/train_benchmark.py [--configs ppo_speed sac_speed ...] [--workers 2]
-    python scripts/train_benchmark.py --energy-weights 100,200,400,600,1000   # the Pareto study's agents
+    python scripts/train_benchmark.py --energy-cost-weights 100,200,400,600,1000   # the Pareto study's agents
     python scripts/train_benchmark.py --configs consistent_ppo_speed consistent_sac_speed ...
-    python scripts/train_benchmark.py --energy-weights 25,50,100,150,250 --base consistent_ppo_efficiency
+    python scripts/train_benchmark.py --energy-cost-weights 25,50,100,150,250 --base consistent_ppo_efficiency
 """
 
 from __future__ import annotations
@@ -71,7 +71,7 @@ def main() -> None:
     parser.add_argument("--runs", type=Path, default=ROOT / "runs" / "benchmark")
     parser.add_argument("--trained", type=Path, default=ROOT / "trained")
     parser.add_argument(
-        "--energy-weights",
+        "--energy-cost-weights",
         default="",
         help="comma-separated weights: train the --base config at each into trained/<base>_w<W>/ (the Pareto study)",
     )
@@ -79,9 +79,9 @@ def main() -> None:
     args = parser.parse_args()
     args.runs.mkdir(parents=True, exist_ok=True)
     jobs = []
-    if args.energy_weights:
+    if args.energy_cost_weights:
         config = yaml.safe_load((ROOT / "configs" / f"{args.base}.yaml").read_text())
-        for weight in args.energy_weights.split(","):
+        for weight in args.energy_cost_weights.split(","):
             name = f"{args.base}_w{int(float(weight))}"
             jobs += [
                 (name, seed, args.base, (f"env.kwargs.energy_cost_weight={float(weight)}",)) for seed in config["seeds"]

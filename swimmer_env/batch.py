@@ -87,12 +87,12 @@ class SwimmerBatch:
         self.hull = self.params_table[:, kernel.P_HULL] != 0.0
         self.state = np.zeros((n, 4))
         self.state[:, kernel.B] = self.b0
-        self.contact = np.zeros(n, dtype=bool)
+        self.on_hull = np.zeros(n, dtype=bool)
         self.time = np.zeros(n)
         self.status = np.zeros(n, dtype=np.int64)
         self.excitation = np.zeros((n, 4))
         self._means = np.zeros((n, kernel.N_MEANS))
-        self._touched = np.zeros(n, dtype=bool)
+        self._hull_contact = np.zeros(n, dtype=bool)
         self.observation_low, self.observation_high = observation_bounds(self.params_table)
 
     def set_params(
@@ -152,7 +152,7 @@ class SwimmerBatch:
         self.state[idx, kernel.U] = noise * (2.0 * draws[:, 0] - 1.0)
         self.state[idx, kernel.B] = b_start + noise * draws[:, 1]
         self.state[idx, kernel.BDOT] = noise * (2.0 * draws[:, 2] - 1.0)
-        self.contact[idx] = False
+        self.on_hull[idx] = False
         self.time[idx] = 0.0
         self.status[idx] = kernel.STATUS_VALID
 
@@ -177,18 +177,18 @@ class SwimmerBatch:
             active &= ~skip
         kernel.advance(
             self.state,
-            self.contact,
+            self.on_hull,
             self.time,
             self.params_table,
             self.excitation,
             self.control_interval,
             self.substeps,
             self._means,
-            self._touched,
+            self._hull_contact,
             self.status,
             active,
         )
-        return StepQuantities(self._means, self._touched, self.status)
+        return StepQuantities(self._means, self._hull_contact, self.status)
 
     def observations(self) -> np.ndarray:
         """(N, 3) float32 [u, b, bdot]. The integrator never returns a state outside the valid range,

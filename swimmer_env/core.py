@@ -29,6 +29,12 @@ DEFAULT_EPISODE_PERIODS = PRINTED.episode_periods
 DEFAULT_MAX_EPISODE_STEPS = PRINTED.max_episode_steps  # 32 natural periods
 
 
+def efficiency_reward(mean_speed, power_in_positive, energy_cost_weight: float):
+    """The efficiency reward, u - w (psi bdot)^+: a step's means in the env, a steady window's in the
+    direct optimizer (scalars or arrays)."""
+    return mean_speed - energy_cost_weight * power_in_positive
+
+
 def default_substeps(params: Sequence[SwimmerParams]) -> int:
     """RK4 sub-steps per control step when none are given: the most any swimmer's energy terms need
     (8; 16 with the jet back-pressure)."""
@@ -156,8 +162,10 @@ class StepOutput:
         self.quantities = quantities
         self.psi = psi
         self.reward_forward = quantities.means[:, MEAN_COLUMN["mean_speed"]]
-        self.reward_energy = weight * quantities.means[:, MEAN_COLUMN["power_in_positive"]]
-        self.reward = self.reward_forward - self.reward_energy if reward_kind == "efficiency" else self.reward_forward
+        positive = quantities.means[:, MEAN_COLUMN["power_in_positive"]]
+        self.reward_energy = weight * positive
+        efficient = reward_kind == "efficiency"
+        self.reward = efficiency_reward(self.reward_forward, positive, weight) if efficient else self.reward_forward
         self.terminated = quantities.status != kernel.STATUS_VALID
         # every quantity of the table that is not a kernel column, by its source
         self._others = {q.name: self._source(q) for q in INFO_QUANTITIES if q.name not in MEAN_COLUMN}

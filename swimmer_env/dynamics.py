@@ -25,12 +25,18 @@ def translation_inertia(b: float) -> float:
 
 
 @njit(cache=True, error_model="numpy")
+def volume_rate(b: float, bdot: float) -> float:
+    """dV/dt = (8/3) pi b bdot, the internal volume rate (dM_f/dT in rho L^3 omega units, eq. 4)."""
+    return (8.0 / 3.0) * PI * b * bdot
+
+
+@njit(cache=True, error_model="numpy")
 def jet_thrust(b: float, bdot: float, inverse_exit_area: float, deflating: bool) -> float:
     """tau = (1/a_e) ((8/3) pi b bdot)^2 while deflating, 0 while inflating (eq. 6)."""
     if not deflating:
         return 0.0
-    volume_rate = (8.0 / 3.0) * PI * b * bdot  # dM_f/dT in rho L^3 omega units, eq. 4
-    return inverse_exit_area * volume_rate * volume_rate
+    rate = volume_rate(b, bdot)
+    return inverse_exit_area * rate * rate
 
 
 @njit(cache=True, error_model="numpy")

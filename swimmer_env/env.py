@@ -194,7 +194,7 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
 
     @property
     def on_hull(self) -> bool:
-        return bool(self._core.batch.contact[0])
+        return bool(self._core.batch.on_hull[0])
 
     def reset(
         self, *, seed: int | None = None, options: dict[str, Any] | None = None

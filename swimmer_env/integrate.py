@@ -1,7 +1,7 @@
 """Fixed-step RK4 integrator with located events, over a batch of swimmers.
 
 One call of :func:`advance` moves N swimmers (N = 1 for the environment) by the same duration, in
-``n_substeps`` equal RK4 sub-steps. Inside a sub-step three events are located to round-off on the RK4
+``substeps`` equal RK4 sub-steps. Inside a sub-step three events are located to round-off on the RK4
 flow (safeguarded Newton on the step fraction), and the sub-step is split there:
 
 * jet switch: bdot changes sign. The jet (tau ~ bdot^2 only while deflating) and the quadratic damping
@@ -17,14 +17,14 @@ sub-step, gets a non-zero ``status`` and is not advanced again: no state outside
 
 Arrays (N = number of swimmers):
     state       (N, 4) float64  x, u, b, bdot                                        in/out
-    contact     (N,)   bool     membrane resting on the hull                          in/out
+    on_hull     (N,)   bool     membrane resting on the hull                          in/out
     time        (N,)   float64  time of each swimmer (the excitation is psi(time))    in/out
     params      (N, N_PARAMS)   see the P_* columns and :func:`params_row`
     excitation  (N, 4)          offset, amplitude, frequency, phase of psi(t)
     means       (N, N_MEANS) out: means over the call (M_* columns: mean speed, powers, forces) and the
                                 time actually advanced (M_ELAPSED, less than duration if status != 0);
                                 all means are 0 where nothing was advanced
-    touched     (N,)   bool     out: on or hit the hull at any time during the call
+    hull_contact (N,)  bool     out: on or hit the hull at any time during the call
     status      (N,)   int64    in/out: 0 valid; STATUS_* otherwise
     active      (N,)   bool     in: the swimmers to advance (the others are left as they are, means 0);
                                 by default those with status 0
@@ -46,6 +46,7 @@ from .dynamics import (
     jet_thrust,
     towing_power,
     translation_inertia,
+    volume_rate,
 )
 from .params import SwimmerParams
 from .quantities import MEAN_COLUMN
@@ -77,7 +78,7 @@ E_OFFSET, E_AMPLITUDE, E_FREQUENCY, E_PHASE = range(4)
 # the elapsed time itself
 M_SPEED = MEAN_COLUMN["mean_speed"]
 M_POWER_IN = MEAN_COLUMN["power_in"]
-M_POSITIVE_POWER_IN = MEAN_COLUMN["power_in_positive"]
+M_POWER_IN_POSITIVE = MEAN_COLUMN["power_in_positive"]
 M_POWER_TOW = MEAN_COLUMN["power_tow"]
 M_THRUST_JET = MEAN_COLUMN["thrust_jet"]
 M_FORCE_ADDED_MASS = MEAN_COLUMN["force_added_mass"]
@@ -94,7 +95,7 @@ M_ENERGY_RESIDUAL = MEAN_COLUMN["energy_residual"]
 N_MEANS = len(MEAN_COLUMN)
 N_INTEGRALS = M_ELAPSED - 1  # columns 1 .. M_ELAPSED - 1 are time integrals (I_* = M_* - 1)
 I_WORK_IN = M_POWER_IN - 1  # int psi bdot dt
-I_POSITIVE_WORK_IN = M_POSITIVE_POWER_IN - 1  # int (psi bdot)^+ dt
+I_WORK_IN_POSITIVE = M_POWER_IN_POSITIVE - 1  # int (psi bdot)^+ dt
 I_TOWING_WORK = M_POWER_TOW - 1  # int P_tow dt
 I_JET_IMPULSE = M_THRUST_JET - 1  # int tau dt
 I_ADDED_MASS_IMPULSE = M_FORCE_ADDED_MASS - 1  # int -2 pi b^2 bdot u dt
@@ -185,7 +186,7 @@ def _rhs(t, y, out, direction, on_hull, p, e):
     b = y[B]
     bdot = 0.0 if on_hull else y[BDOT]
     psi = _psi(t, e)
-    mdot = (8.0 / 3.0) * PI * b * bdot  # dV/dt, the internal volume rate
+    mdot = volume_rate(b, bdot)
     jet = jet_thrust(b, bdot, p[P_INVERSE_EXIT_AREA], direction < 0.0)
     f_added_mass = added_mass_force(b, bdot, u)
     f_drag = drag_force(b, u, p[P_DRAG_COEFFICIENT])
@@ -210,7 +211,7 @@ def _rhs(t, y, out, direction, on_hull, p, e):
     power_in = psi * bdot
     out[4 + I_WORK_IN] = power_in
     # (psi bdot)^+ with the sign of bdot taken from the piece's direction, so it is smooth in a piece
-    out[4 + I_POSITIVE_WORK_IN] = power_in if psi * direction > 0.0 else 0.0
+    out[4 + I_WORK_IN_POSITIVE] = power_in if psi * direction > 0.0 else 0.0
     out[4 + I_TOWING_WORK] = towing_power(u, p[P_B0], p[P_DRAG_COEFFICIENT])
     out[4 + I_JET_IMPULSE] = jet
     out[4 + I_ADDED_MASS_IMPULSE] = f_added_mass
@@ -411,27 +412,27 @@ def _take_event(t, y, remaining, direction, on_hull, p, e, out, full, candidate,
 
 
 @njit(cache=True, error_model="numpy")
-def _advance_one(y, on_hull, t, duration, n_substeps, p, e, w):
-    """Advance one swimmer; returns (on_hull, t, elapsed, touched, status). y holds state + integrals.
+def _advance_one(y, on_hull, t, duration, substeps, p, e, w):
+    """Advance one swimmer; returns (on_hull, t, elapsed, hull_contact, status). y holds state + integrals.
 
     The event-free path of a sub-step stays in this function (calls with many array arguments cost
     about half the kernel's throughput when taken every sub-step); events go to ``_take_event``."""
     out, full, candidate, deriv, y_start = w[W_OUT], w[W_FULL], w[W_CANDIDATE], w[W_DERIV], w[W_START]
     k1, k2, k3, k4, tmp = w[W_K1], w[W_K2], w[W_K3], w[W_K4], w[W_TMP]
-    h = duration / n_substeps
+    h = duration / substeps
     t_start = t
-    touched = on_hull
-    for step in range(n_substeps):
+    hull_contact = on_hull
+    for step in range(substeps):
         for i in range(N_Y):
             y_start[i] = y[i]
-        t_substep, contact_substep = t, on_hull
+        t_substep, on_hull_substep = t, on_hull
         t_end = t_start + (step + 1) * h
         remaining = h
         lifted = False
         for _ in range(MAX_EVENTS_PER_SUBSTEP):
             if not lifted:  # just after a located lift-off psi may be -1e-17: do not land again
                 on_hull = _settle_on_hull(t, y, on_hull, p, e)
-            touched = touched or on_hull
+            hull_contact = hull_contact or on_hull
             direction = _direction(t, y, on_hull, p, e)
             _rk4(t, y, remaining, direction, on_hull, p, e, full, k1, k2, k3, k4, tmp)
             if on_hull:  # an event ahead: lift-off on the hull, a jet switch or hull contact off it
@@ -445,7 +446,7 @@ def _advance_one(y, on_hull, t, duration, n_substeps, p, e, w):
             on_hull, t, lifted, hit = _take_event(
                 t, y, remaining, direction, on_hull, p, e, out, full, candidate, k1, k2, k3, k4, tmp, deriv
             )
-            touched = touched or hit
+            hull_contact = hull_contact or hit
             remaining = t_end - t
             if remaining <= 1e-14 * h:
                 break
@@ -457,8 +458,8 @@ def _advance_one(y, on_hull, t, duration, n_substeps, p, e, w):
         if status != STATUS_VALID:
             for i in range(N_Y):
                 y[i] = y_start[i]
-            return contact_substep, t_substep, t_substep - t_start, touched, status
-    return on_hull, t, t - t_start, touched, STATUS_VALID
+            return on_hull_substep, t_substep, t_substep - t_start, hull_contact, status
+    return on_hull, t, t - t_start, hull_contact, STATUS_VALID
 
 
 @njit(cache=True, error_model="numpy")
@@ -482,7 +483,9 @@ def _audit(row, energy_start, y, p):
 CHUNK = 64  # swimmers per work-buffer allocation (and per parallel task)
 
 
-def _advance_impl(state, contact, time, params, excitation_table, duration, n_substeps, means, touched, status, active):
+def _advance_impl(
+    state, on_hull, time, params, excitation_table, duration, substeps, means, hull_contact, status, active
+):
     n = state.shape[0]
     n_chunks = (n + CHUNK - 1) // CHUNK
     for c in prange(n_chunks):
@@ -492,15 +495,15 @@ def _advance_impl(state, contact, time, params, excitation_table, duration, n_su
             for j in range(N_MEANS):
                 means[k, j] = 0.0
             if not active[k]:
-                touched[k] = False
+                hull_contact[k] = False
                 continue
             for j in range(4):
                 y[j] = state[k, j]
             for j in range(4, N_Y):
                 y[j] = 0.0
             energy_start = mechanical_energy(y, params[k])
-            on_hull, t, dt, hit, st = _advance_one(
-                y, contact[k], time[k], duration, n_substeps, params[k], excitation_table[k], work
+            on_hull_k, t, dt, hit, st = _advance_one(
+                y, on_hull[k], time[k], duration, substeps, params[k], excitation_table[k], work
             )
             if dt > 0.0:
                 means[k, M_SPEED] = (y[X] - state[k, X]) / dt
@@ -511,9 +514,9 @@ def _advance_impl(state, contact, time, params, excitation_table, duration, n_su
             _audit(means[k], energy_start, y, params[k])
             for j in range(4):
                 state[k, j] = y[j]
-            contact[k] = on_hull
+            on_hull[k] = on_hull_k
             time[k] = t
-            touched[k] = hit
+            hull_contact[k] = hit
             status[k] = st
 
 
@@ -538,14 +541,14 @@ PARALLEL_THRESHOLD = 256
 
 def advance(
     state: np.ndarray,
-    contact: np.ndarray,
+    on_hull: np.ndarray,
     time: np.ndarray,
     params: np.ndarray,
     excitation_table: np.ndarray,
     duration: float,
-    n_substeps: int,
+    substeps: int,
     means: np.ndarray,
-    touched: np.ndarray,
+    hull_contact: np.ndarray,
     status: np.ndarray,
     active: np.ndarray | None = None,
 ) -> None:
@@ -555,5 +558,15 @@ def advance(
         active = status == STATUS_VALID
     kernel = _advance_parallel if state.shape[0] >= PARALLEL_THRESHOLD else _advance_serial
     kernel(
-        state, contact, time, params, excitation_table, float(duration), int(n_substeps), means, touched, status, active
+        state,
+        on_hull,
+        time,
+        params,
+        excitation_table,
+        float(duration),
+        int(substeps),
+        means,
+        hull_contact,
+        status,
+        active,
     )

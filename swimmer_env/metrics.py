@@ -62,7 +62,7 @@ class SteadyMetrics:
     efficiency_eta: np.ndarray  # mean P_tow / mean P_in
     cost_of_transport: np.ndarray  # mean (psi bdot)^+ / mean u
     mean_power_in: np.ndarray
-    mean_positive_power_in: np.ndarray
+    mean_power_in_positive: np.ndarray
     mean_power_tow: np.ndarray
     distance: np.ndarray  # x at the end of the run
     deformation_amplitude: np.ndarray  # (max b - min b) / 2 over the window
@@ -99,7 +99,7 @@ def steady_metrics(run: Run) -> SteadyMetrics:
         efficiency_eta=eta,
         cost_of_transport=cost,
         mean_power_in=power_in,
-        mean_positive_power_in=positive,
+        mean_power_in_positive=positive,
         mean_power_tow=tow,
         distance=run["x"][-1].copy(),
         deformation_amplitude=np.where(valid, 0.5 * (b.max(axis=0) - b.min(axis=0)), np.nan),

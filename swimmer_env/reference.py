@@ -26,7 +26,7 @@ def reference_rhs(
         bdot = 0.0
     m_u = 2.0 / 3.0 * math.pi * b**2 * (2.0 + b)
     c_u = math.pi * b**2 * (2.0 * bdot + 0.5 * params.drag_coefficient * abs(u))
-    mdot = 8.0 / 3.0 * math.pi * b * bdot  # dV/dt
+    mdot = 8.0 / 3.0 * math.pi * b * bdot  # dV/dt, written here again: the reference shares no code with the kernel
     deflating = bdot < 0
     tau = mdot**2 / params.exit_area if deflating else 0.0
     refill = params.refill_momentum * mdot * u if bdot > 0 else 0.0

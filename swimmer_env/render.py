@@ -12,6 +12,7 @@ from collections import deque
 
 import numpy as np
 
+from .dynamics import volume_rate
 from .params import SwimmerParams
 
 WATER, BODY, OUTLINE, HULL, JET, MARK, TEXT = (
@@ -30,7 +31,7 @@ JET_SPEED_FOR_FULL_PLUME = 20.0  # jet speed (L omega_n) drawn as a plume one bo
 
 def jet_speed(params: SwimmerParams, b: float, bdot: float) -> float:
     """The jet's exit speed while deflating: the volume outflow (8/3) pi b |bdot| over the nozzle area."""
-    return (8.0 / 3.0) * math.pi * b * max(-bdot, 0.0) / params.exit_area
+    return volume_rate(b, max(-bdot, 0.0)) / params.exit_area
 
 
 def font():

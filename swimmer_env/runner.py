@@ -137,7 +137,7 @@ def _record(records: dict[str, np.ndarray], row: int, core: SwimmerCore, out: St
         "u": state[:, kernel.U],
         "b": state[:, kernel.B],
         "bdot": state[:, kernel.BDOT],
-        "on_hull": core.batch.contact,
+        "on_hull": core.batch.on_hull,
     }
     for name, values in records.items():
         if name in sources:

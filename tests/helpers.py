@@ -20,26 +20,26 @@ def kernel_run(
     on_hull: bool = False,
     t0: float = 0.0,
 ):
-    """Advance one swimmer by ``duration``; returns (state, on_hull, status, means, touched)."""
+    """Advance one swimmer by ``duration``; returns (state, on_hull, status, means, hull_contact)."""
     state = np.array([y0], dtype=float)
-    contact = np.array([on_hull])
+    contact_state = np.array([on_hull])
     time = np.array([t0])
     means = np.zeros((1, kernel.N_MEANS))
-    touched = np.zeros(1, dtype=bool)
+    hull_contact = np.zeros(1, dtype=bool)
     status = np.zeros(1, dtype=np.int64)
     kernel.advance(
         state,
-        contact,
+        contact_state,
         time,
         kernel.params_row(params)[None],
         np.array([excitation], dtype=float),
         duration,
         substeps,
         means,
-        touched,
+        hull_contact,
         status,
     )
-    return state[0], bool(contact[0]), int(status[0]), means[0], bool(touched[0])
+    return state[0], bool(contact_state[0]), int(status[0]), means[0], bool(hull_contact[0])
 
 
 @contextlib.contextmanager

@@ -92,7 +92,7 @@ def test_optimize_and_pareto_commands_end_to_end(tmp_path):
             str(ROOT / "evaluate.py"),
             "pareto",
             "--coarse",
-            "--weights",
+            "--energy-cost-weights",
             "0,300",
             "--out",
             str(out),
