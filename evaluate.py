@@ -20,6 +20,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # the evaluation package beside this file
 
+from swimmer_env.core import DEFAULT_EPISODE_PERIODS
 from swimmer_env.models import model_names, models
 
 
@@ -162,7 +163,12 @@ def _parser() -> argparse.ArgumentParser:
         "--grid", action="append", required=True, metavar="NAME=START:STOP:COUNT", help="a swept parameter"
     )
     swp.add_argument("--gait", default="cosine", help="cosine | bangbang | RUN_DIR (a trained policy)")
-    swp.add_argument("--periods", type=int, default=32, help="natural periods per run (measured over the second half)")
+    swp.add_argument(
+        "--periods",
+        type=int,
+        default=DEFAULT_EPISODE_PERIODS,
+        help="natural periods per run (measured over the second half)",
+    )
     swp.add_argument("--hull-off", action="store_true", help="the paper's free reading (no hull)")
     _model_argument(swp)
     swp.add_argument("--out", type=Path, default=Path("runs/sweep"))
@@ -289,8 +295,8 @@ def _periods_argument(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--periods",
         type=_periods,
-        default=32,
-        help="natural periods per run, measured over the second half (default 32)",
+        default=DEFAULT_EPISODE_PERIODS,
+        help=f"natural periods per run, measured over the second half (default {DEFAULT_EPISODE_PERIODS})",
     )
 
 

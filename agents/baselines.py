@@ -16,10 +16,11 @@ from typing import Any
 
 import numpy as np
 
+from swimmer_env.models import DEFAULT_STEPS_PER_PERIOD
 from swimmer_env.params import SwimmerParams
 from swimmer_env.runner import Swimmers
 
-DEFAULT_CONTROL_INTERVAL = 2.0 * math.pi / 16  # the env's default dt (16 steps per natural period)
+DEFAULT_CONTROL_INTERVAL = 2.0 * math.pi / DEFAULT_STEPS_PER_PERIOD  # the env's default dt
 
 
 def _check(name: str, value: Any, ok, allowed: str) -> np.ndarray:

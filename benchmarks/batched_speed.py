@@ -29,6 +29,7 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 from env_speed import steps_per_second  # noqa: E402
 
 import swimmer_env  # noqa: E402,F401
+from swimmer_env.core import DEFAULT_EPISODE_PERIODS  # noqa: E402
 
 
 def vec_steps_per_second(kind: str, n: int, seconds: float, info_mode: str = "minimal", **env_kwargs) -> float:
@@ -72,7 +73,7 @@ def ppo_steps_per_second(vec_env: str, timesteps: int) -> float:
     return model.num_timesteps / (time.perf_counter() - start)
 
 
-def sweep_points_per_second(points: int, periods: int = 32) -> tuple[float, float]:
+def sweep_points_per_second(points: int, periods: int = DEFAULT_EPISODE_PERIODS) -> tuple[float, float]:
     from evaluation.sweep import run_sweep
 
     side = round(points**0.5)

@@ -25,7 +25,7 @@ import numpy as np
 from scipy.optimize import differential_evolution, minimize
 
 from agents.baselines import BangBangPolicy, FourierGait, PiecewiseGait
-from swimmer_env.core import DEFAULT_STEPS_PER_PERIOD, efficiency_reward
+from swimmer_env.core import DEFAULT_EPISODE_PERIODS, DEFAULT_STEPS_PER_PERIOD, efficiency_reward
 from swimmer_env.metrics import SteadyMetrics, measure
 from swimmer_env.params import SwimmerParams
 
@@ -138,7 +138,7 @@ def optimize_fourier(
     restarts: int = 3,
     maxiter: int = 60,
     popsize: int = 10,
-    periods: int = 32,
+    periods: int = DEFAULT_EPISODE_PERIODS,
     seed: int = 0,
     params: SwimmerParams | None = None,
     polish_iterations: int = 300,
@@ -188,7 +188,7 @@ def sweep_bang_bang(
     phases: int = 72,
     centres: np.ndarray | None = None,
     amplitudes: np.ndarray | None = None,
-    periods: int = 32,
+    periods: int = DEFAULT_EPISODE_PERIODS,
     seed: int = 0,
     params: SwimmerParams | None = None,
 ) -> dict[str, Any]:
@@ -229,7 +229,7 @@ def optimize_piecewise(
     restarts: int = 2,
     maxiter: int = 40,
     popsize: int = 8,
-    periods: int = 32,
+    periods: int = DEFAULT_EPISODE_PERIODS,
     seed: int = 0,
     params: SwimmerParams | None = None,
 ) -> dict[str, Any]:

@@ -10,7 +10,7 @@ from typing import Any
 import numpy as np
 
 from agents.baselines import BangBangPolicy, FourierGait, PiecewiseGait
-from swimmer_env.core import DEFAULT_STEPS_PER_PERIOD
+from swimmer_env.core import DEFAULT_EPISODE_PERIODS, DEFAULT_STEPS_PER_PERIOD
 from swimmer_env.models import get_model
 from swimmer_env.params import SwimmerParams
 from swimmer_env.runner import run_gait
@@ -28,7 +28,9 @@ from .pareto import (
 from .plotting import plt, save
 
 
-def _gait_trace(kind: str, spec: dict[str, Any], params: SwimmerParams, periods: int = 32) -> dict[str, np.ndarray]:
+def _gait_trace(
+    kind: str, spec: dict[str, Any], params: SwimmerParams, periods: int = DEFAULT_EPISODE_PERIODS
+) -> dict[str, np.ndarray]:
     """psi and b over a run of the best gait (the shared batch runner with one swimmer, recorded)."""
     if kind == "bangbang":
         gait = BangBangPolicy(spec["amplitude"], spec["phase"], spec["centre"])

@@ -12,6 +12,7 @@ import numpy as np
 
 from agents.baselines import CosinePolicy
 from agents.runs import load_run
+from swimmer_env.core import DEFAULT_EPISODE_PERIODS
 from swimmer_env.params import SwimmerParams
 from swimmer_env.vehicle import Vehicle
 
@@ -54,7 +55,10 @@ def dominates_front(
 
 
 def cosine_family(
-    amplitudes: np.ndarray, ratios: np.ndarray, periods: int = 32, params: SwimmerParams | None = None
+    amplitudes: np.ndarray,
+    ratios: np.ndarray,
+    periods: int = DEFAULT_EPISODE_PERIODS,
+    params: SwimmerParams | None = None,
 ) -> list[dict[str, float]]:
     params = params or SwimmerParams()
     A, R = np.meshgrid(amplitudes, ratios, indexing="ij")
@@ -73,7 +77,11 @@ def cosine_family(
 
 
 def bang_bang_family(
-    phases: int, centres: np.ndarray, amplitudes: np.ndarray, periods: int = 32, params: SwimmerParams | None = None
+    phases: int,
+    centres: np.ndarray,
+    amplitudes: np.ndarray,
+    periods: int = DEFAULT_EPISODE_PERIODS,
+    params: SwimmerParams | None = None,
 ) -> list[dict[str, float]]:
     grid = sweep_bang_bang(0.0, phases, centres, amplitudes, periods, params=params)
     m = grid["means"]
@@ -97,7 +105,7 @@ def optimizer_family(
     restarts: int,
     maxiter: int,
     popsize: int,
-    periods: int = 32,
+    periods: int = DEFAULT_EPISODE_PERIODS,
     params: SwimmerParams | None = None,
 ) -> list[dict[str, Any]]:
     rows = []
@@ -123,7 +131,9 @@ def optimizer_family(
     return rows
 
 
-def learned_family(run_dirs: list[Path], episodes: int = 3, periods: int = 32) -> dict[str, list[dict[str, Any]]]:
+def learned_family(
+    run_dirs: list[Path], episodes: int = 3, periods: int = DEFAULT_EPISODE_PERIODS
+) -> dict[str, list[dict[str, Any]]]:
     """Each run's steady metrics on its own vehicle (the mean over ``episodes`` seeds), grouped in one
     family per algorithm: ``learned (PPO)``, ``learned (SAC)``."""
     families: dict[str, list[dict[str, Any]]] = {}

@@ -21,7 +21,7 @@ import numpy as np
 from agents.gaits import GAITS
 from agents.gaits import SWEEPABLE as SWEEPABLE_GAITS
 from agents.runs import load_run
-from swimmer_env.core import DEFAULT_STEPS_PER_PERIOD
+from swimmer_env.core import DEFAULT_EPISODE_PERIODS, DEFAULT_STEPS_PER_PERIOD
 from swimmer_env.metrics import SteadyMetrics, measure
 from swimmer_env.parameters import BY_NAME, SWEEPABLE
 from swimmer_env.params import SwimmerParams
@@ -118,7 +118,7 @@ def _rows(points: list[dict], params: list[SwimmerParams], metrics: SteadyMetric
 def run_sweep(
     grids: list[tuple[str, np.ndarray]],
     gait: str,
-    periods: int = 32,
+    periods: int = DEFAULT_EPISODE_PERIODS,
     seed: int = 0,
     out: Path | None = None,
     hull: bool = True,
