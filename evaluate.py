@@ -5,7 +5,7 @@ python evaluate.py reproduce --out docs/reproduction [--coarse]
 python evaluate.py energy --out docs/energy
 python evaluate.py compare RUN_DIR... [--episodes N] [--out DIR]
 python evaluate.py sweep --grid NAME=START:STOP:COUNT ... [--gait cosine|bangbang|RUN_DIR]
-python evaluate.py optimize | pareto | optima | pages | study ...
+python evaluate.py optimize | pareto | optima | pages | readme | study ...
 python evaluate.py designs RUN_DIR... [--points 5] [--out DIR]
 python evaluate.py codesign [--objective speed|cot] [--model printed|consistent] [--storage URL]
 python evaluate.py robustness RUN_DIR... [--episodes 3] [--out DIR]
@@ -20,8 +20,12 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # the evaluation package beside this file
 
+from agents.gaits import DIRECT_FAMILIES
 from swimmer_env.core import DEFAULT_EPISODE_PERIODS
 from swimmer_env.models import model_names, models
+
+# Each handler imports its own analysis inside the function: most need the train extra (SB3, torch, Optuna)
+# and take seconds to import, while --help and the environment-only commands need neither.
 
 
 def _error(message: str) -> int:
@@ -30,7 +34,7 @@ def _error(message: str) -> int:
 
 
 def reproduce(args: argparse.Namespace) -> int:
-    from evaluation.reproduce import COARSE_RATIOS, DEFAULT_RATIOS, run_reproduction
+    from evaluation.reproduce.compute import COARSE_RATIOS, DEFAULT_RATIOS, run_reproduction
 
     ratios, periods = (COARSE_RATIOS, 20) if args.coarse else (DEFAULT_RATIOS, 40)
     result = run_reproduction(args.out, ratios, periods, plots=not args.no_plots)
@@ -44,7 +48,7 @@ def reproduce(args: argparse.Namespace) -> int:
 
 
 def energy(args: argparse.Namespace) -> int:
-    from evaluation.energy_report import run_energy
+    from evaluation.energy.compute import run_energy
 
     result = run_energy(args.out)
     for row in result["audit_closure"]:
@@ -56,7 +60,7 @@ def energy(args: argparse.Namespace) -> int:
 
 
 def consistent(args: argparse.Namespace) -> int:
-    from evaluation.consistent_page import write_consistent_page
+    from evaluation.consistent.page import write_consistent_page
 
     try:
         claims = write_consistent_page(args.out, args.printed_benchmark, args.printed_pareto)
@@ -88,13 +92,13 @@ def sweep(args: argparse.Namespace) -> int:
 
 
 def optimize(args: argparse.Namespace) -> int:
-    from evaluation.optimize_cli import run_optimize_command
+    from evaluation.optimize.command import run_optimize_command
 
     return run_optimize_command(args)
 
 
 def pareto(args: argparse.Namespace) -> int:
-    from evaluation.optimize_cli import run_pareto_command
+    from evaluation.pareto.command import run_pareto_command
 
     try:
         return run_pareto_command(args)
@@ -103,7 +107,7 @@ def pareto(args: argparse.Namespace) -> int:
 
 
 def study(args: argparse.Namespace) -> int:
-    from evaluation.study_report import report_study
+    from evaluation.study import report_study
 
     out = args.out or Path("runs/studies") / args.study / "report"
     try:
@@ -117,7 +121,7 @@ def study(args: argparse.Namespace) -> int:
 
 
 def compare(args: argparse.Namespace) -> int:
-    from evaluation.compare import run_compare
+    from evaluation.compare.compute import run_compare
 
     if args.episodes < 1:
         return _error("--episodes must be >= 1")
@@ -187,13 +191,13 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def designs(args: argparse.Namespace) -> int:
-    from evaluation.designs_cli import run_designs_command
+    from evaluation.designs.command import run_designs_command
 
     return run_designs_command(args)
 
 
 def codesign(args: argparse.Namespace) -> int:
-    from evaluation.codesign_cli import run_codesign_command
+    from evaluation.codesign.command import run_codesign_command
 
     return run_codesign_command(args)
 
@@ -315,7 +319,7 @@ def pages(args: argparse.Namespace) -> int:
     """Regenerate pages from the committed results beside them (no simulation)."""
     from evaluation.design_page import write_design_page
     from evaluation.robustness import write_page as write_robustness_page
-    from evaluation.time_to_solve_report import write_page as write_time_to_solve_page
+    from evaluation.time_to_solve import write_page as write_time_to_solve_page
 
     docs = Path(__file__).resolve().parent / "docs"
     writers = {
@@ -332,11 +336,19 @@ def pages(args: argparse.Namespace) -> int:
 PAGES = ("design", "robustness", "time_to_solve")
 
 
+def readme(args: argparse.Namespace) -> int:
+    from evaluation.readme import write_readme
+
+    changed = write_readme()
+    print("README.md: generated sections " + ("rewritten" if changed else "already current"))
+    return 0
+
+
 def _optimize_parsers(sub) -> None:
     from agents.optima import OPTIMA_FILE
 
     opt = sub.add_parser("optimize", help="direct optimization of the excitation (no RL)")
-    opt.add_argument("--family", choices=["fourier", "piecewise", "bangbang", "all"], default="all")
+    opt.add_argument("--family", choices=[*DIRECT_FAMILIES, "all"], default="all", help="a direct gait family")
     opt.add_argument("--objective", choices=["speed", "weighted"], default="speed")
     opt.add_argument(
         "--energy-cost-weight", type=float, default=None, help="energy_cost_weight of 'weighted' (default: the model's)"
@@ -364,6 +376,9 @@ def _optimize_parsers(sub) -> None:
     _model_argument(par)
     _periods_argument(par)
     par.set_defaults(handler=pareto)
+
+    rdm = sub.add_parser("readme", help="rewrite the README's generated tables from the registries")
+    rdm.set_defaults(handler=readme)
 
     pag = sub.add_parser("pages", help="regenerate docs/design.md, robustness.md, time_to_solve.md from their data")
     pag.add_argument("page", choices=[*PAGES, "all"], nargs="?", default="all")

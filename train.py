@@ -24,6 +24,10 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # agents/ and swimmer_env/ beside this file
 
 
+# The handlers import agents.* inside the functions: they need the train extra (SB3, torch, Optuna), which
+# --help and the argument checks do not.
+
+
 def _parse(argv: list[str]) -> argparse.Namespace:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     source = parser.add_mutually_exclusive_group(required=True)

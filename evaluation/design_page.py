@@ -11,7 +11,7 @@ import json
 from pathlib import Path
 from typing import Any
 
-from .claims import TARGET_WORDS, cell
+from evaluation.pages import TARGET_WORDS, cell
 
 DOCS = Path(__file__).resolve().parent.parent / "docs"
 COMMANDS = """```bash

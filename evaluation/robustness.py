@@ -14,12 +14,11 @@ from typing import Any
 import numpy as np
 
 from agents.gaits import GAITS
+from evaluation.designs.compute import group_runs
+from evaluation.pages import cell
+from evaluation.plots import plt, save
 from swimmer_env.sensing import COMPONENTS, SensedGait
 from swimmer_env.vehicle import Vehicle
-
-from .claims import cell
-from .designs import group_runs
-from .plotting import plt, save
 
 NOISE_LEVELS = (0.0, 0.025, 0.05, 0.1)
 DELAYS = (0, 1, 2, 3)

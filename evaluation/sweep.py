@@ -21,12 +21,11 @@ import numpy as np
 from agents.gaits import GAITS
 from agents.gaits import SWEEPABLE as SWEEPABLE_GAITS
 from agents.runs import load_run
+from evaluation.plots import plt, save
 from swimmer_env.core import DEFAULT_EPISODE_PERIODS, DEFAULT_STEPS_PER_PERIOD
 from swimmer_env.metrics import SteadyMetrics, measure
 from swimmer_env.parameters import BY_NAME, SWEEPABLE
 from swimmer_env.params import SwimmerParams
-
-from .plotting import plt, save
 
 GAIT_KEYS = ("frequency_ratio", "amplitude")
 PARAM_KEYS = SWEEPABLE  # the parameter table's sweepable fields

@@ -220,7 +220,7 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
                 'Set render_mode="rgb_array" at initialisation, e.g. gymnasium.make("SizeChangingSwimmer-v0", render_mode="rgb_array")'
             )
             return None
-        from .render import SwimmerRenderer
+        from .render import SwimmerRenderer  # Pillow: imported only when rendering
 
         if self._renderer is None:
             self._renderer = SwimmerRenderer(self.params, self.steps_per_period)

@@ -47,7 +47,7 @@ PARAMETERS: tuple[VehicleParameter, ...] = (
         "stiffness", "rho L^3 omega_ref^2", "stiffness k_s", "m_b (16.13: omega_n = 1)", "finite > 0", True, "log"
     ),
     VehicleParameter(
-        "psi_max", "rho L^3 omega_ref^2 L", "excitation bound psi_max", "0.025 k_s", "finite > 0", True, "log"
+        "psi_max", "rho L^4 omega_ref^2", "excitation bound psi_max", "0.025 k_s", "finite > 0", True, "log"
     ),
     VehicleParameter("hull", "-", "rigid hull at b = b0", "True", "True or False"),
     VehicleParameter("body_length", "m", "body length L (reporting only)", "0.18", "finite > 0"),

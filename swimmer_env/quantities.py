@@ -3,7 +3,7 @@
 Each row names a quantity (its ``info`` key), where it comes from, its unit and its meaning. The kernel's
 output columns, the single env's ``info``, the SB3 VecEnv's info dicts and ``step_quantities``, the
 Gymnasium dict-of-arrays infos, recorded trajectories and the README's list of info keys are all made
-from this table (``python -m swimmer_env.quantities`` prints the README's list).
+from this table (``python evaluate.py readme`` writes the README's list).
 
 Sources:
 * ``mean``: a time mean over the step, integrated by the kernel (``column`` in its means array);
@@ -88,7 +88,3 @@ def info_keys_markdown() -> str:
     lines = ["| key | unit | meaning |", "|---|---|---|"]
     lines += [f"| `{q.name}` | {q.unit} | {q.meaning} |" for q in INFO_QUANTITIES]
     return "\n".join(lines)
-
-
-if __name__ == "__main__":
-    print(info_keys_markdown())

@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from agents.baselines import BangBangPolicy, CosinePolicy, FourierGait
-from evaluation.design_optimum import bang_bang_grid, fourier_optimum, speeds
-from evaluation.designs import grid_designs, other_designs
+from evaluation.designs.compute import grid_designs, other_designs
+from evaluation.designs.direct_optimum import bang_bang_grid, fourier_optimum, speeds
 from swimmer_env.design import DesignSpace
 from swimmer_env.params import SwimmerParams
 
@@ -53,7 +53,7 @@ def test_the_design_grid_marks_invalid_vehicles_and_adds_robustness_designs():
 
 
 def test_codesign_scores_penalise_invalid_designs_and_unsteady_gaits():
-    from evaluation.codesign import PENALTY, Problem
+    from evaluation.codesign.compute import PENALTY, Problem
 
     problem = Problem("speed", "printed", 1, 24, 0.0, {"exit_area": (0.02, 0.10), "b0": (0.15, 0.30)})
     designs = [{"exit_area": 0.05, "b0": 0.2}, {"exit_area": 0.10, "b0": 0.15}]
@@ -121,8 +121,8 @@ def test_designs_command_on_a_tiny_generalist(tmp_path):
 
 
 def test_the_committed_design_claims_follow_from_the_committed_data():
-    from evaluation.design_report import design_claims
-    from evaluation.designs import Design
+    from evaluation.designs.compute import Design
+    from evaluation.designs.page import design_claims
 
     record = json.loads((ROOT / "docs" / "design" / "designs" / "designs.json").read_text())
     designs = []

@@ -24,7 +24,7 @@ def test_the_table_feeds_info_and_the_readme():
     env.reset(seed=0)
     *_, info = env.step(np.zeros(1, np.float32))
     assert set(info) == set(INFO_KEYS)
-    assert info_keys_markdown() in (ROOT / "README.md").read_text(), "README: paste python -m swimmer_env.quantities"
+    assert info_keys_markdown() in (ROOT / "README.md").read_text(), "README: run python evaluate.py readme"
     run = run_gait(ZeroPolicy(), SwimmerParams(), [0], 32, record="all")
     assert {q.name for q in KERNEL_MEANS} <= set(run.records) and set(INFO_KEYS) <= set(run.records)
 

@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from agents.baselines import BangBangPolicy, CosinePolicy
-from evaluation.optimize import measure_gaits, optimize_fourier, sweep_bang_bang
-from evaluation.pareto import dominates_front, pareto_front
+from evaluation.optimize.compute import measure_gaits, optimize_fourier, sweep_bang_bang
+from evaluation.pareto.compute import dominates_front, pareto_front
 from swimmer_env import SwimmerParams
 
 ROOT = Path(__file__).parents[1]

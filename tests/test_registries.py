@@ -12,9 +12,9 @@ import pytest
 
 import swimmer_env
 from agents.gaits import BASELINES, DIRECT_FAMILIES, GAITS, get_gait
-from evaluation.compare import baselines
-from evaluation.energy_report import run_energy
-from evaluation.reproduce import COARSE_RATIOS, run_reproduction, terms_alone_variants
+from evaluation.compare.compute import baselines
+from evaluation.energy.compute import run_energy
+from evaluation.reproduce.compute import COARSE_RATIOS, run_reproduction, terms_alone_variants
 from evaluation.sweep import run_sweep
 from swimmer_env.design import RANDOMISABLE
 from swimmer_env.models import PhysicsModel, get_model, model_names, models, temporary_model
@@ -105,3 +105,16 @@ def test_the_parameter_table_is_the_swimmer_params_fields():
         value = getattr(SwimmerParams(), p.name)
         if p.default in ("0.2", "0.05", "0.25", "0.18", "True", "printed"):
             assert str(value) == p.default, p.name
+
+
+def test_the_env_docstring_documents_every_argument_and_parameter():
+    import inspect
+    import re
+
+    from swimmer_env.env import SizeChangingSwimmerEnv
+
+    doc = SizeChangingSwimmerEnv.__doc__
+    arguments = doc.split("## Arguments", 1)[1].split("## Version History", 1)[0]
+    documented = set(re.findall(r"^\s*\| `(\w+)`", arguments, flags=re.M))
+    signature = set(inspect.signature(SizeChangingSwimmerEnv.__init__).parameters) - {"self", "param_overrides"}
+    assert documented == signature | set(PARAM_NAMES)

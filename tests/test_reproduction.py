@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pytest
 
-from evaluation import claims as c
-from evaluation.reproduce import run_reproduction
+from evaluation import pages as c
+from evaluation.reproduce.compute import run_reproduction
 
 COMMITTED = Path(__file__).parents[1] / "docs" / "reproduction" / "reproduction.json"
 
@@ -82,7 +82,7 @@ CONSISTENT = Path(__file__).parents[1] / "docs" / "consistent"
 
 @pytest.mark.skipif(not (CONSISTENT / "targets.json").is_file(), reason="docs/consistent not generated")
 def test_committed_consistent_targets_are_what_the_results_give():
-    from evaluation.consistent_report import consistent_claims
+    from evaluation.consistent.records import consistent_claims
 
     claims, _ = consistent_claims(CONSISTENT)
     committed = json.loads((CONSISTENT / "targets.json").read_text())

@@ -177,7 +177,7 @@ def _bench_runs(config, times, reached=True):
 
 
 def test_the_time_to_solve_report_computes_its_verdicts(tmp_path):
-    from evaluation.time_to_solve_report import time_to_solve_claims, write_markdown
+    from evaluation.time_to_solve import time_to_solve_claims, write_markdown
 
     report = {
         "stop_at": 0.98,
@@ -232,7 +232,7 @@ def test_a_time_to_solve_sweep_minimizes_and_reports(tmp_path):
 
 
 def test_the_efficiency_section_says_whether_each_group_swims():
-    from evaluation.time_to_solve_report import efficiency_lines
+    from evaluation.time_to_solve import efficiency_lines
 
     compare = {
         "policies": [

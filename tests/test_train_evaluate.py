@@ -185,7 +185,7 @@ def test_compare_runs_the_baselines_on_each_runs_own_vehicle(tmp_path):
     """A run trained on another nozzle is compared with baselines on that nozzle; runs on two vehicles
     get a table each."""
     from agents.baselines import CosinePolicy
-    from evaluation.compare import run_compare
+    from evaluation.compare.compute import run_compare
     from swimmer_env import SwimmerParams
     from swimmer_env.metrics import measure
 

@@ -6,12 +6,11 @@ import sys
 from typing import Any
 
 from agents.optima import best_direct_speed
+from evaluation.designs.compute import _space, grid_designs, group_runs, measure_designs, other_designs
+from evaluation.designs.page import write_report
+from evaluation.pages import TARGET_WORDS
 from swimmer_env.params import SwimmerParams
 from swimmer_env.vehicle import Vehicle
-
-from .claims import TARGET_WORDS
-from .design_report import write_report
-from .designs import _space, grid_designs, group_runs, measure_designs, other_designs
 
 
 def _generalist(groups, requested: str | None) -> str:

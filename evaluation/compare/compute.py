@@ -19,12 +19,11 @@ import numpy as np
 from agents.baselines import CosinePolicy
 from agents.gaits import GAITS
 from agents.runs import load_run
+from evaluation.compare.page import plot_compare
 from swimmer_env.metrics import SteadyMetrics
 from swimmer_env.params import SwimmerParams
 from swimmer_env.runner import Run
 from swimmer_env.vehicle import EPISODE_PERIODS, Vehicle
-
-from .compare_plots import plot_compare
 
 SWEEP_RATIOS = tuple(np.round(np.arange(0.5, 2.0001, 0.1), 2))
 METRIC_LABELS = OrderedDict(

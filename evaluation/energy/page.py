@@ -6,8 +6,8 @@ from __future__ import annotations
 import itertools
 from typing import Any
 
-from .claims import Claim
-from .reproduce_report import claims_side_by_side
+from evaluation.pages import Claim
+from evaluation.reproduce.page import claims_side_by_side
 
 KEY_CLAIMS = (
     "escape_peak_hull_on",

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import yaml
 
-from .plotting import plt, save
+from evaluation.plots import plt, save
 
 
 def _objective_label(study) -> str:

@@ -8,10 +8,9 @@ from typing import Any
 
 import numpy as np
 
+from evaluation.pages import Claim
+from evaluation.plots import plt, save
 from swimmer_env.models import model_names
-
-from .claims import Claim
-from .plotting import plt, save
 
 ESCAPE_ROWS = [
     ("peak_speed", "peak speed u"),

@@ -1,5 +1,5 @@
 """The report of ``evaluate.py designs``: JSON, Markdown tables, heatmaps and the generalist's targets as
-computed claims (``evaluation.claims``)."""
+computed claims (``evaluation.pages``)."""
 
 from __future__ import annotations
 
@@ -10,9 +10,10 @@ from typing import Any
 
 import numpy as np
 
-from .claims import Claim, above, cell, targets_table
-from .designs import Design, summary
-from .plotting import plt, save
+from agents.gaits import GAITS
+from evaluation.designs.compute import Design, summary
+from evaluation.pages import Claim, above, cell, targets_table
+from evaluation.plots import plt, save
 
 MEAN_TARGET, WORST_TARGET, OFF_GRID_TOLERANCE = 0.95, 0.90, 0.01
 
@@ -99,7 +100,7 @@ def _design_table(designs: list[Design], groups: list[str]) -> list[str]:
         r = d.results
         runs = " | ".join(f"{cell(r['runs'][g]['mean'])} ({cell(r['runs'][g]['over_optimum'])})" for g in groups)
         lines.append(
-            f"| {d.kind} | {d.label} | {cell(r['optimum'])} ({r['optimum_family']}) | {cell(r['cosine'])} | "
+            f"| {d.kind} | {d.label} | {cell(r['optimum'])} ({GAITS[r['optimum_family']].label}) | {cell(r['cosine'])} | "
             f"{cell(r['bang_bang'])} | {runs} |"
         )
     return lines

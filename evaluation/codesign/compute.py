@@ -27,12 +27,11 @@ from typing import Any
 import numpy as np
 
 from agents.baselines import FourierGait
+from evaluation.optimize.compute import COEFFICIENT_BOUND, RATIO_BOUNDS
 from swimmer_env.core import DEFAULT_STEPS_PER_PERIOD
 from swimmer_env.metrics import measure
 from swimmer_env.parameters import DESIGN_BOUNDS as DESIGN_SPACE
 from swimmer_env.params import SwimmerParams
-
-from .optimize import COEFFICIENT_BOUND, RATIO_BOUNDS
 
 OBJECTIVES = {"speed": "maximize", "cot": "minimize"}
 PENALTY = {"speed": -1.0, "cot": 1.0}  # worse than any swimming gait

@@ -10,12 +10,11 @@ from typing import Any
 
 from agents.baselines import CosinePolicy
 from agents.optima import best_direct_speed
+from evaluation.codesign.compute import DESIGN_BOUNDS, Problem, best_result, open_study, run_rounds
 from swimmer_env.core import DEFAULT_STEPS_PER_PERIOD
 from swimmer_env.metrics import measure
 from swimmer_env.params import SwimmerParams
 from swimmer_env.vehicle import Vehicle
-
-from .codesign import DESIGN_BOUNDS, Problem, best_result, open_study, run_rounds
 
 
 def _floor(model: str, periods: int) -> float:
@@ -90,7 +89,7 @@ def run_codesign_command(args) -> int:
     if args.trials < 1 or args.popsize < 2 or args.harmonics < 1:
         print("error: --trials >= 1, --popsize >= 2 and --harmonics >= 1 are required", file=sys.stderr)
         return 2
-    from agents.study import make_storage
+    from agents.study import make_storage  # Optuna and its storage drivers (the train extra)
 
     floor = args.speed_floor if args.speed_floor is not None else _floor(args.model, args.periods)
     name = args.study or f"codesign-{args.model}-{args.objective}"

@@ -1,10 +1,11 @@
-"""``evaluate.py pareto``: the front of speed against cost of transport (faster and cheaper per
-distance is better), with eta beside each point, for the cosine family, the phased bang-bang family,
-the direct optimizer's weighted objective over a range of weights, and trained agents."""
+"""``evaluate.py pareto``, compute: the gait families of the front of speed against cost of transport
+(faster and cheaper per distance is better), with eta beside each point: the cosine family, the phased
+bang-bang family, the direct optimizer's weighted objective over a range of weights, and trained agents.
+Each family is one entry of ``FAMILIES`` (its key names it in pareto.json; its label is for display)."""
 
 from __future__ import annotations
 
-import json
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -12,12 +13,36 @@ import numpy as np
 
 from agents.baselines import CosinePolicy
 from agents.runs import load_run
+from evaluation.optimize.compute import measure_gaits, optimize_fourier, sweep_bang_bang
 from swimmer_env.core import DEFAULT_EPISODE_PERIODS
 from swimmer_env.params import SwimmerParams
 from swimmer_env.vehicle import Vehicle
 
-from .optimize import measure_gaits, optimize_fourier, sweep_bang_bang
-from .plotting import plt, save
+
+@dataclass(frozen=True)
+class Family:
+    key: str  # pareto.json's key
+    label: str  # tables and plots
+    marker: str
+    color: str
+    direct: bool  # an open-loop gait family the direct optimum is taken over
+
+
+FAMILIES: dict[str, Family] = {
+    f.key: f
+    for f in (
+        Family("cosine", "cosine", "o", "C0", False),
+        Family("phased_bangbang", "bang-bang (phased)", "s", "C2", True),
+        Family("weighted_fourier", "direct optimizer", "D", "C3", True),
+        Family("learned_ppo", "learned (PPO)", "^", "C1", False),
+        Family("learned_sac", "learned (SAC)", "v", "C4", False),
+    )
+}
+LEARNED = ("learned_ppo", "learned_sac")
+
+
+def family_label(key: str) -> str:
+    return FAMILIES[key].label if key in FAMILIES else key
 
 
 def pareto_front(speed: np.ndarray, cost: np.ndarray) -> np.ndarray:
@@ -135,13 +160,13 @@ def learned_family(
     run_dirs: list[Path], episodes: int = 3, periods: int = DEFAULT_EPISODE_PERIODS
 ) -> dict[str, list[dict[str, Any]]]:
     """Each run's steady metrics on its own vehicle (the mean over ``episodes`` seeds), grouped in one
-    family per algorithm: ``learned (PPO)``, ``learned (SAC)``."""
+    family per algorithm: ``learned_ppo``, ``learned_sac``."""
     families: dict[str, list[dict[str, Any]]] = {}
     for path in run_dirs:
         run = load_run(path)
         vehicle = Vehicle.from_env_kwargs(run.env_kwargs, periods)
         metrics, _ = vehicle.measure(run, list(range(1000, 1000 + episodes)), "window")
-        families.setdefault(f"learned ({run.config.algo.upper()})", []).append(
+        families.setdefault(f"learned_{run.config.algo}", []).append(
             {
                 "run": str(path),
                 "reward": run.config.env.reward,
@@ -152,60 +177,3 @@ def learned_family(
             }
         )
     return families
-
-
-MARKERS = {
-    "cosine": ("o", "C0"),
-    "bang-bang (phased)": ("s", "C2"),
-    "direct optimizer": ("D", "C3"),
-    "learned (PPO)": ("^", "C1"),
-    "learned (SAC)": ("v", "C4"),
-}
-
-
-def run_pareto(out: Path, families: dict[str, list[dict[str, Any]]]) -> dict[str, Any]:
-    out.mkdir(parents=True, exist_ok=True)
-    fronts = {}
-    fig, ax = plt.subplots(figsize=(8.5, 5.5))
-    for name, rows in families.items():
-        if not rows:
-            continue
-        speed = np.array([r["mean_speed"] for r in rows])
-        cost = np.array([r["cost_of_transport"] for r in rows])
-        marker, color = MARKERS.get(name, ("x", "k"))
-        front = pareto_front(speed, cost)
-        fronts[name] = [rows[i] for i in front]
-        ax.scatter(
-            cost,
-            speed,
-            marker=marker,
-            color=color,
-            alpha=0.25 if len(rows) > 30 else 0.8,
-            s=14 if len(rows) > 30 else 36,
-            label=f"{name} ({len(rows)} gaits)",
-        )
-        ax.plot(cost[front], speed[front], "-", color=color, lw=1.8, label=f"{name}: non-dominated front")
-    ax.set(
-        xlabel="cost of transport: mean (psi bdot)^+ / mean u  [positive input energy per body length]",
-        ylabel="mean speed u [L omega_n]",
-        title="Speed against cost of transport (up and left is better)",
-    )
-    ax.legend(fontsize=8, loc="lower right")
-    save(fig, out / "pareto.png")
-    report = {"families": families, "fronts": fronts}
-    (out / "pareto.json").write_text(json.dumps(report, indent=2, default=lambda v: None))
-    lines = ["| family | mean u | COT | eta | gait |", "|---|---|---|---|---|"]
-    for name, rows in fronts.items():
-        for r in rows:
-            gait = ", ".join(
-                f"{k}={v:.3g}"
-                for k, v in r.items()
-                if k in ("amplitude", "frequency_ratio", "phase", "centre", "energy_cost_weight", "energy_cost_weight")
-                and v is not None
-            )
-            gait = gait or r.get("run", "")
-            lines.append(
-                f"| {name} | {r['mean_speed']:.4g} | {r['cost_of_transport']:.4g} | {r['efficiency_eta']:.4g} | {gait} |"
-            )
-    (out / "pareto.md").write_text("\n".join(lines) + "\n")
-    return report

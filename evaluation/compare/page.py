@@ -8,9 +8,8 @@ from typing import Any
 
 import numpy as np
 
+from evaluation.plots import plt, save
 from swimmer_env.params import SwimmerParams
-
-from .plotting import plt, save
 
 
 def _colors() -> list[str]:

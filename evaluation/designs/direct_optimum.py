@@ -18,11 +18,10 @@ import numpy as np
 from scipy.stats import qmc
 
 from agents.baselines import BangBangPolicy, FourierGait
+from evaluation.optimize.compute import COEFFICIENT_BOUND, RATIO_BOUNDS
 from swimmer_env.core import DEFAULT_STEPS_PER_PERIOD
 from swimmer_env.metrics import measure
 from swimmer_env.params import SwimmerParams
-
-from .optimize import COEFFICIENT_BOUND, RATIO_BOUNDS
 
 MUTATION, CROSSOVER = 0.7, 0.9
 

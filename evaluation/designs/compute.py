@@ -4,7 +4,7 @@ The grid spans the first design-randomised run's ranges of exit_area x b0 (``poi
 point outside the model's range of validity is reported as invalid and left out), plus ``off_grid``
 vehicles drawn inside the ranges and, for robustness, the paper's vehicle with its stiffness and its drag
 coefficient 20 % off nominal (fields no policy here observes). For every vehicle, in one batch each:
-the direct optimum (``evaluation.design_optimum``: the better of the phased bang-bang grid and the
+the direct optimum (``evaluation.designs.direct_optimum``: the better of the phased bang-bang grid and the
 batched Fourier search), the cosine at omega_n, bang-bang, and every run's deterministic policy over its
 evaluation seeds.
 """
@@ -21,11 +21,10 @@ import numpy as np
 
 from agents.baselines import BangBangPolicy, CosinePolicy
 from agents.runs import load_run
+from evaluation.compare.compute import _group_name
+from evaluation.designs.direct_optimum import bang_bang_grid, fourier_optimum, speeds
 from swimmer_env.design import DesignSpace
 from swimmer_env.params import PARAM_NAMES, SwimmerParams
-
-from .compare import _group_name
-from .design_optimum import bang_bang_grid, fourier_optimum, speeds
 
 ROBUSTNESS = (("stiffness", 0.8), ("stiffness", 1.2), ("drag_coefficient", 0.8), ("drag_coefficient", 1.2))
 
@@ -103,7 +102,7 @@ def measure_designs(
         optimum = float(np.nanmax([bang_bang[i], fourier.speed[i]]))
         design.results = {
             "optimum": optimum,
-            "optimum_family": "fourier" if fourier.speed[i] >= bang_bang[i] else "bang-bang (phased)",
+            "optimum_family": "fourier" if fourier.speed[i] >= bang_bang[i] else "phased_bangbang",
             "bang_bang_phased": {"speed": float(bang_bang[i]), "phase": float(phase[i]), "centre": float(centre[i])},
             "fourier": {"speed": float(fourier.speed[i]), "x": fourier.best[i].tolist()},
             "cosine": float(cosine[i]),

@@ -12,15 +12,14 @@ from typing import Any
 import numpy as np
 
 from agents.baselines import CosinePolicy
+from evaluation.energy.page import page
+from evaluation.plots import plt, save
+from evaluation.reproduce.compute import DEFAULT_RATIOS, PULSED_PERIODS, reproduce_model
 from swimmer_env.core import DEFAULT_STEPS_PER_PERIOD
 from swimmer_env.dynamics import volume_rate
 from swimmer_env.models import models
 from swimmer_env.params import SwimmerParams
 from swimmer_env.runner import Run, run_gait
-
-from .energy_page import page
-from .plotting import plt, save
-from .reproduce import DEFAULT_RATIOS, PULSED_PERIODS, reproduce_model
 
 CHANNELS = ("power_in", "power_drag", "power_friction", "power_jet", "power_refill", "power_inflow")
 FINE = 256  # samples per natural period for the per-term decomposition

@@ -1,7 +1,7 @@
 """``evaluate.py consistent``: docs/consistent.md, the learned and resonant gaits under the energy-
 consistent model, assembled from what ``compare``, ``optimize`` and ``pareto`` wrote (under
 ``docs/consistent/``) beside the printed model's results. Every target is a claim record with a
-computed verdict (``evaluation.claims``)."""
+computed verdict (``evaluation.pages``)."""
 
 from __future__ import annotations
 
@@ -11,7 +11,8 @@ import math
 from pathlib import Path
 from typing import Any
 
-from .claims import Claim, above, below, largest_at
+from evaluation.pages import Claim, above, below, largest_at
+from evaluation.pareto.compute import family_label
 
 MIN_SPEED_FRACTION = 0.5  # efficiency agents must keep at least half the cosine's speed
 DIRECT_FRACTION = 0.98  # the best learned speed agent against the best direct speed
@@ -122,7 +123,8 @@ def _efficiency_targets(compare: dict[str, Any]) -> list[Claim]:
 def _eta_claims(compare: dict[str, Any], pareto: dict[str, Any]) -> tuple[list[Claim], dict[str, Any]]:
     points = [(p["efficiency_eta"], p["name"]) for p in compare["policies"] if _finite(p["efficiency_eta"])]
     for family, rows in pareto["families"].items():
-        points += [(r["efficiency_eta"], f"{family}: {_gait(r)}") for r in rows if _finite(r["efficiency_eta"])]
+        label = family_label(family)
+        points += [(r["efficiency_eta"], f"{label}: {_gait(r)}") for r in rows if _finite(r["efficiency_eta"])]
     eta, where = max(points)
     claim = below(
         "eta_bound",

@@ -1,5 +1,5 @@
 """docs/time_to_solve.md from what ``benchmarks/time_to_solve.py`` measured: the table, the targets of
-the fast configs as computed claims (``evaluation.claims``) and the profile.
+the fast configs as computed claims (``evaluation.pages``) and the profile.
 
     python evaluate.py pages time_to_solve   (from docs/time_to_solve/: time_to_solve.json and the compare records)
 """
@@ -11,10 +11,9 @@ from pathlib import Path
 from typing import Any
 
 from agents.optima import best_direct_speed
+from evaluation.pages import Claim, above, below, targets_table
 from swimmer_env.params import SwimmerParams
 from swimmer_env.vehicle import Vehicle
-
-from .claims import Claim, above, below, targets_table
 
 # the targets of the fast configs: (config, its slow counterpart, the least ratio of medians)
 RATIO_TARGETS = (

@@ -1,7 +1,7 @@
 """Reproduction of the paper's results with the continuous psi(t) of its eq. 16 (no control-rate hold),
 through the batched runner and the one metrics function: the escape manoeuvre (Fig. 3) with and
 without the hull, and the pulsed-swimming sweep (Fig. 4). Each claim is a record with a computed
-verdict (``evaluation.claims``)."""
+verdict (``evaluation.pages``)."""
 
 from __future__ import annotations
 
@@ -13,15 +13,14 @@ from typing import Any
 import numpy as np
 
 from agents.baselines import CosinePolicy, ZeroPolicy
+from evaluation.reproduce.page import markdown, plot_escape, plot_pulsed
+from evaluation.reproduce.records import paper_claims
 from swimmer_env import integrate as kernel
 from swimmer_env.metrics import steady_metrics
 from swimmer_env.models import ENERGY_TERMS, PRINTED, models
 from swimmer_env.params import SwimmerParams
 from swimmer_env.reference import emptying_time
 from swimmer_env.runner import Run, run_gait
-
-from .reproduce_claims import paper_claims
-from .reproduce_report import markdown, plot_escape, plot_pulsed
 
 ESCAPE_SECONDS = (
     8.0 / PRINTED.natural_frequency_rad_s

@@ -1,0 +1,66 @@
+"""``evaluate.py readme``: the README's generated sections, each between ``<!-- generated: NAME -->`` and
+``<!-- end: NAME -->``, made from the registries (the env ids from the physics models, the vehicle
+parameters from their table, the ``info`` keys from the table of step quantities). A test fails when the
+README's copy is stale."""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable
+from pathlib import Path
+
+from agents.gaits import GAITS
+from swimmer_env.models import models
+from swimmer_env.parameters import markdown_rows
+from swimmer_env.quantities import info_keys_markdown
+
+README = Path(__file__).resolve().parent.parent / "README.md"
+
+
+def env_ids_table() -> str:
+    rows = ["| id | model | what it is | energy-cost weight | episode | sub-steps |", "|---|---|---|---|---|---|"]
+    for m in models():
+        if m.env_id is not None:
+            episode = f"{m.max_episode_steps} steps ({m.episode_periods} periods)"
+            weight = f"{m.energy_cost_weight:g}"
+            rows.append(f"| `{m.env_id}` | `{m.name}` | {m.description} | {weight} | {episode} | {m.substeps} |")
+    return "\n".join(rows)
+
+
+def gaits_table() -> str:
+    rows = ["| gait | label | class | parameters | what it is |", "|---|---|---|---|---|"]
+    for g in GAITS.values():
+        parameters = ", ".join(f"`{p}`" for p in g.parameters) or "-"
+        rows.append(f"| `{g.name}` | {g.label} | `{g.cls.__name__}` | {parameters} | {g.description} |")
+    return "\n".join(rows)
+
+
+SECTIONS: dict[str, Callable[[], str]] = {
+    "env-ids": env_ids_table,
+    "parameters": lambda: "\n".join(markdown_rows()),
+    "info-keys": info_keys_markdown,
+    "gaits": gaits_table,
+}
+
+
+def _pattern(name: str) -> re.Pattern:
+    return re.compile(rf"(<!-- generated: {name} -->\n)(?:.*?\n)?(<!-- end: {name} -->)", re.S)
+
+
+def regenerated(text: str) -> str:
+    """``text`` with every generated section made anew; KeyError naming a section the text lacks."""
+    for name, make in SECTIONS.items():
+        pattern = _pattern(name)
+        if not pattern.search(text):
+            raise KeyError(f"README has no generated section {name!r}")
+        body = make()
+        text = pattern.sub(lambda m, body=body: m.group(1) + body + "\n" + m.group(2), text)
+    return text
+
+
+def write_readme(path: Path = README) -> bool:
+    """Rewrite the generated sections in place; True when anything changed."""
+    text = path.read_text()
+    new = regenerated(text)
+    path.write_text(new)
+    return new != text

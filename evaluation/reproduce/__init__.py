@@ -1,0 +1,1 @@
+"""``evaluate.py reproduce``: the paper's escape manoeuvre and pulsed-swimming sweep under every registered model (compute), the paper's claims as records with computed verdicts (records), the page and figures (page)."""

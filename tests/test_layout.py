@@ -1,0 +1,113 @@
+"""The repository's structure, as the README states it: every module listed once, the imports one way
+(swimmer_env <- agents <- evaluation <- the CLIs), no two modules importing each other, no library module
+reading sys.argv or running as a script, project imports at the top of library modules (except those that
+say which optional dependency they guard)."""
+
+from __future__ import annotations
+
+import ast
+import re
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+PACKAGES = ("swimmer_env", "agents", "evaluation")
+LAYER = {"swimmer_env": 0, "agents": 1, "evaluation": 2}
+
+
+def _modules() -> dict[str, Path]:
+    out = {}
+    for package in PACKAGES:
+        for path in sorted((ROOT / package).rglob("*.py")):
+            parts = path.relative_to(ROOT).with_suffix("").parts
+            name = ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+            out[name] = path
+    return out
+
+
+def _imports(name: str, path: Path) -> list[tuple[str, int, bool]]:
+    """(imported project module, line, inside a function) of one module."""
+    tree = ast.parse(path.read_text())
+    package = name if path.name == "__init__.py" else name.rsplit(".", 1)[0]
+    inside = {
+        id(n) for f in ast.walk(tree) if isinstance(f, ast.FunctionDef | ast.AsyncFunctionDef) for n in ast.walk(f)
+    }
+    found = []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            if node.level:
+                parts = package.split(".")[: len(package.split(".")) - node.level + 1]
+                base = ".".join([*parts, base] if base else parts)
+            targets = [base] if node.module else [f"{base}.{a.name}" for a in node.names]
+        elif isinstance(node, ast.Import):
+            targets = [a.name for a in node.names]
+        else:
+            continue
+        for target in targets:
+            if target.split(".")[0] in PACKAGES:
+                found.append((target, node.lineno, id(node) in inside))
+    return found
+
+
+def _resolve(target: str, modules: dict[str, Path]) -> str:
+    while target not in modules and "." in target:
+        target = target.rsplit(".", 1)[0]
+    return target
+
+
+def test_the_readme_layout_lists_every_module_once():
+    text = (ROOT / "README.md").read_text()
+    block = text.split("## Repository layout", 1)[1].split("```", 2)[1]
+    listed = re.findall(r"^(\S+)", block, flags=re.M)
+    for entry in listed:
+        for item in entry.split():
+            assert (ROOT / item).exists(), f"README layout lists {item}, which does not exist"
+    expected = set()
+    for package in PACKAGES:
+        for path in (ROOT / package).iterdir():
+            if path.is_dir() and (path / "__init__.py").exists():
+                expected.add(f"{package}/{path.name}/")
+            elif path.suffix == ".py" and path.name != "__init__.py":
+                expected.add(f"{package}/{path.name}")
+    assert expected - set(listed) == set(), "modules missing from the README's layout"
+
+
+def test_imports_go_one_way_and_no_two_modules_import_each_other():
+    modules = _modules()
+    graph: dict[str, set[str]] = {name: set() for name in modules}
+    for name, path in modules.items():
+        for target, line, _ in _imports(name, path):
+            target = _resolve(target, modules)
+            assert LAYER[target.split(".")[0]] <= LAYER[name.split(".")[0]], f"{path}:{line} imports {target}"
+            if target != name and not name.startswith(target + "."):
+                graph[name].add(target)
+    for name, targets in graph.items():  # no cycle through any chain of imports
+        seen, stack = set(), list(targets)
+        while stack:
+            current = stack.pop()
+            assert current != name, f"{name} imports itself through {sorted(targets)}"
+            if current not in seen:
+                seen.add(current)
+                stack.extend(graph.get(current, ()))
+
+
+def test_library_modules_import_at_the_top_and_never_read_argv():
+    for name, path in _modules().items():
+        source = path.read_text()
+        assert "sys.argv" not in source, f"{path} reads sys.argv"
+        assert '__name__ == "__main__"' not in source, f"{path} runs as a script"
+        lines = source.splitlines()
+        for _target, line, inside in _imports(name, path):
+            if inside:
+                assert "#" in lines[line - 1], (
+                    f"{path}:{line}: a project import inside a function must say what it guards"
+                )
+
+
+def test_the_readme_generated_sections_are_current():
+    """The env ids, vehicle parameters, gaits and info keys tables are what `python evaluate.py readme`
+    makes of the registries."""
+    from evaluation.readme import regenerated
+
+    text = (ROOT / "README.md").read_text()
+    assert regenerated(text) == text, "README: run python evaluate.py readme"
