@@ -9,7 +9,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, fields
 
-from .models import ENERGY_TERMS, get_model, model_names
+from .models import ENERGY_TERMS, TERM_NAMES, get_model, model_names
+from .parameters import BY_NAME
 
 # Upper bound of the minor semi-axis: at b = 1 the prolate body has become a sphere (B = L). The model
 # assumes a slender prolate ellipsoid (1D internal flow, inscribed-sphere added mass), so it is not
@@ -43,13 +44,9 @@ def _check(name: str, value: object, ok: bool, allowed: str) -> None:
         raise ValueError(f"SwimmerParams.{name}={value!r} is invalid: allowed {allowed}")
 
 
-def _finite_positive(name: str, value: object) -> None:
-    _check(
-        name,
-        value,
-        isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value) and value > 0,
-        "a finite number > 0",
-    )
+def _check_field(name: str, value: object) -> None:
+    """The check of the field's kind in the parameter table (its error says what is allowed)."""
+    BY_NAME[name].check(value)
 
 
 @dataclass(frozen=True)
@@ -82,9 +79,9 @@ class SwimmerParams:
     refill_momentum: float | None = None  # None: as the model; kappa in [0, 1], refill water brought to speed
 
     def __post_init__(self) -> None:
-        _finite_positive("b0", self.b0)
+        _check_field("b0", self.b0)
         _check("b0", self.b0, self.b0 < MAX_MINOR_AXIS, f"b0 < {MAX_MINOR_AXIS} (a slender prolate body)")
-        _finite_positive("exit_area", self.exit_area)
+        _check_field("exit_area", self.exit_area)
         resting_section = math.pi * self.b0**2
         _check(
             "exit_area",
@@ -101,24 +98,18 @@ class SwimmerParams:
                 f"x_e = {self.exit_location:.3f} is so far from the tip that eq. 12 gives m_b = {inertia:.3g} <= 0 "
                 f"(its x_e ~ 1 approximation fails); allowed: exit_area < {limit:.6g} (x_e > {MIN_EXIT_LOCATION:.3f})"
             )
-        _finite_positive("drag_coefficient", self.drag_coefficient)
-        ff = self.friction_factor
-        _check(
-            "friction_factor",
-            ff,
-            isinstance(ff, (int, float)) and not isinstance(ff, bool) and math.isfinite(ff) and ff >= 0,
-            "a finite number >= 0",
-        )
+        _check_field("drag_coefficient", self.drag_coefficient)
+        _check_field("friction_factor", self.friction_factor)
         if self.stiffness is None:
             object.__setattr__(self, "stiffness", self.deformation_inertia)
-        _finite_positive("stiffness", self.stiffness)
+        _check_field("stiffness", self.stiffness)
         if self.psi_max is None:
             object.__setattr__(self, "psi_max", PSI_MAX_PER_STIFFNESS * self.stiffness)
-        _finite_positive("psi_max", self.psi_max)
-        _check("hull", self.hull, isinstance(self.hull, bool), "True or False")
-        _finite_positive("body_length", self.body_length)
+        _check_field("psi_max", self.psi_max)
+        _check_field("hull", self.hull)
+        _check_field("body_length", self.body_length)
         self._resolve_model()
-        _finite_positive("natural_frequency_rad_s", self.natural_frequency_rad_s)
+        _check_field("natural_frequency_rad_s", self.natural_frequency_rad_s)
         for f in fields(self):
             value = getattr(self, f.name)
             if isinstance(value, int) and not isinstance(value, bool):
@@ -131,20 +122,8 @@ class SwimmerParams:
         for term, value in model.term_values.items():
             if getattr(self, term) is None:
                 object.__setattr__(self, term, value)
-        for name in ("jet_back_pressure", "added_mass_suction"):
-            _check(
-                name, getattr(self, name), isinstance(getattr(self, name), bool), "True, False or None (the model's)"
-            )
-        kappa = self.refill_momentum
-        ok = (
-            isinstance(kappa, (int, float)) and not isinstance(kappa, bool) and math.isfinite(kappa) and 0 <= kappa <= 1
-        )
-        _check(
-            "refill_momentum",
-            kappa,
-            ok,
-            "a number in [0, 1] (kappa: the fraction of refill water brought to speed) or None",
-        )
+        for name in TERM_NAMES:
+            _check_field(name, getattr(self, name))
         if self.natural_frequency_rad_s is None:
             object.__setattr__(self, "natural_frequency_rad_s", model.natural_frequency_rad_s)
 
