@@ -126,7 +126,7 @@ def compare(args: argparse.Namespace) -> int:
     if args.episodes < 1:
         return _error("--episodes must be >= 1")
     try:
-        return run_compare(args.runs, args.episodes, args.out, args.seed, args.model, args.periods)
+        return run_compare(args.runs, args.episodes, args.out, args.seed, args.model_file, args.periods)
     except (ValueError, FileNotFoundError) as error:
         return _error(str(error))
 
@@ -158,7 +158,7 @@ def _parser() -> argparse.ArgumentParser:
     cmp_.add_argument("--episodes", type=int, default=5, help="episodes (seeds) per policy")
     cmp_.add_argument("--out", type=Path, default=Path("runs/compare"))
     cmp_.add_argument("--seed", type=int, default=1000, help="first evaluation seed")
-    cmp_.add_argument("--model", default="model.zip", help="model file inside each run directory")
+    cmp_.add_argument("--model-file", default="model.zip", help="the SB3 model file inside each run directory")
     _periods_argument(cmp_)
     cmp_.set_defaults(handler=compare)
 
@@ -274,7 +274,7 @@ def _design_parsers(sub) -> None:
     des.add_argument("--size", type=int, default=24, help="differential-evolution population per design")
     des.add_argument("--generations", type=int, default=40)
     des.add_argument("--generalist", help="the group judged against the targets (default: the first observing one)")
-    des.add_argument("--model", default="model.zip", help="model file inside each run directory")
+    des.add_argument("--model-file", default="model.zip", help="the SB3 model file inside each run directory")
     des.add_argument("--out", type=Path, default=Path("runs/designs"))
     _periods_argument(des)
     des.set_defaults(handler=designs)

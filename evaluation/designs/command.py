@@ -43,7 +43,7 @@ def run_designs_command(args) -> int:
             print(f"error: --{name} must be >= {2 if name == 'points' else 1}", file=sys.stderr)
             return 2
     try:
-        groups = group_runs(args.runs, args.model)
+        groups = group_runs(args.runs, args.model_file)
         space = _space([r for runs in groups.values() for r in runs])
         generalist = _generalist(groups, args.generalist)
     except (ValueError, FileNotFoundError) as error:
