@@ -69,7 +69,9 @@ class SwimmerBatch:
         num_swimmers: int,
         control_interval: float,
         substeps: int,
+        level: int = kernel.LEVEL_AUDIT,
     ) -> None:
+        """``level``: what the kernel integrates (an index of ``quantities.INFO_LEVELS``)."""
         if not (isinstance(num_swimmers, (int, np.integer)) and num_swimmers >= 1):
             raise ValueError(f"num_swimmers must be an integer >= 1, got {num_swimmers!r}")
         if not (np.isfinite(control_interval) and control_interval > 0):
@@ -81,6 +83,7 @@ class SwimmerBatch:
         self.params = _as_param_list(params, n)
         self.control_interval = float(control_interval)
         self.substeps = int(substeps)
+        self.level = int(level)
         self.params_table = np.stack([kernel.params_row(p) for p in self.params])
         self.psi_max = np.array([p.psi_max for p in self.params])
         self.b0 = self.params_table[:, kernel.P_B0].copy()
@@ -187,6 +190,7 @@ class SwimmerBatch:
             self._hull_contact,
             self.status,
             active,
+            self.level,
         )
         return StepQuantities(self._means, self._hull_contact, self.status)
 

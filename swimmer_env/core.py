@@ -15,7 +15,7 @@ from .batch import DEFAULT_RESET_NOISE, START_STATES, StepQuantities, SwimmerBat
 from .design import DesignSpace
 from .models import BASE_SUBSTEPS, DEFAULT_STEPS_PER_PERIOD, PRINTED, TERM_NAMES, get_model, substeps_for
 from .params import PARAM_NAMES, SwimmerParams
-from .quantities import INFO_QUANTITIES, MEAN_COLUMN, StepQuantity
+from .quantities import DEFAULT_INFO_LEVEL, INFO_LEVELS, MEAN_COLUMN, StepQuantity, info_level_index, info_quantities
 
 REWARDS = ("speed", "efficiency")
 # Weight of the mean positive input power in the efficiency reward: 0.5 / COT of the resonant gait
@@ -142,12 +142,25 @@ def parse_reset_options(options: dict[str, Any] | None) -> tuple[str, float, dic
     return start, options.get("noise", DEFAULT_RESET_NOISE), options.get("params", {})
 
 
-def reset_info() -> dict[str, Any]:
+class InfoLayout:
+    """What one info level puts in ``info``, worked out once: its quantities, the kernel columns among
+    them as (key, column) pairs, the others (end values, the excitation, flags, reward terms)."""
+
+    def __init__(self, level: str) -> None:
+        self.level = level
+        self.index = info_level_index(level)
+        self.quantities = info_quantities(level)
+        self.means = tuple((q.name, MEAN_COLUMN[q.name]) for q in self.quantities if q.name in MEAN_COLUMN)
+        self.others = tuple(q for q in self.quantities if q.name not in MEAN_COLUMN)
+        self.reset = {q.name: False if q.source == "flag" else 0.0 for q in self.quantities if q.at_reset}
+
+
+INFO_LAYOUTS = {level: InfoLayout(level) for level in INFO_LEVELS}
+
+
+def reset_info(level: str = DEFAULT_INFO_LEVEL) -> dict[str, Any]:
     """The ``info`` returned by reset: the table's reset quantities at zero."""
-    return {q.name: False if q.source == "flag" else 0.0 for q in INFO_QUANTITIES if q.at_reset}
-
-
-_INFO_MEANS = tuple((q.name, MEAN_COLUMN[q.name]) for q in INFO_QUANTITIES if q.name in MEAN_COLUMN)
+    return dict(INFO_LAYOUTS[level].reset)
 
 
 # --- one step -----------------------------------------------------------------------------------
@@ -156,9 +169,16 @@ class StepOutput:
     (``values``), as the single env's ``info`` (``info(i)``) or as Gymnasium's dict of arrays."""
 
     def __init__(
-        self, batch: SwimmerBatch, quantities: StepQuantities, psi: np.ndarray, reward_kind: str, weight: float
+        self,
+        batch: SwimmerBatch,
+        quantities: StepQuantities,
+        psi: np.ndarray,
+        reward_kind: str,
+        weight: float,
+        layout: InfoLayout = INFO_LAYOUTS[DEFAULT_INFO_LEVEL],
     ) -> None:
         self.batch = batch
+        self.layout = layout
         self.quantities = quantities
         self.psi = psi
         self.reward_forward = quantities.means[:, MEAN_COLUMN["mean_speed"]]
@@ -168,7 +188,7 @@ class StepOutput:
         self.reward = efficiency_reward(self.reward_forward, positive, weight) if efficient else self.reward_forward
         self.terminated = quantities.status != kernel.STATUS_VALID
         # every quantity of the table that is not a kernel column, by its source
-        self._others = {q.name: self._source(q) for q in INFO_QUANTITIES if q.name not in MEAN_COLUMN}
+        self._others = {q.name: self._source(q) for q in layout.others}
 
     def _source(self, q: StepQuantity) -> np.ndarray:
         if q.source == "end":
@@ -191,7 +211,7 @@ class StepOutput:
     def info(self, i: int) -> dict[str, Any]:
         """The documented ``info`` of swimmer i (Python scalars; the single env's hot path)."""
         means = self.quantities.means[i].tolist()
-        info: dict[str, Any] = {name: means[column] for name, column in _INFO_MEANS}
+        info: dict[str, Any] = {name: means[column] for name, column in self.layout.means}
         for name, values in self._others.items():
             info[name] = values[i].item()
         if self.terminated[i]:
@@ -204,7 +224,7 @@ class StepOutput:
         infos: dict[str, Any] = {}
         everyone = np.ones(len(stepped), dtype=bool)
         any_stepped, all_stepped = bool(stepped.any()), bool(stepped.all())
-        for q in INFO_QUANTITIES:
+        for q in self.layout.quantities:
             if not (q.at_reset or any_stepped):
                 continue
             values = self.values(q)
@@ -235,10 +255,14 @@ class SwimmerCore:
         control_interval: float | None = None,
         design_ranges: dict[str, Any] | None = None,
         observe_design: bool = False,
+        info_level: str = DEFAULT_INFO_LEVEL,
         **param_overrides: Any,
     ) -> None:
         """``control_interval`` (for analyses, not the env) replaces 2 pi / omega_n / steps_per_period;
-        ``design_ranges`` and ``observe_design``: ``swimmer_env.design``."""
+        ``design_ranges`` and ``observe_design``: ``swimmer_env.design``; ``info_level``: what the kernel
+        integrates and ``info`` gives (``quantities.INFO_LEVELS``)."""
+        info_level_index(info_level)  # a one-line error for an unknown level
+        self.info_layout = INFO_LAYOUTS[info_level]
         param_list = resolve_param_list(params, param_overrides)
         if energy_cost_weight is None:
             energy_cost_weight = default_energy_cost_weight(param_list[0])
@@ -252,7 +276,13 @@ class SwimmerCore:
             self.dt = float(control_interval)
         self.steps_per_period = int(steps_per_period)
         substeps = default_substeps(param_list) if substeps is None else substeps
-        self.batch = SwimmerBatch(param_list if len(param_list) > 1 else param_list[0], num_swimmers, self.dt, substeps)
+        self.batch = SwimmerBatch(
+            param_list if len(param_list) > 1 else param_list[0],
+            num_swimmers,
+            self.dt,
+            substeps,
+            self.info_layout.index,
+        )
         self.params = self.batch.params  # one SwimmerParams per swimmer
         self.num_swimmers = self.batch.num_swimmers
         self._set_up_design(param_list, design_ranges, observe_design)
@@ -309,7 +339,7 @@ class SwimmerCore:
 
     def reset_info(self, i: int) -> dict[str, Any]:
         """The ``info`` of a reset: the table's reset quantities and, with design ranges, the vehicle."""
-        info = reset_info()
+        info = dict(self.info_layout.reset)
         if self.design.fields:
             info["design"] = self.design.values(self.params[i])
         return info
@@ -322,7 +352,8 @@ class SwimmerCore:
     def step_clipped(self, clipped: np.ndarray, skip: np.ndarray | None = None) -> StepOutput:
         """One control step with actions already checked and clipped, shape (N,)."""
         quantities = self.batch.step(clipped, skip)
-        return StepOutput(self.batch, quantities, clipped * self.batch.psi_max, self.reward, self.energy_cost_weight)
+        psi = clipped * self.batch.psi_max
+        return StepOutput(self.batch, quantities, psi, self.reward, self.energy_cost_weight, self.info_layout)
 
     def step_excitation(self, excitation: np.ndarray, skip: np.ndarray | None = None) -> StepOutput:
         """One control step under the continuous psi(t) of the (N, 4) ``excitation`` rows (offset,
@@ -330,7 +361,7 @@ class SwimmerCore:
         t = self.batch.time
         psi = excitation[:, 0] + excitation[:, 1] * np.cos(excitation[:, 2] * t + excitation[:, 3])
         quantities = self.batch.step_excitation(excitation, skip)
-        return StepOutput(self.batch, quantities, psi, self.reward, self.energy_cost_weight)
+        return StepOutput(self.batch, quantities, psi, self.reward, self.energy_cost_weight, self.info_layout)
 
     def observations(self) -> np.ndarray:
         if self.observe_design:

@@ -19,6 +19,7 @@ from .core import (
     check_actions,
 )
 from .params import SwimmerParams
+from .quantities import DEFAULT_INFO_LEVEL
 
 __all__ = [
     "DEFAULT_ENERGY_COST_WEIGHT",
@@ -83,7 +84,11 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
       cosine gait (printed: 270, COT = 1.85e-3; consistent: 71): for that gait the energy term is half the
       forward term.
 
-    Both terms are in `info` (`reward_forward`, `reward_energy`) whichever reward is used.
+    Both terms are in `info` (`reward_forward`, `reward_energy`) whichever reward is used. `info` holds
+    what `info_level` asks for and the kernel integrates only that: `"minimal"` (t, x, psi, the input,
+    positive input and towing powers, hull_contact, the reward terms), `"forces"` (the default: + the jet,
+    added-mass and drag forces) or `"audit"` (+ the energy audit: loss channels, inflow, hull losses, E,
+    the residual).
 
     ## Starting State
 
@@ -127,6 +132,7 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
     | `refill_momentum`    | `None`           | kappa in [0, 1], refill water brought to speed (None: the model's) |
     | `design_ranges`      | `None`           | randomise these fields at every reset (`swimmer_env.design`)   |
     | `observe_design`     | `False`          | append the randomised fields, scaled to [-1, 1], to the obs    |
+    | `info_level`         | `"forces"`       | what the kernel integrates and `info` holds: `"minimal"` (rewards, powers), `"forces"` (+ forces), `"audit"` (+ the energy audit) |
     | `render_mode`        | `None`           | `"rgb_array"`                                                  |
 
     ## Version History
@@ -153,6 +159,7 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
         params: SwimmerParams | None = None,
         design_ranges: dict[str, Any] | None = None,
         observe_design: bool = False,
+        info_level: str = DEFAULT_INFO_LEVEL,
         **param_overrides: Any,
     ) -> None:
         if params is not None and not isinstance(params, SwimmerParams):
@@ -166,6 +173,7 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
             params,
             design_ranges=design_ranges,
             observe_design=observe_design,
+            info_level=info_level,
             **param_overrides,
         )
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:

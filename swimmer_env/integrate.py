@@ -49,7 +49,7 @@ from .dynamics import (
     volume_rate,
 )
 from .params import SwimmerParams
-from .quantities import MEAN_COLUMN
+from .quantities import INFO_LEVELS, KERNEL_MEANS, MEAN_COLUMN
 
 # state columns
 X, U, B, BDOT = 0, 1, 2, 3
@@ -106,7 +106,23 @@ I_JET_ENERGY = M_POWER_JET - 1
 I_REFILL_ENERGY = M_POWER_REFILL - 1
 I_INFLOW_ENERGY = M_POWER_INFLOW - 1
 I_HULL_ENERGY = M_ENERGY_HULL - 1  # a sum over the hull contacts (its integrand is 0), not divided by dt
+# What each info level integrates: the integrals are ordered by level in the table of step quantities, so a
+# level's integrals are a prefix (minimal: the powers the rewards and metrics read; forces: + the forces;
+# audit: + the energy channels and the hull's losses, then E and the residual at the end).
+LEVEL_INTEGRALS = tuple(
+    sum(1 for q in KERNEL_MEANS[1:M_ELAPSED] if INFO_LEVELS.index(q.level) <= level)
+    for level in range(len(INFO_LEVELS))
+)
+assert [INFO_LEVELS.index(q.level) for q in KERNEL_MEANS[1:M_ELAPSED]] == sorted(
+    INFO_LEVELS.index(q.level) for q in KERNEL_MEANS[1:M_ELAPSED]
+), "the table's integrals must be ordered by level"
+LEVEL_MINIMAL, LEVEL_FORCES, LEVEL_AUDIT = range(3)
+# The module-level compilation below is the audit level; ``_kernels(level)`` compiles the others from the
+# same source with these three constants changed (numba freezes globals at compile time, so the unused
+# integrals and their branches are gone from the machine code).
 N_Y = 4 + N_INTEGRALS  # integrated vector: state then integrals
+FORCES = True
+AUDIT = True
 
 STATUS_VALID = 0
 STATUS_BELOW_MIN_MINOR_AXIS = 1
@@ -147,7 +163,7 @@ def params_row(params: SwimmerParams) -> np.ndarray:
     return row
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _psi(t, e):
     return excitation(t, e[E_OFFSET], e[E_AMPLITUDE], e[E_FREQUENCY], e[E_PHASE])
 
@@ -179,7 +195,7 @@ def _energy_channels(u, bdot, mdot, direction, f_drag, kappa, friction_factor, i
     return drag, friction, 0.0, 0.5 * kappa * kappa * mdot * u * u, 0.5 * mdot * moving * moving
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _rhs(t, y, out, direction, on_hull, p, e):
     """dy/dt on one smooth piece (fixed direction and contact state)."""
     u = y[U]
@@ -213,12 +229,15 @@ def _rhs(t, y, out, direction, on_hull, p, e):
     # (psi bdot)^+ with the sign of bdot taken from the piece's direction, so it is smooth in a piece
     out[4 + I_WORK_IN_POSITIVE] = power_in if psi * direction > 0.0 else 0.0
     out[4 + I_TOWING_WORK] = towing_power(u, p[P_B0], p[P_DRAG_COEFFICIENT])
-    out[4 + I_JET_IMPULSE] = jet
-    out[4 + I_ADDED_MASS_IMPULSE] = f_added_mass
-    out[4 + I_DRAG_IMPULSE] = f_drag
-    channels = _energy_channels(u, bdot, mdot, direction, f_drag, kappa, p[P_FRICTION_FACTOR], p[P_INVERSE_EXIT_AREA])
-    out[4 + I_DRAG_WORK], out[4 + I_FRICTION_WORK], out[4 + I_JET_ENERGY] = channels[0], channels[1], channels[2]
-    out[4 + I_REFILL_ENERGY], out[4 + I_INFLOW_ENERGY], out[4 + I_HULL_ENERGY] = channels[3], channels[4], 0.0
+    if FORCES:
+        out[4 + I_JET_IMPULSE] = jet
+        out[4 + I_ADDED_MASS_IMPULSE] = f_added_mass
+        out[4 + I_DRAG_IMPULSE] = f_drag
+    if AUDIT:
+        kappa_, ff, ia = kappa, p[P_FRICTION_FACTOR], p[P_INVERSE_EXIT_AREA]
+        channels = _energy_channels(u, bdot, mdot, direction, f_drag, kappa_, ff, ia)
+        out[4 + I_DRAG_WORK], out[4 + I_FRICTION_WORK], out[4 + I_JET_ENERGY] = channels[0], channels[1], channels[2]
+        out[4 + I_REFILL_ENERGY], out[4 + I_INFLOW_ENERGY], out[4 + I_HULL_ENERGY] = channels[3], channels[4], 0.0
 
 
 @njit(cache=True, error_model="numpy")
@@ -246,10 +265,11 @@ def _net_push(t, y, p, e):
 @njit(cache=True, error_model="numpy")
 def _land(y, p):
     """Put the membrane on the hull (b = b0, bdot = 0), counting the energy the inelastic contact removes."""
-    before = mechanical_energy(y, p)
+    before = mechanical_energy(y, p) if AUDIT else 0.0
     y[B] = p[P_B0]
     y[BDOT] = 0.0
-    y[4 + I_HULL_ENERGY] += before - mechanical_energy(y, p)
+    if AUDIT:
+        y[4 + I_HULL_ENERGY] += before - mechanical_energy(y, p)
 
 
 # rows of the per-swimmer work buffer (views of them are taken once per swimmer and passed down
@@ -258,7 +278,7 @@ W_OUT, W_K1, W_K2, W_K3, W_K4, W_TMP, W_DERIV, W_START, W_FULL, W_CANDIDATE = ra
 N_WORK_ROWS = 10
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _rk4(t, y, h, direction, on_hull, p, e, out, k1, k2, k3, k4, tmp):
     """One classical RK4 step of size h from (t, y) into out. The integrands never read the
     integrals, so the stages need only the state (the first 4 components); the integrals are
@@ -344,7 +364,7 @@ def _locate(kind, t, y0, h, g0, g1, direction, on_hull, p, e, out, k1, k2, k3, k
     return theta
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _check_valid(y, p):
     b = y[B]
     for i in range(4):
@@ -501,17 +521,19 @@ def _advance_impl(
                 y[j] = state[k, j]
             for j in range(4, N_Y):
                 y[j] = 0.0
-            energy_start = mechanical_energy(y, params[k])
+            energy_start = mechanical_energy(y, params[k]) if AUDIT else 0.0
             on_hull_k, t, dt, hit, st = _advance_one(
                 y, on_hull[k], time[k], duration, substeps, params[k], excitation_table[k], work
             )
             if dt > 0.0:
                 means[k, M_SPEED] = (y[X] - state[k, X]) / dt
-                for j in range(N_INTEGRALS):
+                for j in range(N_Y - 4):
                     means[k, 1 + j] = y[4 + j] / dt
-                means[k, M_ENERGY_HULL] = y[4 + I_HULL_ENERGY]
+                if AUDIT:
+                    means[k, M_ENERGY_HULL] = y[4 + I_HULL_ENERGY]
             means[k, M_ELAPSED] = dt
-            _audit(means[k], energy_start, y, params[k])
+            if AUDIT:
+                _audit(means[k], energy_start, y, params[k])
             for j in range(4):
                 state[k, j] = y[j]
             on_hull[k] = on_hull_k
@@ -520,12 +542,16 @@ def _advance_impl(
             status[k] = st
 
 
-def _named_copy(function, name: str):
-    """The same function under another name: numba's on-disk cache is keyed by the function's name, so
-    the serial and the parallel compilation of one source must not share it (the parallel one would
-    load the serial machine code)."""
+def _named_copy(function, name: str, namespace: dict | None = None):
+    """The same function under another name (and, for another info level, other globals): numba's on-disk
+    cache is keyed by the function's name, so two compilations of one source must not share it (the
+    parallel one would load the serial machine code, a lean level the audit's)."""
     copy = types.FunctionType(
-        function.__code__, function.__globals__, name, function.__defaults__, function.__closure__
+        function.__code__,
+        function.__globals__ if namespace is None else namespace,
+        name,
+        function.__defaults__,
+        function.__closure__,
     )
     copy.__qualname__ = name
     return copy
@@ -535,6 +561,41 @@ _advance_serial = njit(cache=True, error_model="numpy")(_named_copy(_advance_imp
 _advance_parallel = njit(cache=True, parallel=True, error_model="numpy")(
     _named_copy(_advance_impl, "_advance_parallel")
 )
+
+# the functions whose machine code depends on the level (they size, fill or read the integrals)
+_LEVEL_DEPENDENT = (
+    "_rhs",
+    "_land",
+    "_rk4",
+    "_event_slope",
+    "_locate",
+    "_settle_on_hull",
+    "_take_event",
+    "_advance_one",
+)
+_KERNELS: dict[int, tuple] = {LEVEL_AUDIT: (_advance_serial, _advance_parallel)}
+
+
+def _kernels(level: int) -> tuple:
+    """(serial, parallel) kernels of one info level, compiled from the same source on first use."""
+    if level not in _KERNELS:
+        namespace = dict(globals())
+        namespace.update(N_Y=4 + LEVEL_INTEGRALS[level], FORCES=level >= LEVEL_FORCES, AUDIT=level >= LEVEL_AUDIT)
+        suffix = INFO_LEVELS[level]
+        for name in _LEVEL_DEPENDENT:
+            dispatcher = globals()[name]
+            options = {k: v for k, v in dispatcher.targetoptions.items() if k in ("error_model", "inline")}
+            copy = _named_copy(dispatcher.py_func, f"{name}_{suffix}", namespace)
+            namespace[name] = njit(cache=True, **options)(copy)
+        serial = njit(cache=True, error_model="numpy")(
+            _named_copy(_advance_impl, f"_advance_serial_{suffix}", namespace)
+        )
+        parallel = njit(cache=True, parallel=True, error_model="numpy")(
+            _named_copy(_advance_impl, f"_advance_parallel_{suffix}", namespace)
+        )
+        _KERNELS[level] = (serial, parallel)
+    return _KERNELS[level]
+
 
 PARALLEL_THRESHOLD = 256
 
@@ -551,12 +612,16 @@ def advance(
     hull_contact: np.ndarray,
     status: np.ndarray,
     active: np.ndarray | None = None,
+    level: int = LEVEL_AUDIT,
 ) -> None:
     """Advance every swimmer by ``duration`` in place (see the module docstring for the arrays).
-    ``active`` (bool, N) selects the swimmers to advance; by default those whose status is valid."""
+    ``active`` (bool, N) selects the swimmers to advance; by default those whose status is valid.
+    ``level`` (an index of ``quantities.INFO_LEVELS``) is what the kernel integrates: the means of the
+    quantities above it stay 0."""
     if active is None:
         active = status == STATUS_VALID
-    kernel = _advance_parallel if state.shape[0] >= PARALLEL_THRESHOLD else _advance_serial
+    serial, parallel = _kernels(level)
+    kernel = parallel if state.shape[0] >= PARALLEL_THRESHOLD else serial
     kernel(
         state,
         on_hull,

@@ -25,6 +25,13 @@ FORCE = "rho L^4 omega_n^2"
 POWER = "rho L^5 omega_n^3"
 
 
+# What a consumer asks the kernel for, cheapest first: each level gives its quantities and every lower
+# level's. ``minimal``: what the rewards, the observations and the steady-window metrics read (the powers
+# in and to tow); ``forces``: + the jet, added-mass and drag forces (the info of v0 before the audit, the
+# envs' default); ``audit``: + the energy audit (loss channels, inflow, hull losses, E, the residual).
+INFO_LEVELS = ("minimal", "forces", "audit")
+
+
 @dataclass(frozen=True)
 class StepQuantity:
     name: str
@@ -33,6 +40,7 @@ class StepQuantity:
     meaning: str
     in_info: bool = True  # an ``info`` key (the kernel's bookkeeping columns are not)
     at_reset: bool = False  # in the reset info too (as 0 / False)
+    level: str = "minimal"  # the cheapest info level that gives it (INFO_LEVELS)
 
 
 # The kernel's output columns, in order: the mean speed, the time integrals it accumulates (divided by
@@ -43,26 +51,57 @@ KERNEL_MEANS: tuple[StepQuantity, ...] = (
     StepQuantity("power_in", "mean", POWER, "psi bdot: power put into the deformation by the excitation"),
     StepQuantity("power_in_positive", "mean", POWER, "(psi bdot)^+: positive input power (no recovery)"),
     StepQuantity("power_tow", "mean", POWER, "(1/2) C_D pi b0^2 abs(u) u^2: power to tow the resting body (eq. 17)"),
-    StepQuantity("thrust_jet", "mean", FORCE, "jet thrust tau = ((8/3) pi b bdot)^2 / a_e while deflating (eq. 6)"),
-    StepQuantity("force_added_mass", "mean", FORCE, "-2 pi b^2 bdot u: added-mass-variation force (eq. 5)"),
-    StepQuantity("force_drag", "mean", FORCE, "-(1/2) C_D pi b^2 abs(u) u: quasi-steady drag (eq. 3)"),
-    StepQuantity("power_drag", "mean", POWER, "loss to drag, (1/2) C_D pi b^2 abs(u) u^2"),
-    StepQuantity("power_friction", "mean", POWER, "loss to internal friction, (1/2) C_F abs(bdot) bdot^2"),
     StepQuantity(
-        "power_jet", "mean", POWER, "kinetic energy left in the jet, (1/2) abs(mdot) (u_j - u)^2 while deflating"
+        "thrust_jet",
+        "mean",
+        FORCE,
+        "jet thrust tau = ((8/3) pi b bdot)^2 / a_e while deflating (eq. 6)",
+        level="forces",
     ),
-    StepQuantity("power_refill", "mean", POWER, "refill mixing, (1/2) kappa^2 mdot u^2 while inflating"),
-    StepQuantity("power_inflow", "mean", POWER, "energy of refill water already moving, (1/2) mdot ((1 - kappa) u)^2"),
-    StepQuantity("energy_hull", "total", "rho L^5 omega_n^2", "energy removed by inelastic hull contacts in the step"),
+    StepQuantity(
+        "force_added_mass", "mean", FORCE, "-2 pi b^2 bdot u: added-mass-variation force (eq. 5)", level="forces"
+    ),
+    StepQuantity("force_drag", "mean", FORCE, "-(1/2) C_D pi b^2 abs(u) u: quasi-steady drag (eq. 3)", level="forces"),
+    StepQuantity("power_drag", "mean", POWER, "loss to drag, (1/2) C_D pi b^2 abs(u) u^2", level="audit"),
+    StepQuantity(
+        "power_friction", "mean", POWER, "loss to internal friction, (1/2) C_F abs(bdot) bdot^2", level="audit"
+    ),
+    StepQuantity(
+        "power_jet",
+        "mean",
+        POWER,
+        "kinetic energy left in the jet, (1/2) abs(mdot) (u_j - u)^2 while deflating",
+        level="audit",
+    ),
+    StepQuantity("power_refill", "mean", POWER, "refill mixing, (1/2) kappa^2 mdot u^2 while inflating", level="audit"),
+    StepQuantity(
+        "power_inflow",
+        "mean",
+        POWER,
+        "energy of refill water already moving, (1/2) mdot ((1 - kappa) u)^2",
+        level="audit",
+    ),
+    StepQuantity(
+        "energy_hull",
+        "total",
+        "rho L^5 omega_n^2",
+        "energy removed by inelastic hull contacts in the step",
+        level="audit",
+    ),
     StepQuantity("elapsed", "mean", "1/omega_n", "time actually advanced (less than dt on termination)", in_info=False),
     StepQuantity(
-        "energy", "end", "rho L^5 omega_n^2", "E = (1/2) m_u u^2 + (1/2) m_b bdot^2 + (1/2) k_s (b - b0)^2 at the end"
+        "energy",
+        "end",
+        "rho L^5 omega_n^2",
+        "E = (1/2) m_u u^2 + (1/2) m_b bdot^2 + (1/2) k_s (b - b0)^2 at the end",
+        level="audit",
     ),
     StepQuantity(
         "energy_residual",
         "total",
         "rho L^5 omega_n^2",
         "audit residual: change of E minus the step's balance (round-off when consistent, energy created if printed)",
+        level="audit",
     ),
 )
 MEAN_COLUMN: dict[str, int] = {q.name: i for i, q in enumerate(KERNEL_MEANS)}
@@ -81,10 +120,24 @@ STEP_QUANTITIES: tuple[StepQuantity, ...] = (
 )
 INFO_QUANTITIES: tuple[StepQuantity, ...] = tuple(q for q in STEP_QUANTITIES if q.in_info)
 INFO_KEYS: tuple[str, ...] = tuple(q.name for q in INFO_QUANTITIES)
+DEFAULT_INFO_LEVEL = "forces"
+
+
+def info_level_index(level: str) -> int:
+    """The index of an info level, or a one-line ValueError naming the allowed ones."""
+    if level not in INFO_LEVELS:
+        raise ValueError(f"info_level must be one of {list(INFO_LEVELS)}, got {level!r}")
+    return INFO_LEVELS.index(level)
+
+
+def info_quantities(level: str) -> tuple[StepQuantity, ...]:
+    """The ``info`` quantities an info level gives (its own and every cheaper level's)."""
+    index = info_level_index(level)
+    return tuple(q for q in INFO_QUANTITIES if INFO_LEVELS.index(q.level) <= index)
 
 
 def info_keys_markdown() -> str:
     """The README's table of ``info`` keys."""
-    lines = ["| key | unit | meaning |", "|---|---|---|"]
-    lines += [f"| `{q.name}` | {q.unit} | {q.meaning} |" for q in INFO_QUANTITIES]
+    lines = ["| key | unit | info level | meaning |", "|---|---|---|---|"]
+    lines += [f"| `{q.name}` | {q.unit} | {q.level} | {q.meaning} |" for q in INFO_QUANTITIES]
     return "\n".join(lines)

@@ -26,7 +26,7 @@ from . import integrate as kernel
 from .batch import DEFAULT_RESET_NOISE
 from .core import DEFAULT_STEPS_PER_PERIOD, StepOutput, SwimmerCore
 from .params import SwimmerParams
-from .quantities import INFO_KEYS, INFO_QUANTITIES
+from .quantities import DEFAULT_INFO_LEVEL, INFO_KEYS, INFO_QUANTITIES, info_quantities
 
 INFO_BY_NAME = {q.name: q for q in INFO_QUANTITIES}
 
@@ -56,8 +56,13 @@ class Swimmers:
         return cls(obs, b, bdot, np.asarray(time, float), *full)
 
 
-# what a run records at each step: the state at the end of the step, then every quantity of the table
-RECORDED = ("u", "b", "bdot", "on_hull", *(q.name for q in INFO_QUANTITIES), "mean_speed", "elapsed")
+def recorded_fields(info_level: str = DEFAULT_INFO_LEVEL) -> tuple[str, ...]:
+    """What a whole run records at each step: the state at the end of the step, then every quantity of the
+    info level."""
+    return ("u", "b", "bdot", "on_hull", *(q.name for q in info_quantities(info_level)), "mean_speed", "elapsed")
+
+
+RECORDED = recorded_fields("audit")  # every field a run can record
 BOOLEAN = ("on_hull", "hull_contact")
 # what ``record="window"`` keeps: the fields swimmer_env.metrics reads (a sweep of 10,000 swimmers
 # would otherwise hold every quantity of the table for every step of its window)
@@ -90,7 +95,13 @@ class Run:
     stopped_at: np.ndarray  # (N,) time at which the swimmer left the valid range (inf if it did not)
 
     def __getitem__(self, name: str) -> np.ndarray:
-        return self.records[name]
+        try:
+            return self.records[name]
+        except KeyError:
+            raise KeyError(
+                f"the run did not record {name!r}; it recorded {sorted(self.records)} (record='all' and "
+                "info_level='audit' record every field)"
+            ) from None
 
     @property
     def valid(self) -> np.ndarray:
@@ -173,6 +184,7 @@ def run_gait(
     noise: float = DEFAULT_RESET_NOISE,
     initial_state: np.ndarray | None = None,
     record: str = "window",
+    info_level: str | None = None,
 ) -> Run:
     """Drive N swimmers with ``gait`` for ``steps`` control steps from the env's seeded start.
 
@@ -181,18 +193,26 @@ def run_gait(
     "noise": noise})`` would). ``initial_state`` (N, 4) replaces that start exactly. The control interval
     is 2 pi / omega_n / steps_per_period unless ``control_interval`` is given; the steady window counts
     periods of ``period_steps`` steps (default ``steps_per_period``). ``record="window"`` keeps only the
-    steady window's rows of WINDOW_FIELDS, ``"all"`` every step's row of every field."""
+    steady window's rows of WINDOW_FIELDS, ``"all"`` every step's row of every field of ``info_level``
+    (``quantities.INFO_LEVELS``; by default ``"minimal"`` for the window, what the metrics read, and
+    ``"forces"`` for a whole run; ``"audit"`` adds the energy audit)."""
     seed_list = _seed_list(params, seeds, num_swimmers)
     n = len(seed_list)
+    info_level = info_level or ("minimal" if record == "window" else DEFAULT_INFO_LEVEL)
     core = SwimmerCore(
-        n, steps_per_period=steps_per_period, substeps=substeps, params=params, control_interval=control_interval
+        n,
+        steps_per_period=steps_per_period,
+        substeps=substeps,
+        params=params,
+        control_interval=control_interval,
+        info_level=info_level,
     )
     core.reset(slice(None), [seeding.np_random(s)[0] for s in seed_list], {"start": start, "noise": noise})
     if initial_state is not None:
         core.batch.state[:] = np.asarray(initial_state, dtype=float).reshape(n, 4)
     period_steps = period_steps or steps_per_period
     first = 0 if record == "all" else steady_window(steps, period_steps).start
-    names = RECORDED if record == "all" else WINDOW_FIELDS
+    names = recorded_fields(info_level) if record == "all" else WINDOW_FIELDS
     records = {name: np.zeros((steps - first, n), dtype=bool if name in BOOLEAN else float) for name in names}
     start_state = core.batch.state.copy()
     stopped_at = np.full(n, math.inf)

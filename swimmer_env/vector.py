@@ -31,6 +31,7 @@ from .core import (
 )
 from .env import SizeChangingSwimmerEnv
 from .params import SwimmerParams
+from .quantities import DEFAULT_INFO_LEVEL
 from .sensing import Sensing
 
 
@@ -108,10 +109,21 @@ if _SB3VecEnv is not None:
         generator in the same order: equal to ``DummyVecEnv`` over wrapped single envs step for step.
         """
 
-        def __init__(self, num_envs: int, info_mode: str = "full", sensing: Sequence = (), **kwargs: Any) -> None:
+        def __init__(
+            self,
+            num_envs: int,
+            info_mode: str = "full",
+            sensing: Sequence = (),
+            info_level: str | None = None,
+            **kwargs: Any,
+        ) -> None:
+            """``info_level`` (``quantities.INFO_LEVELS``): by default ``"minimal"`` with
+            ``info_mode="minimal"`` (the kernel integrates only what training reads), else ``"forces"``."""
             if info_mode not in ("full", "minimal"):
                 raise ValueError(f"info_mode must be 'full' or 'minimal', got {info_mode!r}")
-            self.core = VectorCore(num_envs, **kwargs)
+            if info_level is None:
+                info_level = "minimal" if info_mode == "minimal" else DEFAULT_INFO_LEVEL
+            self.core = VectorCore(num_envs, info_level=info_level, **kwargs)
             self.info_mode = info_mode
             self.render_mode = None
             self.sensing = Sensing(sensing)

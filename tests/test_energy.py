@@ -72,7 +72,7 @@ def test_the_audit_closes_over_whole_episodes(hull, kappa):
     """Sum of the step residuals over 32 natural periods of random gaits, against int |psi bdot|: to
     1e-8 at 32 sub-steps a control step (at the default 8, to what fourth order predicts: 256x more)."""
     params = SwimmerParams(model="consistent", refill_momentum=kappa, hull=hull)
-    run = run_gait(_random_gait(1, 6), params, list(range(6)), 512, substeps=32, record="all")
+    run = run_gait(_random_gait(1, 6), params, list(range(6)), 512, substeps=32, record="all", info_level="audit")
     assert run.valid.all()
     residual = np.abs(run["energy_residual"].sum(axis=0))
     # int |psi bdot| dt >= |int psi bdot dt| per step; the step means are what the kernel gives
@@ -83,7 +83,8 @@ def test_the_audit_closes_over_whole_episodes(hull, kappa):
 def test_the_audit_residual_converges_at_fourth_order():
     gait, params = _random_gait(2, 1), SwimmerParams(model="consistent", hull=True)
     residuals = [
-        abs(run_gait(gait, params, [0], 128, substeps=s, record="all")["energy_residual"].sum()) for s in (4, 8, 16)
+        abs(run_gait(gait, params, [0], 128, substeps=s, record="all", info_level="audit")["energy_residual"].sum())
+        for s in (4, 8, 16)
     ]
     ratios = [residuals[0] / residuals[1], residuals[1] / residuals[2]]
     assert all(10.0 < r < 24.0 for r in ratios), (residuals, ratios)
@@ -92,7 +93,7 @@ def test_the_audit_residual_converges_at_fourth_order():
 def test_the_printed_model_creates_energy():
     """The same audit on the printed model leaves a residual with the sign of energy created: the jet's
     kinetic energy and the added-mass thrust's work, never paid for by the deformation."""
-    run = run_gait(CosinePolicy(), SwimmerParams(), [0], 512, record="all")
+    run = run_gait(CosinePolicy(), SwimmerParams(), [0], 512, record="all", info_level="audit")
     created = run["energy_residual"].sum()
     assert created > 0.1 * np.abs(run["power_in"]).sum() * run.dt  # more than a tenth of the input work
     steady = run.window
@@ -125,7 +126,7 @@ def test_eta_is_at_most_one_under_consistent_physics(d, gait_seed):
         friction_factor=d["friction_factor"],
         stiffness=d["stiffness_factor"] * probe.deformation_inertia,
     )
-    run = run_gait(_random_gait(gait_seed, 4), params, list(range(4)), 256, record="all")
+    run = run_gait(_random_gait(gait_seed, 4), params, list(range(4)), 256, record="all", info_level="audit")
     window = run.window
     duration = (window.stop - window.start) * run.dt
     change = run["energy"][window.stop - 1] - run["energy"][window.start - 1]  # E over the window
@@ -170,10 +171,10 @@ def test_consistent_env_passes_both_checkers_and_reports_the_audit():
     from gymnasium.utils.env_checker import check_env
 
     with warnings_as_errors():
-        env = gym.make("SizeChangingSwimmer-v0", model="consistent")
+        env = gym.make("SizeChangingSwimmer-v0", model="consistent", info_level="audit")
         check_env(env.unwrapped)
         sb3_checker = pytest.importorskip("stable_baselines3.common.env_checker")
-        sb3_checker.check_env(gym.make("SizeChangingSwimmer-v0", model="consistent"), warn=True)
+        sb3_checker.check_env(gym.make("SizeChangingSwimmer-v0", model="consistent", info_level="audit"), warn=True)
     env.reset(seed=0)
     *_, info = env.step(np.ones(1, np.float32))
     for key in (

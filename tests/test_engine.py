@@ -11,22 +11,45 @@ import pytest
 from agents.baselines import CosinePolicy, ZeroPolicy
 from swimmer_env import SwimmerParams
 from swimmer_env.metrics import measure, steady_metrics
-from swimmer_env.quantities import INFO_KEYS, KERNEL_MEANS, info_keys_markdown
+from swimmer_env.quantities import INFO_KEYS, INFO_LEVELS, KERNEL_MEANS, info_keys_markdown, info_quantities
 from swimmer_env.reference import reference_solve
-from swimmer_env.runner import run_gait, steady_window
+from swimmer_env.runner import recorded_fields, run_gait, steady_window
 from swimmer_env.vector import SwimmerVectorEnv
+from tests.golden import INFO_KEYS as V0_INFO_KEYS
 
 ROOT = Path(__file__).parents[1]
 
 
 def test_the_table_feeds_info_and_the_readme():
-    env = gym.make("SizeChangingSwimmer-v0")
-    env.reset(seed=0)
-    *_, info = env.step(np.zeros(1, np.float32))
-    assert set(info) == set(INFO_KEYS)
+    for level in INFO_LEVELS:
+        env = gym.make("SizeChangingSwimmer-v0", info_level=level)
+        env.reset(seed=0)
+        *_, info = env.step(np.zeros(1, np.float32))
+        assert set(info) == {q.name for q in info_quantities(level)}
+    # the default is the info documented before the audit; the audit level gives every key of the table
+    default = gym.make("SizeChangingSwimmer-v0")
+    default.reset(seed=0)
+    assert set(default.step(np.zeros(1, np.float32))[4]) == set(V0_INFO_KEYS)
+    assert {q.name for q in info_quantities("audit")} == set(INFO_KEYS)
     assert info_keys_markdown() in (ROOT / "README.md").read_text(), "README: run python evaluate.py readme"
-    run = run_gait(ZeroPolicy(), SwimmerParams(), [0], 32, record="all")
+    run = run_gait(ZeroPolicy(), SwimmerParams(), [0], 32, record="all", info_level="audit")
     assert {q.name for q in KERNEL_MEANS} <= set(run.records) and set(INFO_KEYS) <= set(run.records)
+
+
+def test_each_info_level_integrates_only_its_quantities_and_the_same_trajectory():
+    """A cheaper level gives the same states and the same values for its quantities, bit for bit."""
+    gait = ZeroPolicy()
+    runs = {
+        level: run_gait(
+            gait, SwimmerParams(model="consistent"), [0, 1], 48, record="all", info_level=level, start="inflated"
+        )
+        for level in INFO_LEVELS
+    }
+    for level, run in runs.items():
+        for name in recorded_fields(level):
+            np.testing.assert_array_equal(run[name], runs["audit"][name], err_msg=f"{level}: {name}")
+        with pytest.raises(KeyError, match="did not record"):
+            _ = run["energy_residual"] if level != "audit" else run["no such field"]
 
 
 def test_steady_window_rule():

@@ -35,6 +35,7 @@ def _cosine_run(params: SwimmerParams, steps_per_period: int, substeps: int | No
         steps_per_period=steps_per_period,
         substeps=substeps,
         record="all",
+        info_level="audit",
     )
 
 
