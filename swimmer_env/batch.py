@@ -96,6 +96,9 @@ class SwimmerBatch:
         self.excitation = np.zeros((n, 4))
         self._means = np.zeros((n, kernel.N_MEANS))
         self._hull_contact = np.zeros(n, dtype=bool)
+        self._active = np.ones(n, dtype=bool)
+        serial, parallel = kernel.level_kernels(self.level)  # chosen once: N and the level do not change
+        self._kernel = parallel if n >= kernel.PARALLEL_THRESHOLD else serial
         self.observation_low, self.observation_high = observation_bounds(self.params_table)
 
     def set_params(
@@ -175,10 +178,10 @@ class SwimmerBatch:
         return self._advance(skip)
 
     def _advance(self, skip: np.ndarray | None) -> StepQuantities:
-        active = self.status == kernel.STATUS_VALID
+        active = np.equal(self.status, kernel.STATUS_VALID, out=self._active)
         if skip is not None:
             active &= ~skip
-        kernel.advance(
+        self._kernel(  # integrate.advance without its per-call checks (the arrays are this batch's own)
             self.state,
             self.on_hull,
             self.time,
@@ -190,7 +193,6 @@ class SwimmerBatch:
             self._hull_contact,
             self.status,
             active,
-            self.level,
         )
         return StepQuantities(self._means, self._hull_contact, self.status)
 

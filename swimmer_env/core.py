@@ -26,6 +26,7 @@ REWARDS = ("speed", "efficiency")
 DEFAULT_ENERGY_COST_WEIGHT = PRINTED.energy_cost_weight
 DEFAULT_SUBSTEPS = BASE_SUBSTEPS
 DEFAULT_EPISODE_PERIODS = PRINTED.episode_periods
+M_SPEED, M_POWER_IN_POSITIVE = MEAN_COLUMN["mean_speed"], MEAN_COLUMN["power_in_positive"]
 DEFAULT_MAX_EPISODE_STEPS = PRINTED.max_episode_steps  # 32 natural periods
 
 
@@ -152,6 +153,7 @@ class InfoLayout:
         self.quantities = info_quantities(level)
         self.means = tuple((q.name, MEAN_COLUMN[q.name]) for q in self.quantities if q.name in MEAN_COLUMN)
         self.others = tuple(q for q in self.quantities if q.name not in MEAN_COLUMN)
+        self.other_names = tuple(q.name for q in self.others)
         self.reset = {q.name: False if q.source == "flag" else 0.0 for q in self.quantities if q.at_reset}
 
 
@@ -218,20 +220,39 @@ class StepOutput:
             info["termination_reason"] = self.termination_reason(i)
         return info
 
+    def infos(self) -> list[dict[str, Any]]:
+        """Every swimmer's ``info`` at once, equal to ``[info(i) for i in range(N)]``: each key's column
+        converted to Python values in one call, then zipped per swimmer."""
+        means = self.quantities.means
+        keys = [name for name, _ in self.layout.means] + list(self.layout.other_names)
+        columns = [means[:, column].tolist() for _, column in self.layout.means]
+        columns += [self._others[name].tolist() for name in self.layout.other_names]
+        infos = [dict(zip(keys, row, strict=True)) for row in zip(*columns, strict=True)]
+        for i in np.flatnonzero(self.terminated):
+            infos[i]["termination_reason"] = self.termination_reason(i)
+        return infos
+
     def info_arrays(self, stepped: np.ndarray) -> dict[str, Any]:
         """Gymnasium's dict of arrays with ``_key`` masks, as ``SyncVectorEnv`` builds it from the single
-        envs' infos; the swimmers not ``stepped`` were reset this step and carry the reset info."""
-        infos: dict[str, Any] = {}
+        envs' infos; the swimmers not ``stepped`` were reset this step and carry the reset info. The
+        values are copies made in two array operations (the kernel's columns, then the others); the
+        ``_key`` masks are one array per kind (every swimmer, the stepped ones) shared by the keys."""
+        any_stepped = bool(stepped.any())
+        all_stepped = any_stepped and bool(stepped.all())
         everyone = np.ones(len(stepped), dtype=bool)
-        any_stepped, all_stepped = bool(stepped.any()), bool(stepped.all())
-        for q in self.layout.quantities:
-            if not (q.at_reset or any_stepped):
-                continue
-            values = self.values(q)
+        stepped_mask = everyone if all_stepped else stepped.copy()
+        quantities = [q for q in self.layout.quantities if q.at_reset or any_stepped]
+        kernel_columns = [q for q in quantities if q.name in MEAN_COLUMN]
+        block = self.quantities.means[:, [MEAN_COLUMN[q.name] for q in kernel_columns]].T
+        others = [q for q in quantities if q.name not in MEAN_COLUMN]
+        values = dict(zip((q.name for q in kernel_columns), block, strict=True))
+        values.update((q.name, np.array(self._others[q.name])) for q in others)
+        infos: dict[str, Any] = {}
+        for q in quantities:
             resting = False if q.source == "flag" else 0.0
             # the reset swimmers carry their reset info
-            infos[q.name] = values.copy() if all_stepped else np.where(stepped, values, resting)
-            infos[f"_{q.name}"] = everyone.copy() if q.at_reset else stepped.copy()
+            infos[q.name] = values[q.name] if all_stepped else np.where(stepped, values[q.name], resting)
+            infos[f"_{q.name}"] = everyone if q.at_reset else stepped_mask
         ended = self.terminated & stepped
         if ended.any():
             reasons = np.full(len(stepped), None, dtype=object)
@@ -268,6 +289,7 @@ class SwimmerCore:
             energy_cost_weight = default_energy_cost_weight(param_list[0])
         check_reward_settings(reward, energy_cost_weight)
         self.reward = reward
+        self._efficient = reward == "efficiency"
         self.energy_cost_weight = float(energy_cost_weight)
         if control_interval is None:
             self.dt = shared_control_interval(param_list, steps_per_period)
@@ -362,6 +384,40 @@ class SwimmerCore:
         psi = excitation[:, 0] + excitation[:, 1] * np.cos(excitation[:, 2] * t + excitation[:, 3])
         quantities = self.batch.step_excitation(excitation, skip)
         return StepOutput(self.batch, quantities, psi, self.reward, self.energy_cost_weight, self.info_layout)
+
+    def step_single(self, action: float) -> tuple[float, bool, dict[str, Any]]:
+        """N = 1, the single env's lean path: one control step under psi = action psi_max (action already
+        checked and clipped) and its (reward, terminated, info), read from the kernel's one row as Python
+        scalars; equal to ``step_clipped(...).info(0)`` (a test checks it)."""
+        batch = self.batch
+        psi = action * float(batch.psi_max[0])
+        batch.excitation[0, kernel.E_OFFSET] = psi
+        quantities = batch._advance(None)
+        row = quantities.means[0].tolist()
+        forward, positive = row[M_SPEED], row[M_POWER_IN_POSITIVE]
+        energy = self.energy_cost_weight * positive
+        reward = efficiency_reward(forward, positive, self.energy_cost_weight) if self._efficient else forward
+        scalars = {
+            "t": float(batch.time[0]),
+            "x": float(batch.state[0, kernel.X]),
+            "psi": psi,
+            "hull_contact": bool(quantities.hull_contact[0]),
+            "reward_forward": forward,
+            "reward_energy": energy,
+        }
+        info: dict[str, Any] = {name: row[column] for name, column in self.info_layout.means}
+        for name in self.info_layout.other_names:
+            info[name] = scalars[name]
+        status = int(quantities.status[0])
+        if status != kernel.STATUS_VALID:
+            info["termination_reason"] = kernel.STATUS_NAMES[status]
+        return reward, status != kernel.STATUS_VALID, info
+
+    def observation(self, i: int) -> np.ndarray:
+        """Swimmer i's observation (float32 [u, b, bdot], then its observed design)."""
+        if self.observe_design:
+            return self.observations()[i]
+        return self.batch.state[i, 1:4].astype(np.float32)
 
     def observations(self) -> np.ndarray:
         if self.observe_design:

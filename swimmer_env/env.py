@@ -14,7 +14,6 @@ from .core import (
     DEFAULT_STEPS_PER_PERIOD,
     DEFAULT_SUBSTEPS,
     REWARDS,
-    StepOutput,
     SwimmerCore,
     check_actions,
 )
@@ -217,9 +216,9 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
         return self._core.observations()[0], self._core.reset_info(0)
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
-        out: StepOutput = self._core.step_clipped(check_actions(action, (1,)))
-        self._last_psi = float(out.psi[0])
-        return self._core.observations()[0], float(out.reward[0]), bool(out.terminated[0]), False, out.info(0)
+        reward, terminated, info = self._core.step_single(float(check_actions(action, (1,))[0]))
+        self._last_psi = info.get("psi", 0.0)
+        return self._core.observation(0), reward, terminated, False, info
 
     def render(self) -> np.ndarray | None:
         if self.render_mode is None:

@@ -576,7 +576,7 @@ _LEVEL_DEPENDENT = (
 _KERNELS: dict[int, tuple] = {LEVEL_AUDIT: (_advance_serial, _advance_parallel)}
 
 
-def _kernels(level: int) -> tuple:
+def level_kernels(level: int) -> tuple:
     """(serial, parallel) kernels of one info level, compiled from the same source on first use."""
     if level not in _KERNELS:
         namespace = dict(globals())
@@ -620,7 +620,7 @@ def advance(
     quantities above it stay 0."""
     if active is None:
         active = status == STATUS_VALID
-    serial, parallel = _kernels(level)
+    serial, parallel = level_kernels(level)
     kernel = parallel if state.shape[0] >= PARALLEL_THRESHOLD else serial
     kernel(
         state,

@@ -197,7 +197,10 @@ if _SB3VecEnv is not None:
 
         def _infos(self, out: StepOutput) -> list[dict[str, Any]]:
             if self.info_mode == "full":
-                return [{**out.info(i), "TimeLimit.truncated": False} for i in range(self.num_envs)]
+                infos = out.infos()
+                for info in infos:
+                    info["TimeLimit.truncated"] = False
+                return infos
             infos: list[dict[str, Any]] = [{} for _ in range(self.num_envs)]
             for i in np.flatnonzero(out.terminated):
                 infos[i]["termination_reason"] = out.termination_reason(i)
@@ -280,10 +283,11 @@ class SwimmerVectorEnv(gym.vector.VectorEnv):
     def step(self, actions):
         # the environments that ended last step are reset now: their actions are ignored, reward 0
         resetting = self._autoreset.copy()
-        actions = np.where(resetting[:, None], 0.0, actions) if resetting.any() else actions
-        out, truncated = self.core.step_envs(actions, skip=resetting if resetting.any() else None)
+        any_resetting = bool(resetting.any())
+        actions = np.where(resetting[:, None], 0.0, actions) if any_resetting else actions
+        out, truncated = self.core.step_envs(actions, skip=resetting if any_resetting else None)
         stepped = ~resetting
-        if resetting.any():
+        if any_resetting:
             self.core.reset_envs(np.flatnonzero(resetting))
         terminated = out.terminated & stepped
         reward = np.where(stepped, out.reward, 0.0)

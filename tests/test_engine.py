@@ -128,3 +128,34 @@ def test_metrics_per_swimmer_match_one_swimmer_runs():
         one = measure(CosinePolicy(r), SwimmerParams(), [1], 128)
         assert batch.mean_speed[i] == pytest.approx(one.mean_speed[0], rel=1e-14)
         assert batch.cost_of_transport[i] == pytest.approx(one.cost_of_transport[0], rel=1e-14, nan_ok=True)
+
+
+@pytest.mark.parametrize("level", INFO_LEVELS)
+@pytest.mark.parametrize("reward", ["speed", "efficiency"])
+def test_the_single_env_lean_path_equals_the_batched_step_output(level, reward):
+    from swimmer_env.core import SwimmerCore
+
+    lean, batched = (SwimmerCore(1, reward, info_level=level, hull=False) for _ in range(2))
+    rng = np.random.default_rng(3)
+    for core in (lean, batched):
+        core.reset(slice(None), np.random.default_rng(0), {"start": "inflated"})
+    for action in rng.uniform(-1, 1, 80):
+        reward_lean, ended_lean, info_lean = lean.step_single(float(action))
+        out = batched.step_clipped(np.array([action]))
+        assert (reward_lean, ended_lean) == (float(out.reward[0]), bool(out.terminated[0]))
+        assert info_lean == out.info(0)
+        np.testing.assert_array_equal(lean.observation(0), batched.observations()[0])
+        if ended_lean:
+            break
+
+
+def test_every_swimmers_info_at_once_equals_each_info():
+    from swimmer_env.core import SwimmerCore
+
+    core = SwimmerCore(5, "efficiency", info_level="audit", hull=False)
+    core.reset(slice(None), [np.random.default_rng(s) for s in range(5)], {"start": "inflated"})
+    for action in np.random.default_rng(1).uniform(-1, 1, (60, 5, 1)):
+        out = core.step(action)
+        infos = out.infos()
+        assert infos == [out.info(i) for i in range(5)]
+        assert all(type(infos[i][key]) is type(value) for i in range(5) for key, value in out.info(i).items())
