@@ -318,6 +318,7 @@ def optima(args: argparse.Namespace) -> int:
 def pages(args: argparse.Namespace) -> int:
     """Regenerate pages from the committed results beside them (no simulation)."""
     from evaluation.design_page import write_design_page
+    from evaluation.performance import write_page as write_performance_page
     from evaluation.robustness import write_page as write_robustness_page
     from evaluation.time_to_solve import write_page as write_time_to_solve_page
 
@@ -326,6 +327,7 @@ def pages(args: argparse.Namespace) -> int:
         "design": lambda: write_design_page(docs / "design", docs / "design.md"),
         "robustness": lambda: write_robustness_page(docs / "robustness", docs / "robustness.md"),
         "time_to_solve": lambda: write_time_to_solve_page(docs / "time_to_solve", docs / "time_to_solve.md"),
+        "performance": lambda: write_performance_page(docs, docs / "performance.md"),
     }
     for name in writers if args.page == "all" else [args.page]:
         writers[name]()
@@ -333,7 +335,7 @@ def pages(args: argparse.Namespace) -> int:
     return 0
 
 
-PAGES = ("design", "robustness", "time_to_solve")
+PAGES = ("design", "robustness", "time_to_solve", "performance")
 
 
 def readme(args: argparse.Namespace) -> int:
@@ -380,7 +382,9 @@ def _optimize_parsers(sub) -> None:
     rdm = sub.add_parser("readme", help="rewrite the README's generated tables from the registries")
     rdm.set_defaults(handler=readme)
 
-    pag = sub.add_parser("pages", help="regenerate docs/design.md, robustness.md, time_to_solve.md from their data")
+    pag = sub.add_parser(
+        "pages", help="regenerate docs/design.md, robustness.md, time_to_solve.md, performance.md from their data"
+    )
     pag.add_argument("page", choices=[*PAGES, "all"], nargs="?", default="all")
     pag.set_defaults(handler=pages)
 

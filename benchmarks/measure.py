@@ -16,11 +16,13 @@ import argparse
 import inspect
 import json
 import time
+from pathlib import Path
 
 import gymnasium as gym
 import numpy as np
 
 import swimmer_env  # noqa: F401  (from the tree on PYTHONPATH)
+from swimmer_env.env import SizeChangingSwimmerEnv
 
 
 def _timed(step, n: int, seconds: float) -> float:
@@ -107,6 +109,10 @@ def measure(seconds: float, quick: bool) -> dict[str, float]:
     for name, rate in rates.items():
         out[f"{name}_steps_per_s"] = rate
         out[f"{name}_x_pendulum"] = rate / pendulum
+    if "info_level" in inspect.signature(SizeChangingSwimmerEnv.__init__).parameters:  # trees with info levels
+        audit = gymnasium_vector(n, seconds, info_level="audit")
+        out[f"gymnasium_vector_n{n}_audit_steps_per_s"] = audit
+        out[f"gymnasium_vector_n{n}_audit_x_pendulum"] = audit / pendulum
     out["kernel_serial_n200_ns"] = kernel_ns(200, seconds)
     out[f"kernel_parallel_n{n}_ns"] = kernel_ns(n, seconds)
     from swimmer_env import integrate
@@ -114,7 +120,17 @@ def measure(seconds: float, quick: bool) -> dict[str, float]:
     if "level" in inspect.signature(integrate.advance).parameters:  # trees with info levels
         out["kernel_serial_n200_minimal_ns"] = kernel_ns(200, seconds, integrate.LEVEL_MINIMAL)
         out[f"kernel_parallel_n{n}_minimal_ns"] = kernel_ns(n, seconds, integrate.LEVEL_MINIMAL)
+    out["cpu_mhz"] = _cpu_mhz()
     return out
+
+
+def _cpu_mhz() -> float:
+    """The clock /proc/cpuinfo reports (nan where there is none)."""
+    try:
+        lines = Path("/proc/cpuinfo").read_text().splitlines()
+    except OSError:
+        return float("nan")
+    return next((float(line.split(":")[1]) for line in lines if line.startswith("cpu MHz")), float("nan"))
 
 
 def main() -> None:

@@ -52,7 +52,10 @@ def _table(base: list[dict], current: list[dict], labels: tuple[str, str]) -> tu
             extra = f" ({now_x:.2f}x)" if before_x is None else f" ({before_x:.2f}x -> {now_x:.2f}x)"
         shown = "-" if before is None else f"{before:,.4g}"
         lines.append(f"| {key}{extra} | {shown} | {now:,.4g} | {'-' if ratio is None else f'{ratio:.2f}'} |")
-        summary[key] = {"base": before, "current": now, "ratio": ratio}
+    for key in current[0]:  # every measurement, the multiples of Pendulum-v1 included, in the JSON
+        now = statistics.median(r[key] for r in current)
+        before = statistics.median(r[key] for r in base) if key in base[0] else None
+        summary[key] = {"base": before, "current": now, "ratio": None if before is None else now / before}
     return "\n".join(lines), summary
 
 

@@ -1,15 +1,18 @@
 """``evaluate.py readme``: the README's generated sections, each between ``<!-- generated: NAME -->`` and
 ``<!-- end: NAME -->``, made from the registries (the env ids from the physics models, the vehicle
-parameters from their table, the ``info`` keys from the table of step quantities). A test fails when the
-README's copy is stale."""
+parameters from their table, the ``info`` keys from the table of step quantities, the performance targets
+from the committed benchmark records). A test fails when the README's copy is stale."""
 
 from __future__ import annotations
 
+import json
 import re
 from collections.abc import Callable
 from pathlib import Path
 
 from agents.gaits import GAITS
+from evaluation.pages import TARGET_WORDS
+from evaluation.performance import performance_claims
 from swimmer_env.models import models
 from swimmer_env.parameters import markdown_rows
 from swimmer_env.quantities import info_keys_markdown
@@ -35,11 +38,26 @@ def gaits_table() -> str:
     return "\n".join(rows)
 
 
+def performance_summary() -> str:
+    """The performance targets' verdicts from docs/regression.json and docs/scaling.json."""
+    docs = README.parent / "docs"
+    regression = json.loads((docs / "regression.json").read_text())
+    scaling = json.loads((docs / "scaling.json").read_text())
+    rows = [
+        "| target (multiples of Pendulum-v1 measured in the same process) | judged by | measured | verdict |",
+        "|---|---|---|---|",
+    ]
+    for c in performance_claims(regression, scaling):
+        rows.append(f"| {c.statement} | {c.comparison} | {c.value} | {TARGET_WORDS.get(c.verdict, c.verdict)} |")
+    return "\n".join(rows)
+
+
 SECTIONS: dict[str, Callable[[], str]] = {
     "env-ids": env_ids_table,
     "parameters": lambda: "\n".join(markdown_rows()),
     "info-keys": info_keys_markdown,
     "gaits": gaits_table,
+    "performance": performance_summary,
 }
 
 

@@ -1,0 +1,216 @@
+"""docs/performance.md from what the benchmarks measured: ``benchmarks/regression.py`` (the current tree
+against a base commit, alternating in one run; docs/regression.json) and ``benchmarks/scaling.py``
+(docs/scaling.json). The targets are claims with computed verdicts (``evaluation.pages``); the page's log
+of kernel changes is data too (``KERNEL_LOG``: what each change did, with the commit and the ratios of
+the regression run that measured it).
+
+    python evaluate.py pages performance
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+from evaluation.pages import Claim, above, below, cell, targets_table
+
+N = 4096
+# what each kernel or step-path change did, as measured by benchmarks/regression.py against the commit
+# before it (medians of 3 rounds; ratios current / base, higher is faster except for ns); each run's whole
+# output is in docs/performance_log/<commit>.md
+KERNEL_LOG = (
+    (
+        "1d1affe",
+        "info levels (the kernel compiled per level) and the hot helpers inlined by numba (_rhs, _rk4, _psi, "
+        "_check_valid: no array-argument calls per RK4 stage)",
+        "kernel 2462 -> 928 ns per swimmer-step serial (0.38), make_vec N = 4096 9.38x -> 22.64x Pendulum-v1, "
+        "single env 0.61x -> 0.72x",
+    ),
+    (
+        "2a24f8c",
+        "the single env's lean path (step_single), the kernel bound once per batch, SB3 infos one conversion "
+        "per column, Gymnasium vector infos in two array operations",
+        "single env 0.67x -> 1.47x Pendulum-v1 (1.89), SB3 info_mode=full N = 4096 2.50x -> 7.29x (2.56); "
+        "the batched rates unchanged within the run's noise",
+    ),
+)
+
+
+# The kernel's cost against this CPU's limits. Counted from swimmer_env/integrate.py and dynamics.py for one
+# control step at the default 8 sub-steps (no event): the right-hand side is about 45 floating-point
+# operations with 2 divisions; an RK4 sub-step is 4 of them, 3 stage updates of the 4 state components
+# (2 operations each) and the final combination of the integrated vector (7 components at the minimal
+# level, 6 operations each).
+RHS_FLOPS, RHS_EVALUATIONS_PER_STEP = 45, 8 * 4
+FLOPS_PER_STEP = 8 * (4 * RHS_FLOPS + 3 * 4 * 2 + 7 * 6)
+# the right-hand side's longest chain of dependent operations: its 2 divisions (about 14 cycles each on
+# this core) and about 10 dependent multiplications and additions (4 cycles each)
+RHS_CHAIN_CYCLES = 2 * 14 + 10 * 4
+PEAK_FLOPS_PER_CYCLE = 32  # AVX-512: two FMA units x 8 doubles x 2 operations
+
+
+def cost_lines(regression: dict[str, Any]) -> list[str]:
+    """ns per swimmer-step against the operation count, the peak and the latency of one swimmer's chain."""
+    r = regression["results"]
+    mhz = _value(r, "cpu_mhz")
+    serial = _value(r, "kernel_serial_n200_minimal_ns")
+    parallel = _value(r, f"kernel_parallel_n{N}_minimal_ns")
+    achieved = FLOPS_PER_STEP / serial  # GFLOP/s on one core
+    peak = PEAK_FLOPS_PER_CYCLE * mhz / 1000
+    chain_ns = RHS_EVALUATIONS_PER_STEP * RHS_CHAIN_CYCLES / (mhz / 1000)
+    return [
+        "## The kernel's cost against the limit",
+        "",
+        f"At the minimal level the kernel takes {serial:.0f} ns per swimmer-step on one core (serial, 200 swimmers)",
+        f"and {parallel:.0f} ns on both (N = {N}), random actions (events included). One control step is about",
+        f"{FLOPS_PER_STEP} floating-point operations (counted from the source: {RHS_EVALUATIONS_PER_STEP} right-hand",
+        f"sides of about {RHS_FLOPS} operations, RK4's stage updates and combination), so one core does",
+        f"{achieved:.2f} GFLOP/s against a peak of {peak:.0f} ({PEAK_FLOPS_PER_CYCLE} per cycle at {mhz:.0f} MHz),",
+        f"{achieved / peak:.1%} of it. The bound that binds is latency: the right-hand side's dependent chain",
+        f"(two divisions and about ten multiply-adds, about {RHS_CHAIN_CYCLES} cycles) taken",
+        f"{RHS_EVALUATIONS_PER_STEP} times in sequence is about {chain_ns:.0f} ns per step for one swimmer,",
+        f"{serial / chain_ns:.2f} x the measured time: the scalar kernel runs at its latency bound. Beyond it lies",
+        "interleaving independent swimmers (structure of arrays, SIMD lanes with events as masks), not tried yet.",
+    ]
+
+
+def _value(results: dict[str, Any], key: str, which: str = "current") -> float:
+    entry = results.get(key)
+    return float("nan") if entry is None or entry.get(which) is None else float(entry[which])
+
+
+def performance_claims(regression: dict[str, Any], scaling: dict[str, Any]) -> list[Claim]:
+    r = regression["results"]
+    printed = _value(r, f"gymnasium_vector_n{N}_steps_per_s")
+    consistent = _value(r, f"gymnasium_vector_n{N}_consistent_steps_per_s")
+    flat = [row["ns_per_swimmer_step"] for row in scaling["rows"] if row["n"] >= 256]
+    claims = [
+        above(
+            "single",
+            "single env through gymnasium.make",
+            ">= 1.2x Pendulum-v1",
+            _value(r, "single_env_x_pendulum"),
+            1.2 - 1e-12,
+            "x",
+        ),
+        above(
+            "batched",
+            f"make_vec, N = {N}, default quantities",
+            ">= 25x Pendulum-v1",
+            _value(r, f"gymnasium_vector_n{N}_x_pendulum"),
+            25 - 1e-12,
+            "x",
+        ),
+        above(
+            "moonshot",
+            f"make_vec, N = {N} (moonshot)",
+            ">= 50x Pendulum-v1",
+            _value(r, f"gymnasium_vector_n{N}_x_pendulum"),
+            50 - 1e-12,
+            "x",
+        ),
+        above(
+            "audit",
+            f"make_vec, N = {N}, the full audit",
+            ">= 15x Pendulum-v1",
+            _value(r, f"gymnasium_vector_n{N}_audit_x_pendulum"),
+            15 - 1e-12,
+            "x",
+        ),
+        above(
+            "consistent",
+            f"model='consistent', make_vec N = {N}",
+            ">= 0.8 x the printed model's rate",
+            consistent / printed,
+            0.8 - 1e-12,
+            "x",
+        ),
+        below(
+            "flat",
+            "time per swimmer-step from N = 256 on",
+            "flat (max / min <= 1.25)",
+            max(flat) / min(flat),
+            1.25 + 1e-12,
+            "x",
+        ),
+    ]
+    return claims
+
+
+def _results_table(regression: dict[str, Any]) -> list[str]:
+    lines = [
+        f"| measurement | {regression['base']} | this tree | this / base |",
+        "|---|---|---|---|",
+    ]
+    for key, entry in regression["results"].items():
+        if key.endswith("_x_pendulum"):
+            continue
+        multiple = key.replace("_steps_per_s", "_x_pendulum")
+        shown = key
+        if multiple != key and multiple in regression["results"]:
+            before, now = (_value(regression["results"], multiple, w) for w in ("base", "current"))
+            shown += f" ({cell(before)}x -> {cell(now)}x)"
+        ratio = entry["ratio"]
+        lines.append(
+            f"| {shown} | {cell(entry['base'])} | {cell(entry['current'])} | {cell(ratio) if ratio else '-'} |"
+        )
+    return lines
+
+
+def _scaling_table(scaling: dict[str, Any]) -> list[str]:
+    lines = ["| N | ns per swimmer-step | x Pendulum-v1 | bytes per swimmer |", "|---|---|---|---|"]
+    for row in scaling["rows"]:
+        lines.append(
+            f"| {row['n']} | {row['ns_per_swimmer_step']:,.0f} | {row['x_pendulum']:.2f} | {row['bytes_per_swimmer']:,.0f} |"
+        )
+    return lines
+
+
+def write_page(docs: Path, page: Path) -> list[Claim]:
+    regression = json.loads((docs / "regression.json").read_text())
+    scaling = json.loads((docs / "scaling.json").read_text())
+    cost = cost_lines(regression)
+    claims = performance_claims(regression, scaling)
+    lines = [
+        "# Performance",
+        "",
+        "Generated by `python evaluate.py pages performance` from what two benchmarks measured on this project's",
+        "2-core machine (absolute rates drift with the machine's load; each ratio is against a reference measured",
+        "in the same run):",
+        "",
+        "```bash",
+        f"python benchmarks/regression.py --base {regression['base']} --rounds {regression['rounds']} --json docs/regression.json",
+        "python benchmarks/scaling.py --json docs/scaling.json",
+        "```",
+        "",
+        "`benchmarks/regression.py` makes a worktree of the base commit and runs `benchmarks/measure.py` in the two",
+        "trees alternately, each round in a fresh process (medians below). Random actions, printed model, hull on,",
+        "default sub-steps and info level; `x` is the multiple of Pendulum-v1's single env (gymnasium.make)",
+        "measured in the same process.",
+        "",
+        "## Targets",
+        "",
+        targets_table(claims),
+        "",
+        f"## This tree against {regression['base']}",
+        "",
+        *_results_table(regression),
+        "",
+        "## Scaling with the number of swimmers",
+        "",
+        *_scaling_table(scaling),
+        "",
+        *cost,
+        "",
+        "## Log of kernel and step-path changes",
+        "",
+        "Each run's whole output: [performance_log/](performance_log/).",
+        "",
+        "| commit | change | measured against the commit before it |",
+        "|---|---|---|",
+        *(f"| {commit} | {change} | {result} |" for commit, change, result in KERNEL_LOG),
+        "",
+    ]
+    page.write_text("\n".join(lines))
+    return claims
