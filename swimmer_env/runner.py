@@ -169,6 +169,23 @@ def _seed_list(params, seeds, num_swimmers: int | None) -> list[int]:
     return seed_list
 
 
+def _started_core(
+    params, seeds, num_swimmers, steps_per_period, control_interval, substeps, info_level, start, noise
+) -> SwimmerCore:
+    """N swimmers, reset as the env would be with those seeds and start options."""
+    seed_list = _seed_list(params, seeds, num_swimmers)
+    core = SwimmerCore(
+        len(seed_list),
+        steps_per_period=steps_per_period,
+        substeps=substeps,
+        params=params,
+        control_interval=control_interval,
+        info_level=info_level,
+    )
+    core.reset(slice(None), [seeding.np_random(s)[0] for s in seed_list], {"start": start, "noise": noise})
+    return core
+
+
 def run_gait(
     gait: Any,
     params: SwimmerParams | Sequence[SwimmerParams],
@@ -196,18 +213,11 @@ def run_gait(
     steady window's rows of WINDOW_FIELDS, ``"all"`` every step's row of every field of ``info_level``
     (``quantities.INFO_LEVELS``; by default ``"minimal"`` for the window, what the metrics read, and
     ``"forces"`` for a whole run; ``"audit"`` adds the energy audit)."""
-    seed_list = _seed_list(params, seeds, num_swimmers)
-    n = len(seed_list)
     info_level = info_level or ("minimal" if record == "window" else DEFAULT_INFO_LEVEL)
-    core = SwimmerCore(
-        n,
-        steps_per_period=steps_per_period,
-        substeps=substeps,
-        params=params,
-        control_interval=control_interval,
-        info_level=info_level,
+    core = _started_core(
+        params, seeds, num_swimmers, steps_per_period, control_interval, substeps, info_level, start, noise
     )
-    core.reset(slice(None), [seeding.np_random(s)[0] for s in seed_list], {"start": start, "noise": noise})
+    n = core.num_swimmers
     if initial_state is not None:
         core.batch.state[:] = np.asarray(initial_state, dtype=float).reshape(n, 4)
     period_steps = period_steps or steps_per_period

@@ -90,21 +90,28 @@ def test_sb3_vec_env_equals_dummy_vec_env(design):
     dummy.set_options({"start": "inflated"})
     np.testing.assert_array_equal(native.reset(), dummy.reset())
     assert data_equivalence(native.reset_infos, dummy.reset_infos, exact=True)
-    rng = np.random.default_rng(2)
     dones_seen = 0
-    for _ in range(100):
-        actions = rng.uniform(-1, 1, size=(n, 1)).astype(np.float32)
-        o1, r1, d1, i1 = native.step(actions)
-        o2, r2, d2, i2 = dummy.step(actions)
-        np.testing.assert_array_equal(o1, o2)
-        np.testing.assert_array_equal(r1, r2)
-        np.testing.assert_array_equal(d1, d2)
+    for i1, i2, d1 in _steps_side_by_side(native, dummy, n, 100, seed=2):
         for a, b in zip(i1, i2, strict=True):
             b = {k: v for k, v in b.items() if k != "episode"}  # Monitor's wall-clock episode record
             assert data_equivalence(a, b, exact=True), (sorted(a), sorted(b))
         assert data_equivalence(native.reset_infos, dummy.reset_infos, exact=True)
         dones_seen += int(d1.sum())
     assert dones_seen >= n
+
+
+def _steps_side_by_side(native, dummy, n: int, steps: int, seed: int):
+    """Step both VecEnvs with the same random actions, asserting equal observations, rewards and dones;
+    yields each step's two info lists and the dones."""
+    rng = np.random.default_rng(seed)
+    for _ in range(steps):
+        actions = rng.uniform(-1, 1, size=(n, 1)).astype(np.float32)
+        o1, r1, d1, i1 = native.step(actions)
+        o2, r2, d2, i2 = dummy.step(actions)
+        np.testing.assert_array_equal(o1, o2)
+        np.testing.assert_array_equal(r1, r2)
+        np.testing.assert_array_equal(d1, d2)
+        yield i1, i2, d1
 
 
 SENSING_CHAINS = {
@@ -137,14 +144,7 @@ def test_sb3_vec_env_with_sensing_equals_dummy_vec_env_over_wrapped_envs(chain):
     native.seed(3)
     dummy.seed(3)
     np.testing.assert_array_equal(native.reset(), dummy.reset())
-    rng = np.random.default_rng(4)
-    for _ in range(60):  # two episode ends each
-        actions = rng.uniform(-1, 1, size=(n, 1)).astype(np.float32)
-        o1, r1, d1, i1 = native.step(actions)
-        o2, r2, d2, i2 = dummy.step(actions)
-        np.testing.assert_array_equal(o1, o2)
-        np.testing.assert_array_equal(r1, r2)
-        np.testing.assert_array_equal(d1, d2)
+    for i1, i2, _ in _steps_side_by_side(native, dummy, n, 60, seed=4):  # two episode ends each
         for a, b in zip(i1, i2, strict=True):
             if "terminal_observation" in a:
                 np.testing.assert_array_equal(a["terminal_observation"], b["terminal_observation"])
