@@ -338,6 +338,15 @@ def pages(args: argparse.Namespace) -> int:
 PAGES = ("design", "robustness", "time_to_solve", "performance")
 
 
+def findings(args: argparse.Namespace) -> int:
+    from evaluation.findings import summary_lines, write_findings
+
+    records = write_findings()
+    print("\n".join(summary_lines(records)))
+    print(f"wrote docs/findings.md and docs/findings.json ({len(records)} records)")
+    return 0
+
+
 def readme(args: argparse.Namespace) -> int:
     from evaluation.readme import write_readme
 
@@ -378,6 +387,9 @@ def _optimize_parsers(sub) -> None:
     _model_argument(par)
     _periods_argument(par)
     par.set_defaults(handler=pareto)
+
+    fnd = sub.add_parser("findings", help="docs/findings.md and findings.json: the answer, from the committed results")
+    fnd.set_defaults(handler=findings)
 
     rdm = sub.add_parser("readme", help="rewrite the README's generated tables from the registries")
     rdm.set_defaults(handler=readme)

@@ -11,6 +11,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from agents.gaits import GAITS
+from evaluation.findings import Finding, summary_lines
 from evaluation.pages import TARGET_WORDS
 from evaluation.performance import performance_claims
 from swimmer_env.models import models
@@ -52,12 +53,21 @@ def performance_summary() -> str:
     return "\n".join(rows)
 
 
+def findings_section() -> str:
+    """The README's answer in words, from docs/findings.json (the committed records)."""
+    records = [Finding(**r) for r in json.loads((README.parent / "docs" / "findings.json").read_text())]
+    return "\n".join(
+        [*summary_lines(records), "", "Every number with its source and verdict: [docs/findings.md](docs/findings.md)."]
+    )
+
+
 SECTIONS: dict[str, Callable[[], str]] = {
     "env-ids": env_ids_table,
     "parameters": lambda: "\n".join(markdown_rows()),
     "info-keys": info_keys_markdown,
     "gaits": gaits_table,
     "performance": performance_summary,
+    "findings": findings_section,
 }
 
 

@@ -1,0 +1,303 @@
+"""``evaluate.py findings``: the project's answer, computed from the committed results, for every physics
+model side by side: the fastest gait and what it looks like, where the resonant cosine's speed peaks and
+where its cost of transport is lowest, learned gaits against the cosine, bang-bang and the direct optimum
+(on the worst seed), then the design generalist, robustness and time to solve.
+
+Every number is a ``Finding``: its value, the file it was read from, and, where it answers a question, a
+verdict the code computes (the project's targets: met / missed, judged on the worst seed). Writes
+docs/findings.md and docs/findings.json; a test regenerates both and fails when they are stale. The
+README's Findings section is generated from the same records (``evaluation.readme``).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+from agents.gaits import GAITS
+from agents.optima import ROOT, load_optima
+from swimmer_env.models import models
+
+DOCS = ROOT / "docs"
+MET, MISSED = "met", "missed"
+# where each model's committed results are (the benchmark compare and the pulsed sweep of the reproduction)
+COMPARE = {"printed": "docs/benchmark/compare.json", "consistent": "docs/consistent/benchmark/compare.json"}
+REPRODUCTION = "docs/reproduction/reproduction.json"
+SPEED_OVER_COSINE, MIN_EFFICIENT_SPEED_FRACTION = 1.3, 0.5  # the benchmark's targets (docs/benchmark.md)
+
+
+@dataclass(frozen=True)
+class Finding:
+    id: str
+    model: str  # a key of swimmer_env.models, or "" for a model-free finding
+    statement: str
+    value: float
+    unit: str
+    source: str  # the committed file it was read from
+    comparison: str = ""  # what the verdict judges, made from the numbers it compares
+    verdict: str = ""  # met / missed where the finding is a target; "" for a plain measurement
+
+    def as_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+
+def _load(path: str) -> dict[str, Any]:
+    return json.loads((ROOT / path).read_text())
+
+
+def _target(ok: bool) -> str:
+    return MET if ok else MISSED
+
+
+def _fastest_gait(model: str) -> list[Finding]:
+    """The direct optimum of the model's default vehicle: its speed, family, frequency and stroke."""
+    vehicle_optimum = next(o for v, o in load_optima() if v.params.model == model and v.steps_per_period == 16)
+    section = _load(vehicle_optimum.source)[GAITS[vehicle_optimum.family].optimize_key]
+    best = section.get("best", section)
+    src = vehicle_optimum.source
+    label = GAITS[vehicle_optimum.family].label
+    found = [
+        Finding(f"{model}_fastest", model, f"the fastest gait found: {label}", vehicle_optimum.speed, "L omega_n", src),
+        Finding(
+            f"{model}_fastest_stroke",
+            model,
+            "its stroke (half the swing of b)",
+            best["deformation_amplitude"],
+            "L",
+            src,
+        ),
+    ]
+    if "frequency_ratio" in best:
+        found.append(
+            Finding(f"{model}_fastest_frequency", model, "its frequency", best["frequency_ratio"], "f / f_n", src)
+        )
+    return found
+
+
+def _cosine_sweep(model: str) -> list[Finding]:
+    """Where the continuous cosine's speed peaks and its cost of transport is lowest (hull on, pulsed)."""
+    rows = [r for r in _load(REPRODUCTION)["models"][model]["pulsed"]["hull_on"] if r["valid"] and r["steady"]]
+    fastest = max(rows, key=lambda r: r["mean_speed"])
+    costs = [r for r in rows if r["cost_of_transport"] is not None]
+    cheapest = min(costs, key=lambda r: r["cost_of_transport"])
+    return [
+        Finding(
+            f"{model}_cosine_peak",
+            model,
+            "the cosine's speed peaks at (the reproduction's 0.1 grid of f / f_n, continuous psi, inflated start)",
+            fastest["frequency_ratio"],
+            "f / f_n",
+            REPRODUCTION,
+        ),
+        Finding(
+            f"{model}_cosine_cheapest",
+            model,
+            "its cost of transport is lowest at (the same grid)",
+            cheapest["frequency_ratio"],
+            "f / f_n",
+            REPRODUCTION,
+        ),
+    ]
+
+
+def _policies(model: str) -> tuple[dict[str, dict], list[dict], list[dict]]:
+    policies = _load(COMPARE[model])["policies"]
+    baselines = {p["name"]: p for p in policies if p["kind"] == "baseline"}
+    learned = [p for p in policies if p["kind"] == "learned"]
+    speed = [p for p in learned if "speed" in p["name"]]
+    efficiency = [p for p in learned if "efficiency" in p["name"]]
+    return baselines, speed, efficiency
+
+
+def _learned(model: str, optimum: float) -> list[Finding]:
+    """The learned agents on the worst seed against the cosine at omega_n, bang-bang and the optimum."""
+    baselines, speed, efficiency = _policies(model)
+    src = COMPARE[model]
+    cosine, bangbang = baselines[GAITS["cosine"].label], baselines[GAITS["bangbang"].label]
+    worst_speed = min(min(p["mean_speed_per_seed"]) for p in speed)
+    worst_cot = max(max(p["cost_of_transport_per_seed"]) for p in efficiency)
+    slowest_efficient = min(min(p["mean_speed_per_seed"]) for p in efficiency)
+    ratio = worst_speed / cosine["mean_speed"]
+    return [
+        Finding(f"{model}_cosine_speed", model, "the cosine at omega_n swims", cosine["mean_speed"], "L omega_n", src),
+        Finding(
+            f"{model}_learned_over_cosine",
+            model,
+            "the slowest speed agent's worst seed over the cosine",
+            ratio,
+            "x",
+            src,
+            f">= {SPEED_OVER_COSINE:g}",
+            _target(ratio >= SPEED_OVER_COSINE),
+        ),
+        Finding(
+            f"{model}_learned_over_bangbang",
+            model,
+            "the slowest speed agent's worst seed over bang-bang",
+            worst_speed / bangbang["mean_speed"],
+            "x",
+            src,
+            ">= 1",
+            _target(worst_speed >= bangbang["mean_speed"]),
+        ),
+        Finding(
+            f"{model}_learned_over_optimum",
+            model,
+            "the slowest speed agent's worst seed over the direct optimum",
+            worst_speed / optimum,
+            "x",
+            src,
+        ),
+        Finding(
+            f"{model}_efficient_cot",
+            model,
+            "the costliest efficiency agent's worst seed: cost of transport over the cosine's",
+            worst_cot / cosine["cost_of_transport"],
+            "x",
+            src,
+            "< 1",
+            _target(worst_cot < cosine["cost_of_transport"]),
+        ),
+        Finding(
+            f"{model}_efficient_speed",
+            model,
+            "the slowest efficiency agent's worst seed over the cosine's speed",
+            slowest_efficient / cosine["mean_speed"],
+            "x",
+            src,
+            f">= {MIN_EFFICIENT_SPEED_FRACTION:g}",
+            _target(slowest_efficient >= MIN_EFFICIENT_SPEED_FRACTION * cosine["mean_speed"]),
+        ),
+    ]
+
+
+def _model_findings(model: str) -> list[Finding]:
+    fastest = _fastest_gait(model)
+    found = [*fastest, *_cosine_sweep(model), *_learned(model, fastest[0].value)]
+    cosine = next(f for f in found if f.id == f"{model}_cosine_speed").value
+    beaten = fastest[0].value > cosine
+    found.append(
+        Finding(
+            f"{model}_cosine_is_beaten",
+            model,
+            "the fastest gait over the cosine at omega_n",
+            fastest[0].value / cosine,
+            "x",
+            fastest[0].source,
+            "> 1: the resonant cosine is not the fastest gait",
+            _target(beaten),
+        )
+    )
+    return found
+
+
+def _other_findings() -> list[Finding]:
+    designs_src, robustness_src, solve_src = (
+        "docs/design/designs/designs.json",
+        "docs/robustness/robustness.json",
+        "docs/time_to_solve/time_to_solve.json",
+    )
+    designs = _load(designs_src)
+    grid = designs["summaries"][designs["generalist"]]["grid"]
+    robustness = _load(robustness_src)["policies"]
+    delay = {
+        name: next(r for r in rows if r["kind"] == "delay" and r["delay"] == 1) for name, rows in robustness.items()
+    }
+    solve = {c["config"]: c for c in _load(solve_src)["configs"]}
+    fast = solve["configs/ppo_speed_fast.yaml"]
+    return [
+        Finding(
+            "generalist_worst",
+            "printed",
+            "the design generalist's worst grid design over its direct optimum",
+            grid["worst"],
+            "x",
+            designs_src,
+        ),
+        *(
+            Finding(
+                f"delay_{name}",
+                "printed",
+                f"{name} at one step of delay, over its perfect sensing",
+                row["speed_over_nominal"],
+                "x",
+                robustness_src,
+            )
+            for name, row in delay.items()
+        ),
+        Finding(
+            "time_to_solve_ppo_fast",
+            "printed",
+            "PPO (fast config) to 0.98 of the optimum, slowest seed",
+            fast["max_s"],
+            "s",
+            solve_src,
+        ),
+    ]
+
+
+def findings() -> list[Finding]:
+    return [f for m in models() if m.name in COMPARE for f in _model_findings(m.name)] + _other_findings()
+
+
+def _cell(f: Finding) -> str:
+    value = f"{f.value:.4g}" if math.isfinite(f.value) else "-"
+    return f"{value} {f.unit}" + (f" ({f.comparison}: {f.verdict})" if f.verdict else "")
+
+
+def summary_lines(records: list[Finding]) -> list[str]:
+    """The answer in words with its numbers, one line per model (the README's Findings section)."""
+    by_id = {f.id: f for f in records}
+    lines = []
+    for m in models():
+        if m.name not in COMPARE:
+            continue
+        fastest, beaten = by_id[f"{m.name}_fastest"], by_id[f"{m.name}_cosine_is_beaten"]
+        frequency = by_id.get(f"{m.name}_fastest_frequency")
+        at = f" at {frequency.value:.2f} f_n" if frequency else ""
+        lines.append(
+            f"- **{m.label}** (`{m.env_id}`, 1 time unit = 1/{m.natural_frequency_rad_s:g} s): the resonant cosine "
+            f"{'is not' if beaten.verdict == MET else 'is'} the fastest gait; {fastest.statement.split(': ')[1]}{at} "
+            f"swims {fastest.value:.4g} L omega_n, {beaten.value:.3g} x the cosine at omega_n "
+            f"({by_id[f'{m.name}_cosine_speed'].value:.4g}), whose speed peaks at "
+            f"{by_id[f'{m.name}_cosine_peak'].value:g} f_n. Learned speed agents reach "
+            f"{by_id[f'{m.name}_learned_over_optimum'].value:.3g} of that optimum on their worst seed "
+            f"({by_id[f'{m.name}_learned_over_cosine'].value:.3g} x the cosine); efficiency agents cut the cost of "
+            f"transport to {by_id[f'{m.name}_efficient_cot'].value:.3g} of the cosine's." + _missed(records, m.name)
+        )
+    return lines
+
+
+def _missed(records: list[Finding], model: str) -> str:
+    missed = [f for f in records if f.model == model and f.verdict == MISSED]
+    if not missed:
+        return " Every target of the benchmark is met."
+    return " Missed: " + "; ".join(f"{f.statement} is {f.value:.3g} ({f.comparison})" for f in missed) + "."
+
+
+def page(records: list[Finding]) -> str:
+    lines = [
+        "# Findings",
+        "",
+        "Generated by `python evaluate.py findings` from the committed results (each row names its file); the",
+        "project's targets are judged on the worst seed. Speeds are in L omega_n of each model's own time unit",
+        "(" + ", ".join(f"{m.name}: 1/{m.natural_frequency_rad_s:g} s" for m in models() if m.name in COMPARE) + ").",
+        "",
+        *summary_lines(records),
+        "",
+        "| model | finding | value | source |",
+        "|---|---|---|---|",
+        *(f"| {f.model or '-'} | {f.statement} | {_cell(f)} | {f.source} |" for f in records),
+        "",
+    ]
+    return "\n".join(lines)
+
+
+def write_findings(docs: Path = DOCS) -> list[Finding]:
+    records = findings()
+    (docs / "findings.json").write_text(json.dumps([f.as_dict() for f in records], indent=2) + "\n")
+    (docs / "findings.md").write_text(page(records))
+    return records

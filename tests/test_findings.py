@@ -1,0 +1,29 @@
+"""The findings page and its records are what `python evaluate.py findings` makes of the committed results."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from evaluation.findings import MET, MISSED, findings, page, summary_lines
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_the_findings_are_current_and_every_target_has_a_computed_verdict():
+    records = findings()
+    assert json.loads((ROOT / "docs" / "findings.json").read_text()) == [f.as_dict() for f in records]
+    assert (ROOT / "docs" / "findings.md").read_text() == page(records), "run python evaluate.py findings"
+    for f in records:
+        assert (ROOT / f.source).is_file(), f.source
+        assert f.verdict in ("", MET, MISSED)
+        assert (f.verdict == "") == (f.comparison == ""), f.id
+    assert len(summary_lines(records)) == 2  # one line per model with committed results
+
+
+def test_a_verdict_follows_its_numbers():
+    records = {f.id: f for f in findings()}
+    beaten = records["printed_cosine_is_beaten"]
+    assert (beaten.verdict == MET) == (beaten.value > 1)
+    ratio = records["consistent_learned_over_bangbang"]
+    assert (ratio.verdict == MET) == (ratio.value >= 1)
