@@ -1,4 +1,5 @@
-"""``evaluate.py readme``: the README's generated sections, each between ``<!-- generated: NAME -->`` and
+"""``evaluate.py readme``: the generated sections of the README and docs/env.md, each between
+``<!-- generated: NAME -->`` and
 ``<!-- end: NAME -->``, made from the registries (the env ids from the physics models, the vehicle
 parameters from their table, the ``info`` keys from the table of step quantities, the performance targets
 from the committed benchmark records). A test fails when the README's copy is stale."""
@@ -19,6 +20,8 @@ from swimmer_env.parameters import markdown_rows
 from swimmer_env.quantities import info_keys_markdown
 
 README = Path(__file__).resolve().parent.parent / "README.md"
+# the files with generated sections: the README (the front door) and the environment reference
+GENERATED_FILES = (README, README.parent / "docs" / "env.md")
 
 
 def env_ids_table() -> str:
@@ -76,19 +79,29 @@ def _pattern(name: str) -> re.Pattern:
 
 
 def regenerated(text: str) -> str:
-    """``text`` with every generated section made anew; KeyError naming a section the text lacks."""
+    """``text`` with every generated section it has made anew."""
     for name, make in SECTIONS.items():
         pattern = _pattern(name)
-        if not pattern.search(text):
-            raise KeyError(f"README has no generated section {name!r}")
-        body = make()
-        text = pattern.sub(lambda m, body=body: m.group(1) + body + "\n" + m.group(2), text)
+        if pattern.search(text):
+            body = make()
+            text = pattern.sub(lambda m, body=body: m.group(1) + body + "\n" + m.group(2), text)
     return text
 
 
-def write_readme(path: Path = README) -> bool:
-    """Rewrite the generated sections in place; True when anything changed."""
-    text = path.read_text()
-    new = regenerated(text)
-    path.write_text(new)
-    return new != text
+def sections_in(text: str) -> set[str]:
+    return {name for name in SECTIONS if _pattern(name).search(text)}
+
+
+def write_readme(paths: tuple[Path, ...] = GENERATED_FILES) -> bool:
+    """Rewrite the generated sections of the README and docs/env.md in place; True when anything changed.
+    KeyError when a section is in neither file."""
+    texts = {path: path.read_text() for path in paths}
+    missing = set(SECTIONS) - set().union(*(sections_in(t) for t in texts.values()))
+    if missing:
+        raise KeyError(f"no file has the generated section(s) {sorted(missing)}")
+    changed = False
+    for path, text in texts.items():
+        new = regenerated(text)
+        path.write_text(new)
+        changed |= new != text
+    return changed

@@ -104,10 +104,15 @@ def test_library_modules_import_at_the_top_and_never_read_argv():
                 )
 
 
-def test_the_readme_generated_sections_are_current():
-    """The env ids, vehicle parameters, gaits and info keys tables are what `python evaluate.py readme`
-    makes of the registries."""
-    from evaluation.readme import regenerated
+def test_the_generated_sections_are_current():
+    """The env ids, vehicle parameters, gaits, info keys, findings and performance tables of the README and
+    docs/env.md are what `python evaluate.py readme` makes of the registries and records."""
+    from evaluation.readme import GENERATED_FILES, SECTIONS, regenerated, sections_in
 
-    text = (ROOT / "README.md").read_text()
-    assert regenerated(text) == text, "README: run python evaluate.py readme"
+    found = set()
+    for path in GENERATED_FILES:
+        text = path.read_text()
+        assert regenerated(text) == text, f"{path.name}: run python evaluate.py readme"
+        found |= sections_in(text)
+    assert found == set(SECTIONS)
+    assert len((ROOT / "README.md").read_text().splitlines()) <= 250, "the README is the front door: 250 lines at most"
