@@ -215,7 +215,7 @@ def _env(source: str, env: Any) -> EnvConfig:
         SizeChangingSwimmerEnv(**config.env_kwargs)
     except (ValueError, TypeError) as error:
         message = str(error)
-        allowed = None if "allowed" in message else "the values in the env's Arguments table (README)"
+        allowed = None if "allowed" in message else "the values in the env's Arguments table (docs/env.md)"
         raise ConfigError(source, "env.kwargs", message, allowed) from None
     return config
 
@@ -239,7 +239,7 @@ def _wrappers(source: str, items: list, env_config: EnvConfig) -> list[dict[str,
             env = WRAPPERS[name](env, **kwargs)
         except (TypeError, ValueError) as error:
             raise ConfigError(
-                source, f"wrappers[{i}].{name}", str(error).split("\n")[0], "the wrapper's keywords (README)"
+                source, f"wrappers[{i}].{name}", str(error).split("\n")[0], "the wrapper's keywords (docs/env.md)"
             ) from None
         resolved.append({name: dict(kwargs)})
     return resolved

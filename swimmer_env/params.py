@@ -138,7 +138,7 @@ class SwimmerParams:
         """x_e: where the resting cross-section pi b0^2 (1 - x^2) equals the nozzle area.
 
         The paper prints the section as pi b^2 (1 - x); with R = L b sqrt(1 - x^2) (eq. 7) it is
-        pi b^2 (1 - x^2), which the project uses (see the README).
+        pi b^2 (1 - x^2), which the project uses (see docs/env.md).
         """
         return math.sqrt(1.0 - self.exit_area / (math.pi * self.b0**2))
 

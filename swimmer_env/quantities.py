@@ -2,8 +2,8 @@
 
 Each row names a quantity (its ``info`` key), where it comes from, its unit and its meaning. The kernel's
 output columns, the single env's ``info``, the SB3 VecEnv's info dicts and ``step_quantities``, the
-Gymnasium dict-of-arrays infos, recorded trajectories and the README's list of info keys are all made
-from this table (``python evaluate.py readme`` writes the README's list).
+Gymnasium dict-of-arrays infos, recorded trajectories and the list of info keys in docs/env.md are all made
+from this table (``python evaluate.py readme`` writes that list).
 
 Sources:
 * ``mean``: a time mean over the step, integrated by the kernel (``column`` in its means array);
@@ -137,7 +137,7 @@ def info_quantities(level: str) -> tuple[StepQuantity, ...]:
 
 
 def info_keys_markdown() -> str:
-    """The README's table of ``info`` keys."""
+    """The table of ``info`` keys (docs/env.md)."""
     lines = ["| key | unit | info level | meaning |", "|---|---|---|---|"]
     lines += [f"| `{q.name}` | {q.unit} | {q.level} | {q.meaning} |" for q in INFO_QUANTITIES]
     return "\n".join(lines)
