@@ -278,6 +278,39 @@ def _missed(records: list[Finding], model: str) -> str:
     return " Missed: " + "; ".join(f"{f.statement} is {f.value:.3g} ({f.comparison})" for f in missed) + "."
 
 
+def glossary_lines() -> list[str]:
+    """The terms the pages use, defined once (gaits from the gait registry, time units from the models)."""
+    printed, consistent = (m for m in models() if m.name in COMPARE)
+    shorter = consistent.natural_frequency_rad_s / printed.natural_frequency_rad_s
+    return [
+        "## Glossary",
+        "",
+        *(
+            f"- **{GAITS[k].label}** (`{k}`): {GAITS[k].description}."
+            for k in ("cosine", "bangbang", "phased_bangbang")
+        ),
+        "- **direct optimum, best direct speed**: the fastest open-loop gait the direct optimizer found for a vehicle "
+        "(`docs/direct_optima.json`, `python evaluate.py optima`), over the Fourier, piecewise-constant and phased "
+        "bang-bang families.",
+        "- **f / f_n**: a gait's frequency over the natural frequency of the deformation mode, omega_n / 2 pi.",
+        "- **stroke** (amplitude of b): half the swing of b over the steady window, in L.",
+        "- **eta**: P_tow / P_in, where P_tow = (1/2) C_D pi b0^2 abs(u) u^2 is the drag power at the resting size "
+        "b0 (the inertial part of towing averages to zero over a cycle) and P_in the mean input power psi bdot. "
+        "Under the printed model eta can exceed 1 (the printed equations create energy, docs/energy.md).",
+        "- **COT** (cost of transport): the mean positive input power (psi bdot)^+ over the mean speed: energy per "
+        "body length.",
+        "- **worst seed**: the project's targets are judged on the worst of a group's training seeds.",
+        *(
+            f"- **time unit of the {m.label} model**: 1/{m.natural_frequency_rad_s:g} s (its emptying time is 1 s); "
+            f"speeds in L omega_n times {m.natural_frequency_rad_s:g} are body lengths per second."
+            for m in (printed, consistent)
+        ),
+        f"- The consistent calibration's time unit is {shorter:.2f} x shorter than the printed one: for the same "
+        "emptying time the energy-consistent vehicle is a stiffer one, so its L/s figures are not the printed "
+        "model's.",
+    ]
+
+
 def page(records: list[Finding]) -> str:
     lines = [
         "# Findings",
@@ -291,6 +324,8 @@ def page(records: list[Finding]) -> str:
         "| model | finding | value | source |",
         "|---|---|---|---|",
         *(f"| {f.model or '-'} | {f.statement} | {_cell(f)} | {f.source} |" for f in records),
+        "",
+        *glossary_lines(),
         "",
     ]
     return "\n".join(lines)
