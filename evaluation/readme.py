@@ -60,7 +60,12 @@ def findings_section() -> str:
     """The README's answer in words, from docs/findings.json (the committed records)."""
     records = [Finding(**r) for r in json.loads((README.parent / "docs" / "findings.json").read_text())]
     return "\n".join(
-        [*summary_lines(records), "", "Every number with its source and verdict: [docs/findings.md](docs/findings.md)."]
+        [
+            *summary_lines(records),
+            "",
+            "Every number with its source and verdict: [docs/findings.md](docs/findings.md); the terms: "
+            "[its glossary](docs/findings.md#glossary).",
+        ]
     )
 
 
