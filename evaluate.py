@@ -159,7 +159,7 @@ def _parser() -> argparse.ArgumentParser:
     cmp_.add_argument("--out", type=Path, default=Path("runs/compare"))
     cmp_.add_argument("--seed", type=int, default=1000, help="first evaluation seed")
     cmp_.add_argument("--model-file", default="model.zip", help="the SB3 model file inside each run directory")
-    _periods_argument(cmp_)
+    _periods_argument(cmp_, per_run=True)
     cmp_.set_defaults(handler=compare)
 
     swp = sub.add_parser("sweep", help="design-space sweep of a gait, run as one batch")
@@ -295,12 +295,14 @@ def _periods(text: str) -> int:
     return value
 
 
-def _periods_argument(parser: argparse.ArgumentParser) -> None:
+def _periods_argument(parser: argparse.ArgumentParser, per_run: bool = False) -> None:
+    """--periods; with ``per_run`` its default is each run's own episode length (32 for v0, 64 for v1)."""
+    default = "each run's own episode length" if per_run else DEFAULT_EPISODE_PERIODS
     parser.add_argument(
         "--periods",
         type=_periods,
-        default=DEFAULT_EPISODE_PERIODS,
-        help=f"natural periods per run, measured over the second half (default {DEFAULT_EPISODE_PERIODS})",
+        default=None if per_run else DEFAULT_EPISODE_PERIODS,
+        help=f"natural periods per run, measured over the second half (default {default})",
     )
 
 

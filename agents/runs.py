@@ -16,6 +16,7 @@ import numpy as np
 import yaml
 
 import swimmer_env  # noqa: F401  (registers the env ids)
+from swimmer_env.core import DEFAULT_STEPS_PER_PERIOD
 from swimmer_env.design import DesignSpace
 from swimmer_env.params import PARAM_NAMES, SwimmerParams
 from swimmer_env.sensing import Sensing
@@ -115,6 +116,12 @@ class TrainedRun:
         observations = self.sensing.select(observations)  # a policy trained without some sensors
         actions, _ = self.predict(observations, deterministic=True)
         return np.asarray(actions, dtype=np.float64).reshape(-1)
+
+    @property
+    def episode_periods(self) -> int:
+        """Natural periods per training episode (its env id's time limit over its control rate)."""
+        steps_per_period = self.env_kwargs.get("steps_per_period", DEFAULT_STEPS_PER_PERIOD)
+        return self.config.env.max_episode_steps // steps_per_period
 
     @cached_property
     def sensing(self) -> Sensing:

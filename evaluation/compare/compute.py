@@ -21,6 +21,7 @@ from agents.gaits import GAITS
 from agents.runs import load_run
 from evaluation.compare.page import plot_compare
 from swimmer_env.metrics import SteadyMetrics
+from swimmer_env.models import get_model
 from swimmer_env.params import SwimmerParams
 from swimmer_env.runner import Run
 from swimmer_env.vehicle import EPISODE_PERIODS, Vehicle
@@ -110,12 +111,14 @@ def learned(name: str, runs: list, seeds: list[int], vehicle: Vehicle) -> Policy
 
 
 def _groups_by_vehicle(
-    run_dirs: list[Path], model_file: str, periods: int = EPISODE_PERIODS
+    run_dirs: list[Path], model_file: str, periods: int | None = None
 ) -> OrderedDict[Vehicle, OrderedDict[str, list]]:
+    """Runs grouped by the vehicle they were trained on, each measured over ``periods`` natural periods
+    (None: its own episode length, 32 for v0 and 64 for v1)."""
     by_vehicle: OrderedDict[Vehicle, OrderedDict[str, list]] = OrderedDict()
     for path in run_dirs:
         run = load_run(path, model_file)
-        vehicle = Vehicle.from_env_kwargs(run.env_kwargs, periods)
+        vehicle = Vehicle.from_env_kwargs(run.env_kwargs, periods or run.episode_periods)
         groups = by_vehicle.setdefault(vehicle, OrderedDict())
         name = _group_name(Path(path))
         if name in groups and Vehicle.from_env_kwargs(groups[name][0].env_kwargs) != vehicle:
@@ -155,23 +158,24 @@ def run_compare(
     out: Path,
     first_seed: int = 1000,
     model_file: str = "model.zip",
-    periods: int = EPISODE_PERIODS,
+    periods: int | None = None,
 ) -> int:
+    """``periods``: natural periods per episode (None: each run's own episode length)."""
     out.mkdir(parents=True, exist_ok=True)
     seeds = list(range(first_seed, first_seed + episodes))
-    default = OrderedDict([(Vehicle(SwimmerParams(), periods=periods), OrderedDict())])
+    default = OrderedDict([(Vehicle(SwimmerParams(), periods=periods or EPISODE_PERIODS), OrderedDict())])
     by_vehicle = _groups_by_vehicle(run_dirs, model_file, periods) or default
     sections = [_section(vehicle, groups, seeds) for vehicle, groups in by_vehicle.items()]
     report = {
         "seeds": seeds,
-        "episode_periods": periods,
+        "episode_periods": [s.vehicle.periods for s in sections],
         "steady_window": "whole natural periods of the second half of each episode (swimmer_env.metrics)",
         "vehicles": [s.report() for s in sections],
         "policies": [p for s in sections for p in s.summaries],
     }
     (out / "compare.json").write_text(json.dumps(report, indent=2, default=_json_default))
     table = "\n\n".join(
-        (f"### {s.vehicle.label()}\n\n" if len(sections) > 1 else "") + markdown_table(s.summaries) for s in sections
+        (f"### {_heading(s.vehicle)}\n\n" if len(sections) > 1 else "") + markdown_table(s.summaries) for s in sections
     )
     (out / "compare.md").write_text(table + "\n")
     print(table)
@@ -179,6 +183,13 @@ def run_compare(
         plot_compare(out if len(sections) == 1 else out / f"vehicle{i}", s.vehicle.params, s.results, s.summaries)
     print(f"wrote {out}/compare.md, compare.json and plots")
     return 0
+
+
+def _heading(vehicle: Vehicle) -> str:
+    """A section's vehicle, its physics model and what its eta means there."""
+    model = get_model(vehicle.params.model)
+    eta = "eta <= 1" if model.energy_consistent else "eta can exceed 1: the printed equations create energy"
+    return f"{vehicle.label()}: {model.label} model, {vehicle.periods}-period episodes ({eta})"
 
 
 def _json_default(value):
