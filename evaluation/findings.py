@@ -26,6 +26,10 @@ MET, MISSED = "met", "missed"
 # where each model's committed results are (the benchmark compare and the pulsed sweep of the reproduction)
 COMPARE = {"printed": "docs/benchmark/compare.json", "consistent": "docs/consistent/benchmark/compare.json"}
 REPRODUCTION = "docs/reproduction/reproduction.json"
+PARETO = {
+    "printed": "docs/optimality/pareto/pareto_summary.json",
+    "consistent": "docs/consistent/pareto/pareto_summary.json",
+}
 SPEED_OVER_COSINE, MIN_EFFICIENT_SPEED_FRACTION = 1.3, 0.5  # the benchmark's targets (docs/benchmark.md)
 
 
@@ -174,9 +178,27 @@ def _learned(model: str, optimum: float) -> list[Finding]:
     ]
 
 
+def _front(model: str) -> list[Finding]:
+    """The efficiency front: does the learned agents' speed-COT front cover every point of the cosine's?"""
+    summary = _load(PARETO[model])
+    missing = len(summary["cosine_front_points_not_covered"])
+    return [
+        Finding(
+            f"{model}_front",
+            model,
+            "cosine front points the learned front does not cover",
+            missing,
+            "points",
+            PARETO[model],
+            "= 0: the learned front covers the cosine's",
+            _target(missing == 0),
+        )
+    ]
+
+
 def _model_findings(model: str) -> list[Finding]:
     fastest = _fastest_gait(model)
-    found = [*fastest, *_cosine_sweep(model), *_learned(model, fastest[0].value)]
+    found = [*fastest, *_cosine_sweep(model), *_learned(model, fastest[0].value), *_front(model)]
     cosine = next(f for f in found if f.id == f"{model}_cosine_speed").value
     beaten = fastest[0].value > cosine
     found.append(
