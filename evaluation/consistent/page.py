@@ -47,6 +47,12 @@ def _summary_table(printed: dict[str, Any], consistent: dict[str, Any]) -> list[
     keys = ("best_direct_speed", "best_learned_speed", "learned_over_direct", "learned_front_dominates_cosine_front")
     lines = ["| front summary | printed | consistent |", "|---|---|---|"]
     lines += [f"| {k} | {_fmt(printed.get(k, '-'))} | {_fmt(consistent.get(k, '-'))} |" for k in keys]
+    lines += [
+        "",
+        "The front summary's best direct speed is the pareto run's own (its coarser optimizer and the phased",
+        "bang-bang grid); the targets above use the committed direct optimum of optimize.json",
+        "(docs/direct_optima.json), so the two best direct speeds and learned/direct ratios differ by that much.",
+    ]
     return lines
 
 

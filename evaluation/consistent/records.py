@@ -22,6 +22,13 @@ def _load(path: Path) -> Any:
     return json.loads(path.read_text())
 
 
+# the same rule as the reproduction's "fastest at omega_n" (largest within half the grid step), on another run
+CADENCE_NOTE = (
+    "the env's held cosine from rest on the pareto's grid; the reproduction judges the paper's continuous cosine "
+    "from the inflated start on its own grid by the same rule (docs/reproduction/reproduction.md)"
+)
+
+
 def _cosine_questions(pareto: dict[str, Any]) -> list[Claim]:
     """Full-amplitude cosines: is omega_n the fastest, is it the cheapest per distance?"""
     full = [r for r in pareto["families"]["cosine"] if r["amplitude"] == 1.0]
@@ -38,6 +45,7 @@ def _cosine_questions(pareto: dict[str, Any]) -> list[Claim]:
             1.0,
             half_step,
             "omega/omega_n",
+            CADENCE_NOTE,
         ),
         largest_at(
             "cosine_cheapest",
