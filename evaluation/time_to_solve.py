@@ -10,6 +10,7 @@ import json
 from pathlib import Path
 from typing import Any
 
+from agents.gaits import GAITS
 from agents.optima import best_direct_speed
 from evaluation.pages import Claim, above, below, targets_table
 from swimmer_env.params import SwimmerParams
@@ -25,22 +26,22 @@ EVERY_SEED_WITHIN_S = {"configs/ppo_speed_fast.yaml": 60.0}
 
 def compare_claims(compare: dict[str, Any], optimum: float, fraction: float) -> list[Claim]:
     """The benchmark's targets for the agents the fast configs produced (``evaluate.py compare`` of them),
-    judged as the benchmark judges them, on the mean over seeds: faster than bang-bang, and at least
-    ``fraction`` of the direct optimum; the slowest seed is in the note."""
+    judged as every project target is, on the worst seed: faster than bang-bang, and at least ``fraction``
+    of the direct optimum; the mean over seeds is in the note."""
     policies = {p["name"]: p for p in compare["policies"]}
-    bang_bang = policies["bang-bang"]["mean_speed"]
+    bang_bang = policies[GAITS["bangbang"].label]["mean_speed"]
     claims = []
     for p in compare["policies"]:
         if p["kind"] != "learned":
             continue
         worst = min(p["mean_speed_per_seed"])
-        note = f"slowest seed: {worst / bang_bang:.4f} of bang-bang, {worst / optimum:.4f} of the optimum"
+        note = f"mean over seeds: {p['mean_speed'] / bang_bang:.4f} of bang-bang, {p['mean_speed'] / optimum:.4f} of the optimum"
         claims.append(
             above(
                 f"{p['name']}_vs_bang_bang",
-                f"{p['name']}: mean speed / bang-bang",
+                f"{p['name']}: worst seed's speed / bang-bang",
                 "> 1",
-                p["mean_speed"] / bang_bang,
+                worst / bang_bang,
                 1.0,
                 note=note,
             )
@@ -48,9 +49,9 @@ def compare_claims(compare: dict[str, Any], optimum: float, fraction: float) -> 
         claims.append(
             above(
                 f"{p['name']}_vs_optimum",
-                f"{p['name']}: mean speed / best direct speed ({optimum:.5g})",
+                f"{p['name']}: worst seed's speed / best direct speed ({optimum:.5g})",
                 f">= {fraction:g}",
-                p["mean_speed"] / optimum,
+                worst / optimum,
                 fraction - 1e-12,
                 note=note,
             )
