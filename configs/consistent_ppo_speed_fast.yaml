@@ -1,8 +1,9 @@
-# PPO, speed reward, the energy-consistent model (SizeChangingSwimmer-v1) with the hyperparameters of
-# configs/ppo_speed_fast.yaml: python train.py --config configs/consistent_ppo_speed_fast.yaml --stop-at 0.98
-# Not re-tuned by a study for this model: the printed model's time-to-solve study
-# (docs/sweeps/ppo_speed_fast-ppo_fast_narrow/) chose them; under v1 they reach 0.98 of the consistent
-# model's direct optimum too (the README's main job trains it beside the printed one).
+# PPO, speed reward, the energy-consistent model (SizeChangingSwimmer-v1), tuned for time to solve:
+# python train.py --config configs/consistent_ppo_speed_fast.yaml --stop-at 0.98
+# From a time-to-solve study started from configs/ppo_speed_fast.yaml's hyperparameters on v1, over the
+# printed study's second-stage space (configs/search/ppo_fast_narrow.yaml, 16 trials, seeds 0-2 each):
+# docs/sweeps/consistent_ppo_speed_fast-ppo_fast_narrow/, its best trial 8 (4.9 s mean training time to
+# 0.98 of the consistent optimum), values rounded. The README's main job trains it beside the printed one.
 algo: ppo
 env:
   id: SizeChangingSwimmer-v1
@@ -19,15 +20,15 @@ policy: MlpPolicy
 policy_kwargs:
   net_arch: [64, 64]
   activation_fn: tanh
-  log_std_init: -0.04
+  log_std_init: -0.28
 hyperparams:
-  learning_rate: 2.6e-3
+  learning_rate: 1.3e-3
   n_steps: 16
-  batch_size: 2048  # one minibatch per rollout, as configs/ppo_speed_fast.yaml
-  n_epochs: 1
+  batch_size: 1024  # two minibatches per rollout of 2,048 steps
+  n_epochs: 2
   gamma: 0.99
   gae_lambda: 0.95
-  clip_range: 0.2
+  clip_range: 0.3
   ent_coef: 0.0
   max_grad_norm: 0.5
 eval:
