@@ -160,11 +160,6 @@ class InfoLayout:
 INFO_LAYOUTS = {level: InfoLayout(level) for level in INFO_LEVELS}
 
 
-def reset_info(level: str = DEFAULT_INFO_LEVEL) -> dict[str, Any]:
-    """The ``info`` returned by reset: the table's reset quantities at zero."""
-    return dict(INFO_LAYOUTS[level].reset)
-
-
 # --- one step -----------------------------------------------------------------------------------
 class StepOutput:
     """One control step of N swimmers: rewards, terminations and every quantity of the table, as arrays

@@ -62,7 +62,6 @@ def recorded_fields(info_level: str = DEFAULT_INFO_LEVEL) -> tuple[str, ...]:
     return ("u", "b", "bdot", "on_hull", *(q.name for q in info_quantities(info_level)), "mean_speed", "elapsed")
 
 
-RECORDED = recorded_fields("audit")  # every field a run can record
 BOOLEAN = ("on_hull", "hull_contact")
 # what ``record="window"`` keeps: the fields swimmer_env.metrics reads (a sweep of 10,000 swimmers
 # would otherwise hold every quantity of the table for every step of its window)
