@@ -296,8 +296,8 @@ def _periods(text: str) -> int:
 
 
 def _periods_argument(parser: argparse.ArgumentParser, per_run: bool = False) -> None:
-    """--periods; with ``per_run`` its default is each run's own episode length (32 for v0, 64 for v1)."""
-    default = "each run's own episode length" if per_run else DEFAULT_EPISODE_PERIODS
+    """--periods; with ``per_run`` its default is each run's env id's episode (32 periods for v0, 64 for v1)."""
+    default = "each run's env id's episode: 32 for v0, 64 for v1" if per_run else DEFAULT_EPISODE_PERIODS
     parser.add_argument(
         "--periods",
         type=_periods,

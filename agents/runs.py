@@ -12,6 +12,7 @@ from functools import cached_property
 from pathlib import Path
 from typing import Any
 
+import gymnasium as gym
 import numpy as np
 import yaml
 
@@ -119,9 +120,9 @@ class TrainedRun:
 
     @property
     def episode_periods(self) -> int:
-        """Natural periods per training episode (its env id's time limit over its control rate)."""
-        steps_per_period = self.env_kwargs.get("steps_per_period", DEFAULT_STEPS_PER_PERIOD)
-        return self.config.env.max_episode_steps // steps_per_period
+        """Natural periods of its env id's registered episode (32 for v0, 64 for v1), what the analyses
+        measure it over by default; a shorter training time limit set in the config does not change it."""
+        return gym.spec(self.config.env.id).max_episode_steps // DEFAULT_STEPS_PER_PERIOD
 
     @cached_property
     def sensing(self) -> Sensing:

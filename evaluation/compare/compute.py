@@ -114,7 +114,7 @@ def _groups_by_vehicle(
     run_dirs: list[Path], model_file: str, periods: int | None = None
 ) -> OrderedDict[Vehicle, OrderedDict[str, list]]:
     """Runs grouped by the vehicle they were trained on, each measured over ``periods`` natural periods
-    (None: its own episode length, 32 for v0 and 64 for v1)."""
+    (None: its env id's registered episode, 32 for v0 and 64 for v1)."""
     by_vehicle: OrderedDict[Vehicle, OrderedDict[str, list]] = OrderedDict()
     for path in run_dirs:
         run = load_run(path, model_file)
@@ -160,7 +160,7 @@ def run_compare(
     model_file: str = "model.zip",
     periods: int | None = None,
 ) -> int:
-    """``periods``: natural periods per episode (None: each run's own episode length)."""
+    """``periods``: natural periods per episode (None: each run's env id's registered episode)."""
     out.mkdir(parents=True, exist_ok=True)
     seeds = list(range(first_seed, first_seed + episodes))
     default = OrderedDict([(Vehicle(SwimmerParams(), periods=periods or EPISODE_PERIODS), OrderedDict())])
