@@ -191,20 +191,20 @@ def _study_main(command: str, argv: list[str]) -> int:
 
 
 def _resume(args: argparse.Namespace) -> int:
-    """train.py --resume RUN_DIR: continue a run directory by --timesteps (default: up to its n_timesteps)."""
-    import json
-    import zipfile
-
+    """train.py --resume RUN_DIR: continue a run directory from its newest complete state (the final model or
+    the latest checkpoint) by --timesteps (default: up to its n_timesteps)."""
     from stable_baselines3 import PPO  # noqa: F401  (fail early if training extras are missing)
 
+    from agents.checkpoints import newest_state
     from agents.config import load_config
     from agents.training import train
 
     run_dir = Path(args.resume)
+    if not (run_dir / "config.yaml").is_file():
+        raise FileNotFoundError(f"{run_dir}: not a run directory (no config.yaml); start a run with --config")
     config = load_config(run_dir / "config.yaml", args.set)
     stop = _stop_target(config, args)
-    with zipfile.ZipFile(run_dir / "model.zip") as archive:
-        done = int(json.loads(archive.read("data")).get("num_timesteps", 0))
+    done = newest_state(run_dir).timesteps
     remaining = args.timesteps if args.timesteps is not None else config.n_timesteps - done
     if remaining <= 0:
         print(f"{run_dir}: already trained {done} of {config.n_timesteps} steps; pass --timesteps to go on")

@@ -44,6 +44,7 @@ RANGES.update(
         "n_envs": (1, None, False, False),
         "n_timesteps": (1, None, False, False),
         "checkpoint_freq": (1, None, False, False),
+        "checkpoint_keep": (1, None, False, False),
         "freq": (1, None, False, False),
         "episodes": (1, None, False, False),
         "stop_every": (1, None, False, False),
@@ -113,6 +114,7 @@ class Experiment:
     hyperparams: dict = field(default_factory=dict)
     eval: EvalSchedule = field(default_factory=EvalSchedule)
     checkpoint_freq: int = 50000
+    checkpoint_keep: int = 2  # checkpoints kept (each with its statistics and replay buffer)
     vec_env: Literal["native", "dummy"] = "native"
     wrappers: list = field(default_factory=list)  # [{ObservationNoise: {std: 0.05}}, ActionDelay, ...]
 

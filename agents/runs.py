@@ -24,10 +24,9 @@ from swimmer_env.sensing import Sensing
 from swimmer_env.vector import SwimmerVecEnv
 from swimmer_env.wrappers import WRAPPERS
 
+from .checkpoints import MODEL_FILE, VECNORMALIZE_FILE, model_timesteps, write_text
 from .config import Experiment, algorithm_class, validate
 
-MODEL_FILE = "model.zip"
-VECNORMALIZE_FILE = "vecnormalize.pkl"
 CONFIG_FILE = "config.yaml"
 
 
@@ -75,7 +74,7 @@ def _wrap(wrappers: list[dict[str, dict]]):
 
 
 def save_config(config: Experiment, path: Path) -> None:
-    path.write_text(yaml.safe_dump(config.as_dict(), sort_keys=False))
+    write_text(path, yaml.safe_dump(config.as_dict(), sort_keys=False))
 
 
 @dataclass
@@ -156,6 +155,7 @@ def load_run(path: str | Path, model_file: str = MODEL_FILE) -> TrainedRun:
     if not config_path.is_file():
         raise FileNotFoundError(f"{path}: not a run directory (no {CONFIG_FILE})")
     config = validate(yaml.safe_load(config_path.read_text()), str(config_path))
+    model_timesteps(path / model_file)  # a one-line error for a truncated or foreign model file
     model = algorithm_class(config.algo).load(path / model_file, device="cpu")
     mean = var = None
     clip_obs, epsilon = 10.0, 1e-8

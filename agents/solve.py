@@ -22,6 +22,7 @@ import numpy as np
 
 from swimmer_env.vehicle import Vehicle
 
+from .checkpoints import write_text
 from .config import Experiment
 from .optima import best_direct_speed
 from .runs import TrainedRun
@@ -56,7 +57,7 @@ class StopRecord:
     stopped_at_s: float | None = None  # seconds since training started
 
     def write(self, path: Path) -> None:
-        path.write_text(json.dumps(asdict(self), indent=2) + "\n")
+        write_text(path, json.dumps(asdict(self), indent=2) + "\n")
 
 
 def stop_target(config: Experiment, fraction: float, every: int, time_limit_s: float | None = None) -> StopTarget:

@@ -9,8 +9,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from .checkpoints import FINAL_NAMES, Checkpoints, ResumeState, newest_state, save_model, write_state, write_text
 from .config import Experiment, algorithm_class, parse_schedule
-from .runs import MODEL_FILE, VECNORMALIZE_FILE, make_vec_env_from_config, save_config
+from .runs import MODEL_FILE, make_vec_env_from_config, save_config
 from .solve import STOP_FILE, describe, stop_callback
 
 
@@ -64,35 +65,44 @@ def build_model(config: Experiment, venv, seed: int, tensorboard_log: str | None
     )
 
 
-def _environments(config: Experiment, run_dir: Path, seed: int, resume: bool):
-    """The training VecEnv (normalized as the config says, statistics restored on resume) and the
-    evaluation VecEnv (frozen normalization)."""
+def _environments(config: Experiment, run_dir: Path, seed: int, state: ResumeState | None):
+    """The training VecEnv (normalized as the config says, statistics restored from the state resumed)
+    and the evaluation VecEnv (frozen normalization)."""
     from stable_baselines3.common.vec_env import VecNormalize
 
     venv = make_vec_env_from_config(config, config.n_envs, seed, str(run_dir / "monitor"))
     eval_env = make_vec_env_from_config(config, config.eval.episodes, seed + 10_000)  # episodes side by side
     normalize = config.normalize
     if normalize:
-        if resume and (run_dir / VECNORMALIZE_FILE).is_file():
-            venv = VecNormalize.load(str(run_dir / VECNORMALIZE_FILE), venv)
+        if state is not None and state.vecnormalize is not None:
+            venv = VecNormalize.load(str(state.vecnormalize), venv)
         else:
             venv = VecNormalize(venv, **normalize)
         eval_env = VecNormalize(eval_env, training=False, norm_obs=normalize.get("norm_obs", True), norm_reward=False)
     return venv, eval_env
 
 
-def _load_for_resume(config: Experiment, run_dir: Path, venv):
-    model = algorithm_class(config.algo).load(
-        run_dir / MODEL_FILE, env=venv, device="cpu", tensorboard_log=str(run_dir / "tb")
-    )
-    buffer = run_dir / "replay_buffer.pkl"
-    if hasattr(model, "load_replay_buffer") and buffer.is_file():
-        model.load_replay_buffer(buffer)
+def _load_for_resume(config: Experiment, run_dir: Path, venv, state: ResumeState):
+    model = algorithm_class(config.algo).load(state.model, env=venv, device="cpu", tensorboard_log=str(run_dir / "tb"))
+    if hasattr(model, "load_replay_buffer") and state.replay_buffer is not None:
+        model.load_replay_buffer(state.replay_buffer)
     return model
 
 
+def _keep_history(eval_callback, run_dir: Path) -> None:
+    """On resume, the evaluation history so far stays in eval/evaluations.npz (EvalCallback rewrites it)."""
+    import numpy as np
+
+    path = run_dir / "eval" / "evaluations.npz"
+    if path.is_file():
+        with np.load(path) as history:
+            eval_callback.evaluations_timesteps = list(history["timesteps"])
+            eval_callback.evaluations_results = [list(r) for r in history["results"]]
+            eval_callback.evaluations_length = [list(r) for r in history["ep_lengths"]]
+
+
 def _callbacks(config: Experiment, run_dir: Path, eval_env, after_eval: Any, stop: Any, verbose: int = 0):
-    from stable_baselines3.common.callbacks import CallbackList, CheckpointCallback, EvalCallback
+    from stable_baselines3.common.callbacks import CallbackList, EvalCallback
 
     n_envs = config.n_envs
     eval_callback = EvalCallback(
@@ -105,12 +115,7 @@ def _callbacks(config: Experiment, run_dir: Path, eval_env, after_eval: Any, sto
         verbose=verbose,
         callback_after_eval=after_eval,
     )
-    checkpoints = CheckpointCallback(
-        save_freq=max(config.checkpoint_freq // n_envs, 1),
-        save_path=str(run_dir / "checkpoints"),
-        name_prefix="model",
-        save_vecnormalize=bool(config.normalize),
-    )
+    checkpoints = Checkpoints(run_dir, config.checkpoint_freq, config.checkpoint_keep, config.n_timesteps)
     callbacks = [eval_callback, checkpoints]
     stopper = None
     if stop is not None:
@@ -120,11 +125,9 @@ def _callbacks(config: Experiment, run_dir: Path, eval_env, after_eval: Any, sto
 
 
 def _save(model, venv, config: Experiment, run_dir: Path) -> None:
-    model.save(run_dir / MODEL_FILE)
-    if config.normalize:
-        venv.save(str(run_dir / VECNORMALIZE_FILE))
-    if hasattr(model, "save_replay_buffer"):
-        model.save_replay_buffer(run_dir / "replay_buffer.pkl")  # for --resume; not part of trained/
+    """The final model, statistics and (off-policy) replay buffer, each written atomically; the replay
+    buffer is for --resume and not part of trained/."""
+    save_model(model, venv if config.normalize else None, run_dir, FINAL_NAMES)
 
 
 def train(
@@ -146,16 +149,24 @@ def train(
 
     torch.set_num_threads(1)
     (run_dir / "monitor").mkdir(parents=True, exist_ok=True)
-    if not resume:
+    state = newest_state(run_dir) if resume else None
+    if state is not None:
+        print(state.describe())
+    else:
         config = config.with_seed(seed, total_timesteps)
     save_config(config, run_dir / "config.yaml")
-    venv, eval_env = _environments(config, run_dir, seed, resume)
+    # a resumed run's environments draw on from another point of the seed stream
+    env_seed = seed if state is None else seed + state.timesteps
+    venv, eval_env = _environments(config, run_dir, env_seed, state)
     model = (
-        _load_for_resume(config, run_dir, venv)
-        if resume
+        _load_for_resume(config, run_dir, venv, state)
+        if state is not None
         else build_model(config, venv, seed, str(run_dir / "tb"), verbose)
     )
     eval_callback, stopper, callbacks = _callbacks(config, run_dir, eval_env, after_eval, stop, verbose)
+    if state is not None:
+        _keep_history(eval_callback, run_dir)
+    write_state(run_dir, "running", model.num_timesteps, config.n_timesteps)
     start, status = time.time(), 0
     try:
         model.learn(
@@ -172,9 +183,10 @@ def train(
         _save(model, venv, config, run_dir)
         if stopper is not None:
             stopper.record.write(run_dir / STOP_FILE)
-        (run_dir / "train_time.txt").write_text(
-            f"wall_clock_s: {time.time() - start:.1f}\ntimesteps: {model.num_timesteps}\n"
+        write_text(
+            run_dir / "train_time.txt", f"wall_clock_s: {time.time() - start:.1f}\ntimesteps: {model.num_timesteps}\n"
         )
+        write_state(run_dir, "interrupted" if status else "finished", model.num_timesteps, config.n_timesteps)
     print(f"saved {run_dir / MODEL_FILE} after {model.num_timesteps} steps in {time.time() - start:.0f} s")
     if stopper is not None:
         print(describe(stopper.record))

@@ -1,0 +1,108 @@
+"""Nothing lost to a kill: a SIGKILLed training resumes from its latest checkpoint and finishes at the
+configured total; a failed save leaves the previous file; a truncated model is a one-line error."""
+
+from __future__ import annotations
+
+import json
+import random
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("stable_baselines3")
+
+from agents.checkpoints import CHECKPOINTS, atomic_write, checkpoint_steps, model_timesteps, read_state
+from agents.runs import load_run
+
+ROOT = Path(__file__).resolve().parents[1]
+TOTAL = 6144
+SMALL = {
+    "ppo": ("ppo_speed", ["n_envs=2", "hyperparams.n_steps=64", "hyperparams.batch_size=64"]),
+    "sac": (
+        "sac_speed",
+        ["n_envs=2", "hyperparams.learning_starts=64", "hyperparams.batch_size=32", "hyperparams.buffer_size=10000"],
+    ),
+}
+
+
+def _command(config: str, out: Path, overrides: list[str]) -> list[str]:
+    sets = [*overrides, f"n_timesteps={TOTAL}", "checkpoint_freq=256", "checkpoint_keep=2", "eval.freq=100000"]
+    return [
+        sys.executable, str(ROOT / "train.py"), "--config", str(ROOT / "configs" / f"{config}.yaml"),
+        "--out", str(out), "--no-progress", *(a for s in sets for a in ("--set", s)),
+    ]  # fmt: skip
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("algo", ["ppo", "sac"])
+def test_a_killed_run_resumes_from_its_latest_checkpoint_and_finishes(tmp_path, algo):
+    config, overrides = SMALL[algo]
+    out = tmp_path / "run"
+    proc = subprocess.Popen(_command(config, out, overrides), stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    deadline = time.time() + 300
+    while not checkpoint_steps(out) and time.time() < deadline and proc.poll() is None:
+        time.sleep(0.1)
+    assert checkpoint_steps(out), "no checkpoint was written"
+    time.sleep(random.uniform(0.0, 1.0))  # a random moment after the first checkpoint
+    proc.send_signal(signal.SIGKILL)
+    proc.communicate(timeout=60)
+    killed_at = max(checkpoint_steps(out))
+    assert len(checkpoint_steps(out)) <= 2  # checkpoint_keep
+    if algo == "sac":
+        assert (out / CHECKPOINTS / f"model_replay_buffer_{killed_at}_steps.pkl").is_file()
+    resumed = subprocess.run(
+        [sys.executable, str(ROOT / "train.py"), "--resume", str(out), "--no-progress"],
+        capture_output=True, text=True, timeout=600,
+    )  # fmt: skip
+    assert resumed.returncode == 0, resumed.stderr[-2000:]
+    assert f"resuming from the checkpoint {out / CHECKPOINTS}" in resumed.stdout, resumed.stdout[-2000:]
+    assert model_timesteps(out / "model.zip") >= TOTAL
+    assert read_state(out)["state"] == "finished"
+    assert load_run(out).model.num_timesteps >= TOTAL
+    assert not list(out.rglob(".tmp-*")), "a temporary file was left behind"
+
+
+def test_a_failed_save_leaves_the_previous_file(tmp_path):
+    path = tmp_path / "model.zip"
+    path.write_bytes(b"the previous complete version")
+
+    def half_write(temporary: Path) -> None:
+        temporary.write_bytes(b"the first half of")
+        raise OSError("killed in the middle of the save")
+
+    with pytest.raises(OSError, match="middle of the save"):
+        atomic_write(path, half_write)
+    assert path.read_bytes() == b"the previous complete version"
+    assert [p.name for p in tmp_path.iterdir()] == ["model.zip"]
+
+
+def _committed_run(tmp_path: Path) -> Path:
+    run = tmp_path / "run"
+    shutil.copytree(ROOT / "trained" / "ppo_speed" / "seed0", run)
+    return run
+
+
+def test_a_truncated_model_and_a_finished_run_are_one_line_answers(tmp_path):
+    run = _committed_run(tmp_path)
+    finished = subprocess.run(
+        [sys.executable, str(ROOT / "train.py"), "--resume", str(run)], capture_output=True, text=True, timeout=300
+    )
+    assert finished.returncode == 0 and "already trained" in finished.stdout
+    assert "pass --timesteps" in finished.stdout
+    data = (run / "model.zip").read_bytes()
+    (run / "model.zip").write_bytes(data[: len(data) // 2])
+    truncated = subprocess.run(
+        [sys.executable, str(ROOT / "train.py"), "--resume", str(run)], capture_output=True, text=True, timeout=300
+    )
+    assert truncated.returncode == 2
+    lines = truncated.stderr.strip().splitlines()
+    assert len(lines) == 1 and "model.zip: not a complete Stable-Baselines3 model" in lines[0], truncated.stderr
+    assert "Traceback" not in truncated.stderr
+    with pytest.raises(ValueError, match="not a complete"):
+        load_run(run)
+    json.dumps(read_state(run))  # no state file in a committed run: None
