@@ -130,6 +130,34 @@ def _save(model, venv, config: Experiment, run_dir: Path) -> None:
     save_model(model, venv if config.normalize else None, run_dir, FINAL_NAMES)
 
 
+def _start(config: Experiment, run_dir: Path, seed: int, total_timesteps: int, resume: bool, verbose: int):
+    """The run's config, environments and model: new, or from its newest complete state on resume."""
+    state = newest_state(run_dir) if resume else None
+    if state is not None:
+        print(state.describe())
+    else:
+        config = config.with_seed(seed, total_timesteps)
+    save_config(config, run_dir / "config.yaml")
+    # a resumed run's environments draw on from another point of the seed stream
+    env_seed = seed if state is None else seed + state.timesteps
+    venv, eval_env = _environments(config, run_dir, env_seed, state)
+    model = (
+        _load_for_resume(config, run_dir, venv, state)
+        if state is not None
+        else build_model(config, venv, seed, str(run_dir / "tb"), verbose)
+    )
+    return config, state, venv, eval_env, model
+
+
+def _finish(model, venv, config: Experiment, run_dir: Path, stopper: Any, elapsed_s: float, finished: bool) -> None:
+    """Everything a stop leaves behind, each file written atomically, and the run's state."""
+    _save(model, venv, config, run_dir)
+    if stopper is not None:
+        stopper.record.write(run_dir / STOP_FILE)
+    write_text(run_dir / "train_time.txt", f"wall_clock_s: {elapsed_s:.1f}\ntimesteps: {model.num_timesteps}\n")
+    write_state(run_dir, "finished" if finished else "interrupted", model.num_timesteps, config.n_timesteps)
+
+
 def train(
     config: Experiment,
     run_dir: Path,
@@ -149,25 +177,12 @@ def train(
 
     torch.set_num_threads(1)
     (run_dir / "monitor").mkdir(parents=True, exist_ok=True)
-    state = newest_state(run_dir) if resume else None
-    if state is not None:
-        print(state.describe())
-    else:
-        config = config.with_seed(seed, total_timesteps)
-    save_config(config, run_dir / "config.yaml")
-    # a resumed run's environments draw on from another point of the seed stream
-    env_seed = seed if state is None else seed + state.timesteps
-    venv, eval_env = _environments(config, run_dir, env_seed, state)
-    model = (
-        _load_for_resume(config, run_dir, venv, state)
-        if state is not None
-        else build_model(config, venv, seed, str(run_dir / "tb"), verbose)
-    )
+    config, state, venv, eval_env, model = _start(config, run_dir, seed, total_timesteps, resume, verbose)
     eval_callback, stopper, callbacks = _callbacks(config, run_dir, eval_env, after_eval, stop, verbose)
     if state is not None:
         _keep_history(eval_callback, run_dir)
     write_state(run_dir, "running", model.num_timesteps, config.n_timesteps)
-    start, status = time.time(), 0
+    start, status, finished = time.time(), 0, False
     try:
         model.learn(
             total_timesteps,
@@ -176,17 +191,12 @@ def train(
             tb_log_name="run",
             reset_num_timesteps=not resume,
         )
+        finished = True
     except KeyboardInterrupt:
         print(f"\ninterrupted at {model.num_timesteps} steps: saving to {run_dir}", file=sys.stderr)
         status = 130
     finally:
-        _save(model, venv, config, run_dir)
-        if stopper is not None:
-            stopper.record.write(run_dir / STOP_FILE)
-        write_text(
-            run_dir / "train_time.txt", f"wall_clock_s: {time.time() - start:.1f}\ntimesteps: {model.num_timesteps}\n"
-        )
-        write_state(run_dir, "interrupted" if status else "finished", model.num_timesteps, config.n_timesteps)
+        _finish(model, venv, config, run_dir, stopper, time.time() - start, finished)
     print(f"saved {run_dir / MODEL_FILE} after {model.num_timesteps} steps in {time.time() - start:.0f} s")
     if stopper is not None:
         print(describe(stopper.record))
