@@ -97,6 +97,7 @@ class SwimmerBatch:
         self._means = np.zeros((n, kernel.N_MEANS))
         self._hull_contact = np.zeros(n, dtype=bool)
         self._active = np.ones(n, dtype=bool)
+        self._work = kernel.work_arrays(n)
         serial, parallel = kernel.level_kernels(self.level)  # chosen once: N and the level do not change
         self._kernel = parallel if n >= kernel.PARALLEL_THRESHOLD else serial
         self.observation_low, self.observation_high = observation_bounds(self.params_table)
@@ -193,6 +194,7 @@ class SwimmerBatch:
             self._hull_contact,
             self.status,
             active,
+            *self._work,
         )
         return StepQuantities(self._means, self._hull_contact, self.status)
 

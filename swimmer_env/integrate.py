@@ -11,6 +11,14 @@ flow (safeguarded Newton on the step fraction), and the sub-step is split there:
   on the hull while the net push at b0 (which is psi) is inward or zero, and lifts off when it is outward.
 * lift-off under a time-varying excitation: psi(t) turns outward while on the hull.
 
+Swimmers are integrated LANES at a time, side by side (structure of arrays). Each sub-step first takes the
+event-free RK4 step of every lane at once (:func:`_rk4_lanes`, a loop the compiler vectorizes across
+swimmers), for the lanes whose contact state and direction are known at its start; a lane whose step
+crossed an event, or whose start needs a decision (bdot = 0, landing, lift-off), redoes the sub-step on the
+scalar path with events located (:func:`_substep`). Both paths run the same arithmetic on the same piece,
+so the result is the same bit for bit as one swimmer at a time. The kernel is compiled without numba's
+runtime (``_nrt=False``: no reference counts; its work space comes from :func:`work_arrays`).
+
 After each sub-step the state is checked against the model's valid range (b_min < b < b_max,
 |bdot| <= bdot_max, |u| <= u_max, all finite). A swimmer that leaves it is put back to the start of that
 sub-step, gets a non-zero ``status`` and is not advanced again: no state outside the range is returned.
@@ -163,14 +171,14 @@ def params_row(params: SwimmerParams) -> np.ndarray:
     return row
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
 def _psi(t, e):
     return excitation(t, e[E_OFFSET], e[E_AMPLITUDE], e[E_FREQUENCY], e[E_PHASE])
 
 
 # The helpers called from _rhs take scalars only: a call with array arguments in the right-hand side
 # (four times per RK4 step) costs about two thirds of the kernel's throughput.
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def _wall_force(u, b, mdot, direction, suction, back_pressure, inverse_exit_area):
     """Forces on the wall beyond psi in the energy-consistent variant: the added-mass suction
     (1/2) dm_a/db u^2 = pi b^2 u^2 and, while deflating, the jet back-pressure (1/2) u_j^2 dV/db."""
@@ -183,7 +191,7 @@ def _wall_force(u, b, mdot, direction, suction, back_pressure, inverse_exit_area
     return force
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def _energy_channels(u, bdot, mdot, direction, f_drag, kappa, friction_factor, inverse_exit_area):
     """The energy audit's channels: (drag, friction, jet kinetic energy, refill mixing, inflow) powers."""
     drag = -f_drag * u
@@ -195,52 +203,77 @@ def _energy_channels(u, bdot, mdot, direction, f_drag, kappa, friction_factor, i
     return drag, friction, 0.0, 0.5 * kappa * kappa * mdot * u * u, 0.5 * mdot * moving * moving
 
 
-@njit(cache=True, error_model="numpy", inline="always")
-def _rhs(t, y, out, direction, on_hull, p, e):
-    """dy/dt on one smooth piece (fixed direction and contact state)."""
-    u = y[U]
-    b = y[B]
-    bdot = 0.0 if on_hull else y[BDOT]
-    psi = _psi(t, e)
+def _rhs_values_source(u, b, bdot, psi, direction, on_hull, q):
+    """dy/dt on one smooth piece (fixed direction and contact state) as a tuple of scalars: the state's
+    derivatives, then the integrands (all of them; a level stores its first N_Y). Scalars in and out, so
+    that the scalar path and the lane path (:func:`_rk4_lanes`) run the same arithmetic.
+    q: the parameters it reads, (b0, 1 / a_e, C_D, C_F, k_s, m_b, suction, back-pressure, kappa)."""
+    b0, inverse_exit_area, drag_coefficient, friction_factor, stiffness, deformation_inertia = q[:6]
+    suction, back_pressure, kappa = q[6], q[7], q[8]
     mdot = volume_rate(b, bdot)
-    jet = jet_thrust(b, bdot, p[P_INVERSE_EXIT_AREA], direction < 0.0)
+    jet = jet_thrust(b, bdot, inverse_exit_area, direction < 0.0)
     f_added_mass = added_mass_force(b, bdot, u)
-    f_drag = drag_force(b, u, p[P_DRAG_COEFFICIENT])
+    f_drag = drag_force(b, u, drag_coefficient)
     force = jet + f_added_mass + f_drag
-    kappa = p[P_REFILL_MOMENTUM]
     if kappa != 0.0 and direction > 0.0:
         force += -kappa * mdot * u  # refill water brought to the body's speed
-    out[X] = u
-    out[U] = force / translation_inertia(b)
-    if on_hull:
-        out[B] = 0.0
-        out[BDOT] = 0.0
-    else:
+    acceleration = force / translation_inertia(b)
+    deformation = 0.0
+    if not on_hull:
         drive = psi
-        suction, back_pressure = p[P_ADDED_MASS_SUCTION], p[P_JET_BACK_PRESSURE]
         if suction != 0.0 or back_pressure != 0.0:
-            drive = psi + _wall_force(u, b, mdot, direction, suction, back_pressure, p[P_INVERSE_EXIT_AREA])
-        out[B] = bdot
-        out[BDOT] = deformation_acceleration(
-            b, bdot, drive, p[P_B0], p[P_FRICTION_FACTOR], p[P_STIFFNESS], p[P_DEFORMATION_INERTIA], direction
+            drive = psi + _wall_force(u, b, mdot, direction, suction, back_pressure, inverse_exit_area)
+        deformation = deformation_acceleration(
+            b, bdot, drive, b0, friction_factor, stiffness, deformation_inertia, direction
         )
     power_in = psi * bdot
-    out[4 + I_WORK_IN] = power_in
     # (psi bdot)^+ with the sign of bdot taken from the piece's direction, so it is smooth in a piece
-    out[4 + I_WORK_IN_POSITIVE] = power_in if psi * direction > 0.0 else 0.0
-    out[4 + I_TOWING_WORK] = towing_power(u, p[P_B0], p[P_DRAG_COEFFICIENT])
-    if FORCES:
-        out[4 + I_JET_IMPULSE] = jet
-        out[4 + I_ADDED_MASS_IMPULSE] = f_added_mass
-        out[4 + I_DRAG_IMPULSE] = f_drag
-    if AUDIT:
-        kappa_, ff, ia = kappa, p[P_FRICTION_FACTOR], p[P_INVERSE_EXIT_AREA]
-        channels = _energy_channels(u, bdot, mdot, direction, f_drag, kappa_, ff, ia)
-        out[4 + I_DRAG_WORK], out[4 + I_FRICTION_WORK], out[4 + I_JET_ENERGY] = channels[0], channels[1], channels[2]
-        out[4 + I_REFILL_ENERGY], out[4 + I_INFLOW_ENERGY], out[4 + I_HULL_ENERGY] = channels[3], channels[4], 0.0
+    positive = power_in if psi * direction > 0.0 else 0.0
+    tow = towing_power(u, b0, drag_coefficient)
+    drag, friction, jet_energy, refill, inflow = _energy_channels(
+        u, bdot, mdot, direction, f_drag, kappa, friction_factor, inverse_exit_area
+    )
+    return (
+        u, acceleration, 0.0 if on_hull else bdot, deformation, power_in, positive, tow, jet, f_added_mass,
+        f_drag, drag, friction, jet_energy, refill, inflow, 0.0,
+    )  # fmt: skip
 
 
-@njit(cache=True, error_model="numpy")
+# one source, two compilations: a call from the scalar path (inlining it into every RK4 stage of every event
+# location quadruples the compile time for no speed), inlined into the lane loop (which the compiler can
+# vectorize only without calls)
+_rhs_values = njit(cache=True, error_model="numpy", _nrt=False)(_rhs_values_source)
+_rhs_values_inline = njit(cache=True, error_model="numpy", inline="always", _nrt=False)(
+    types.FunctionType(_rhs_values_source.__code__, globals(), "_rhs_values_inline")
+)
+
+
+@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+def _rhs_parameters(p, lane, stride):
+    """The parameters the right-hand side reads, from a row (lane 0, stride 1) or from the lane arrays."""
+    return (
+        p[P_B0 * stride + lane],
+        p[P_INVERSE_EXIT_AREA * stride + lane],
+        p[P_DRAG_COEFFICIENT * stride + lane],
+        p[P_FRICTION_FACTOR * stride + lane],
+        p[P_STIFFNESS * stride + lane],
+        p[P_DEFORMATION_INERTIA * stride + lane],
+        p[P_ADDED_MASS_SUCTION * stride + lane],
+        p[P_JET_BACK_PRESSURE * stride + lane],
+        p[P_REFILL_MOMENTUM * stride + lane],
+    )
+
+
+@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+def _rhs(t, y, out, direction, on_hull, p, e):
+    """dy/dt on one smooth piece into ``out`` (its first N_Y components)."""
+    q = _rhs_parameters(p, 0, 1)
+    values = _rhs_values_inline(y[U], y[B], 0.0 if on_hull else y[BDOT], _psi(t, e), direction, on_hull, q)
+    for i in range(N_Y):
+        out[i] = values[i]
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
 def mechanical_energy(y, p):
     """E = (1/2) (m_f + m_a) u^2 + (1/2) m_b bdot^2 + (1/2) k_s (b - b0)^2."""
     b = y[B]
@@ -252,17 +285,22 @@ def mechanical_energy(y, p):
     )
 
 
-@njit(cache=True, error_model="numpy")
-def _net_push(t, y, p, e):
+@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+def _net_push_of(psi, u, b, suction, stiffness, b0):
     """The outward force on a wall at rest (bdot = 0): psi, the suction if on, minus the spring.
     On the hull (b = b0) the membrane lifts off when it turns positive."""
-    value = _psi(t, e)
-    if p[P_ADDED_MASS_SUCTION] != 0.0:
-        value = value + PI * y[B] * y[B] * y[U] * y[U]
-    return value - p[P_STIFFNESS] * (y[B] - p[P_B0])
+    value = psi
+    if suction != 0.0:
+        value = value + PI * b * b * u * u
+    return value - stiffness * (b - b0)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
+def _net_push(t, y, p, e):
+    return _net_push_of(_psi(t, e), y[U], y[B], p[P_ADDED_MASS_SUCTION], p[P_STIFFNESS], p[P_B0])
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
 def _land(y, p):
     """Put the membrane on the hull (b = b0, bdot = 0), counting the energy the inelastic contact removes."""
     before = mechanical_energy(y, p) if AUDIT else 0.0
@@ -278,7 +316,7 @@ W_OUT, W_K1, W_K2, W_K3, W_K4, W_TMP, W_DERIV, W_START, W_FULL, W_CANDIDATE = ra
 N_WORK_ROWS = 10
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
 def _rk4(t, y, h, direction, on_hull, p, e, out, k1, k2, k3, k4, tmp):
     """One classical RK4 step of size h from (t, y) into out. The integrands never read the
     integrals, so the stages need only the state (the first 4 components); the integrals are
@@ -297,7 +335,7 @@ def _rk4(t, y, h, direction, on_hull, p, e, out, k1, k2, k3, k4, tmp):
         out[i] = y[i] + (h / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def _direction(t, y, on_hull, p, e):
     """Sign of bdot on the piece that starts at (t, y); at bdot = 0 the sign of b''."""
     if on_hull:
@@ -309,7 +347,7 @@ def _direction(t, y, on_hull, p, e):
     return -1.0 if _net_push(t, y, p, e) < 0.0 else 1.0
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def _event_value(kind, t, y, p, e):
     if kind == EVENT_SWITCH:
         return y[BDOT]
@@ -318,7 +356,7 @@ def _event_value(kind, t, y, p, e):
     return _net_push(t, y, p, e)  # EVENT_LIFT_OFF (b = b0 on the hull)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def _event_slope(kind, t, h, y, direction, on_hull, p, e, deriv):
     """d(event value)/d(step fraction) at (t, y): h times its time derivative."""
     _rhs(t, y, deriv, direction, on_hull, p, e)
@@ -333,7 +371,7 @@ def _event_slope(kind, t, h, y, direction, on_hull, p, e, deriv):
     return slope * h
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def _locate(kind, t, y0, h, g0, g1, direction, on_hull, p, e, out, k1, k2, k3, k4, tmp, deriv):
     """Fraction theta in (0, 1] of the step h where the event function crosses zero on the RK4 flow.
 
@@ -364,24 +402,30 @@ def _locate(kind, t, y0, h, g0, g1, direction, on_hull, p, e, out, k1, k2, k3, k
     return theta
 
 
-@njit(cache=True, error_model="numpy", inline="always")
-def _check_valid(y, p):
-    b = y[B]
-    for i in range(4):
-        if not np.isfinite(y[i]):
-            return STATUS_NON_FINITE
-    if b <= p[P_MIN_MINOR_AXIS]:
+@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+def _status_of(x, u, b, bdot, min_minor_axis, max_minor_axis, max_deformation_rate, max_speed):
+    """The status of a state against the valid range (scalars: per-lane code calls no function with arrays,
+    each of which costs two atomic reference counts)."""
+    if not (np.isfinite(x) and np.isfinite(u) and np.isfinite(b) and np.isfinite(bdot)):
+        return STATUS_NON_FINITE
+    if b <= min_minor_axis:
         return STATUS_BELOW_MIN_MINOR_AXIS
-    if b >= p[P_MAX_MINOR_AXIS]:
+    if b >= max_minor_axis:
         return STATUS_ABOVE_MAX_MINOR_AXIS
-    if abs(y[BDOT]) > p[P_MAX_DEFORMATION_RATE]:
+    if abs(bdot) > max_deformation_rate:
         return STATUS_DEFORMATION_RATE_OUT_OF_RANGE
-    if abs(y[U]) > p[P_MAX_SPEED]:
+    if abs(u) > max_speed:
         return STATUS_SPEED_OUT_OF_RANGE
     return STATUS_VALID
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+def _check_valid(y, p):
+    limits = p[P_MIN_MINOR_AXIS], p[P_MAX_MINOR_AXIS], p[P_MAX_DEFORMATION_RATE], p[P_MAX_SPEED]
+    return _status_of(y[X], y[U], y[B], y[BDOT], limits[0], limits[1], limits[2], limits[3])
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
 def _settle_on_hull(t, y, on_hull, p, e):
     """Contact state at the start of a piece: land on the hull, stay, or lift off."""
     if p[P_HULL] == 0.0:
@@ -394,7 +438,7 @@ def _settle_on_hull(t, y, on_hull, p, e):
     return False
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def _take_event(t, y, remaining, direction, on_hull, p, e, out, full, candidate, k1, k2, k3, k4, tmp, deriv):
     """Locate the first event on the piece, move y there and apply it; returns (on_hull, t, lifted,
     hit the hull). Called only when one is ahead."""
@@ -431,58 +475,115 @@ def _take_event(t, y, remaining, direction, on_hull, p, e, out, full, candidate,
     return False, t, True, False  # lift-off
 
 
-@njit(cache=True, error_model="numpy")
-def _advance_one(y, on_hull, t, duration, substeps, p, e, w):
-    """Advance one swimmer; returns (on_hull, t, elapsed, hull_contact, status). y holds state + integrals.
-
-    The event-free path of a sub-step stays in this function (calls with many array arguments cost
-    about half the kernel's throughput when taken every sub-step); events go to ``_take_event``."""
-    out, full, candidate, deriv, y_start = w[W_OUT], w[W_FULL], w[W_CANDIDATE], w[W_DERIV], w[W_START]
-    k1, k2, k3, k4, tmp = w[W_K1], w[W_K2], w[W_K3], w[W_K4], w[W_TMP]
-    h = duration / substeps
-    t_start = t
-    hull_contact = on_hull
-    for step in range(substeps):
-        for i in range(N_Y):
-            y_start[i] = y[i]
-        t_substep, on_hull_substep = t, on_hull
-        t_end = t_start + (step + 1) * h
-        remaining = h
-        lifted = False
-        for _ in range(MAX_EVENTS_PER_SUBSTEP):
-            if not lifted:  # just after a located lift-off psi may be -1e-17: do not land again
-                on_hull = _settle_on_hull(t, y, on_hull, p, e)
-            hull_contact = hull_contact or on_hull
-            direction = _direction(t, y, on_hull, p, e)
+@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+def _substep(y, on_hull, t, t_end, h, hull_contact, p, e, w, full_ready):
+    """One sub-step of one swimmer from t to t_end = t + h, events located and applied; returns
+    (on_hull, hull_contact). y (state + integrals) is advanced in place; the caller checks validity.
+    w: the work rows (out, full, candidate, deriv, k1 .. k4, tmp). ``full_ready``: the full RK4 step of the
+    first piece is already in ``full`` (the lane path computed it; it is the same arithmetic)."""
+    out, full, candidate, deriv, k1, k2, k3, k4, tmp = w
+    remaining = h
+    lifted = False
+    for piece in range(MAX_EVENTS_PER_SUBSTEP):
+        if not lifted:  # just after a located lift-off psi may be -1e-17: do not land again
+            on_hull = _settle_on_hull(t, y, on_hull, p, e)
+        hull_contact = hull_contact or on_hull
+        direction = _direction(t, y, on_hull, p, e)
+        if piece > 0 or not full_ready:
             _rk4(t, y, remaining, direction, on_hull, p, e, full, k1, k2, k3, k4, tmp)
-            if on_hull:  # an event ahead: lift-off on the hull, a jet switch or hull contact off it
-                event = _net_push(t + remaining, full, p, e) > 0.0
-            else:
-                event = direction * full[BDOT] < 0.0 or (p[P_HULL] != 0.0 and full[B] < p[P_B0])
-            if not event:
-                for i in range(N_Y):
-                    y[i] = full[i]
-                break
-            on_hull, t, lifted, hit = _take_event(
-                t, y, remaining, direction, on_hull, p, e, out, full, candidate, k1, k2, k3, k4, tmp, deriv
-            )
-            hull_contact = hull_contact or hit
-            remaining = t_end - t
-            if remaining <= 1e-14 * h:
-                break
-        else:  # pathological number of events in one sub-step: finish it without event handling
+        if on_hull:  # an event ahead: lift-off on the hull, a jet switch or hull contact off it
+            event = _net_push(t + remaining, full, p, e) > 0.0
+        else:
+            event = direction * full[BDOT] < 0.0 or (p[P_HULL] != 0.0 and full[B] < p[P_B0])
+        if not event:
             for i in range(N_Y):
                 y[i] = full[i]
-        t = t_end
-        status = _check_valid(y, p)
-        if status != STATUS_VALID:
-            for i in range(N_Y):
-                y[i] = y_start[i]
-            return on_hull_substep, t_substep, t_substep - t_start, hull_contact, status
-    return on_hull, t, t - t_start, hull_contact, STATUS_VALID
+            return on_hull, hull_contact
+        on_hull, t, lifted, hit = _take_event(
+            t, y, remaining, direction, on_hull, p, e, out, full, candidate, k1, k2, k3, k4, tmp, deriv
+        )
+        hull_contact = hull_contact or hit
+        remaining = t_end - t
+        if remaining <= 1e-14 * h:
+            return on_hull, hull_contact
+    for i in range(N_Y):  # pathological number of events in one sub-step: finish it without event handling
+        y[i] = full[i]
+    return on_hull, hull_contact
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+def _lane_offsets():
+    """Offsets in the lane buffer, rows of LANES: the state and integrals (N_Y rows), the full step (N_Y),
+    psi at the three stage times (3), the direction (1), on the hull (1), the parameters (N_PARAMS)."""
+    full = N_Y * LANES
+    psi = 2 * N_Y * LANES
+    direction = psi + 3 * LANES
+    hull_lanes = direction + LANES
+    return 0, full, psi, direction, hull_lanes, hull_lanes + LANES
+
+
+LANE_BUFFER_ROWS = 2 * (4 + N_INTEGRALS) + 3 + 1 + 1 + N_PARAMS  # at the largest N_Y
+
+
+@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+def _rk4_lanes(buf, h, n):
+    """The event-free RK4 sub-step of n swimmers side by side (structure of arrays: buf[Y + component * LANES +
+    lane]): a loop over lanes of scalar code with no calls and no branches the compiler cannot turn into
+    selects, which it vectorizes across swimmers. The same arithmetic as :func:`_rk4` on the same piece.
+    buf is the lane buffer (:func:`_lane_offsets`): one array, so that the compiler sees every access at a
+    constant offset from one pointer and needs no run-time alias checks (with separate arrays it needs more
+    than it allows, and gives up at the audit level). psi holds psi(t), psi(t + h/2), psi(t + h) of each
+    lane; hull_lanes is 1 where the lane is on the hull. Writes the step into the ``full`` rows."""
+    Y, F, PSI, D, HL, P = _lane_offsets()
+    half = 0.5 * h
+    sixth = h / 6.0
+    for lane in range(n):
+        d, on_hull = buf[D + lane], buf[HL + lane] != 0.0
+        q = _rhs_parameters(buf, P + lane, LANES)
+        u, b = buf[Y + U * LANES + lane], buf[Y + B * LANES + lane]
+        bdot = 0.0 if on_hull else buf[Y + BDOT * LANES + lane]
+        k1 = _rhs_values_inline(u, b, bdot, buf[PSI + lane], d, on_hull, q)
+        u2, b2, bdot2 = u + half * k1[U], b + half * k1[B], bdot + half * k1[BDOT]
+        k2 = _rhs_values_inline(u2, b2, 0.0 if on_hull else bdot2, buf[PSI + LANES + lane], d, on_hull, q)
+        u3, b3, bdot3 = u + half * k2[U], b + half * k2[B], bdot + half * k2[BDOT]
+        k3 = _rhs_values_inline(u3, b3, 0.0 if on_hull else bdot3, buf[PSI + LANES + lane], d, on_hull, q)
+        u4, b4, bdot4 = u + h * k3[U], b + h * k3[B], bdot + h * k3[BDOT]
+        k4 = _rhs_values_inline(u4, b4, 0.0 if on_hull else bdot4, buf[PSI + 2 * LANES + lane], d, on_hull, q)
+        # component by component: a loop here would make the lane loop an outer loop, which the compiler
+        # does not vectorize (the level's constants drop the rows it does not integrate)
+        buf[F + lane] = buf[Y + lane] + sixth * (k1[0] + 2.0 * k2[0] + 2.0 * k3[0] + k4[0])
+        buf[F + LANES + lane] = buf[Y + LANES + lane] + sixth * (k1[1] + 2.0 * k2[1] + 2.0 * k3[1] + k4[1])
+        buf[F + 2 * LANES + lane] = buf[Y + 2 * LANES + lane] + sixth * (k1[2] + 2.0 * k2[2] + 2.0 * k3[2] + k4[2])
+        buf[F + 3 * LANES + lane] = buf[Y + 3 * LANES + lane] + sixth * (k1[3] + 2.0 * k2[3] + 2.0 * k3[3] + k4[3])
+        buf[F + 4 * LANES + lane] = buf[Y + 4 * LANES + lane] + sixth * (k1[4] + 2.0 * k2[4] + 2.0 * k3[4] + k4[4])
+        buf[F + 5 * LANES + lane] = buf[Y + 5 * LANES + lane] + sixth * (k1[5] + 2.0 * k2[5] + 2.0 * k3[5] + k4[5])
+        buf[F + 6 * LANES + lane] = buf[Y + 6 * LANES + lane] + sixth * (k1[6] + 2.0 * k2[6] + 2.0 * k3[6] + k4[6])
+        if FORCES:
+            buf[F + 7 * LANES + lane] = buf[Y + 7 * LANES + lane] + sixth * (k1[7] + 2.0 * k2[7] + 2.0 * k3[7] + k4[7])
+            buf[F + 8 * LANES + lane] = buf[Y + 8 * LANES + lane] + sixth * (k1[8] + 2.0 * k2[8] + 2.0 * k3[8] + k4[8])
+            buf[F + 9 * LANES + lane] = buf[Y + 9 * LANES + lane] + sixth * (k1[9] + 2.0 * k2[9] + 2.0 * k3[9] + k4[9])
+        if AUDIT:
+            buf[F + 10 * LANES + lane] = buf[Y + 10 * LANES + lane] + sixth * (
+                k1[10] + 2.0 * k2[10] + 2.0 * k3[10] + k4[10]
+            )
+            buf[F + 11 * LANES + lane] = buf[Y + 11 * LANES + lane] + sixth * (
+                k1[11] + 2.0 * k2[11] + 2.0 * k3[11] + k4[11]
+            )
+            buf[F + 12 * LANES + lane] = buf[Y + 12 * LANES + lane] + sixth * (
+                k1[12] + 2.0 * k2[12] + 2.0 * k3[12] + k4[12]
+            )
+            buf[F + 13 * LANES + lane] = buf[Y + 13 * LANES + lane] + sixth * (
+                k1[13] + 2.0 * k2[13] + 2.0 * k3[13] + k4[13]
+            )
+            buf[F + 14 * LANES + lane] = buf[Y + 14 * LANES + lane] + sixth * (
+                k1[14] + 2.0 * k2[14] + 2.0 * k3[14] + k4[14]
+            )
+            buf[F + 15 * LANES + lane] = buf[Y + 15 * LANES + lane] + sixth * (
+                k1[15] + 2.0 * k2[15] + 2.0 * k3[15] + k4[15]
+            )
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
 def _audit(row, energy_start, y, p):
     """E at the end of the call and the audit residual: the change of E minus the work balance
     int (psi bdot - drag - friction - jet - refill + inflow) dt minus the hull's losses."""
@@ -500,46 +601,243 @@ def _audit(row, energy_start, y, p):
     row[M_ENERGY_RESIDUAL] = energy - energy_start - balance
 
 
-CHUNK = 64  # swimmers per work-buffer allocation (and per parallel task)
+LANES = 32  # swimmers integrated side by side (the vector width the compiler fills)
+CHUNK = 256  # swimmers per work-buffer allocation (and per parallel task)
+# rows of the lanes' bookkeeping arrays
+L_TIME, L_START_TIME, L_ENERGY_START = range(3)
+F_ALIVE, F_FAST, F_ON_HULL, F_HULL_CONTACT, F_STATUS = range(5)
+
+
+@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+def _lane_psi(t, ex, lane):
+    return excitation(t, ex[lane], ex[LANES + lane], ex[2 * LANES + lane], ex[3 * LANES + lane])
+
+
+@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+def _classify_lanes(y, psi, direction, hull_lanes, p, ex, lanes, flags, n, h):
+    """Which lanes can take the lane path this sub-step, with their direction, contact state and psi at
+    the RK4 stage times: those off the hull with bdot != 0 that are not about to land, and those resting
+    on the hull that stay there (what :func:`_settle_on_hull` and :func:`_direction` would decide without
+    an event). Returns False where no lane is alive."""
+    any_alive = False
+    for lane in range(n):
+        fast = False
+        direction[lane], hull_lanes[lane] = 1.0, 0.0
+        psi[lane] = psi[LANES + lane] = psi[2 * LANES + lane] = 0.0
+        if flags[F_ALIVE * LANES + lane]:
+            any_alive = True
+            t, u, b, bdot = (
+                lanes[L_TIME * LANES + lane],
+                y[U * LANES + lane],
+                y[B * LANES + lane],
+                y[BDOT * LANES + lane],
+            )
+            hull, b0 = p[P_HULL * LANES + lane] != 0.0, p[P_B0 * LANES + lane]
+            if flags[F_ON_HULL * LANES + lane]:
+                suction, stiffness = p[P_ADDED_MASS_SUCTION * LANES + lane], p[P_STIFFNESS * LANES + lane]
+                fast = hull and _net_push_of(_lane_psi(t, ex, lane), u, b, suction, stiffness, b0) <= 0.0
+                hull_lanes[lane] = 1.0
+            elif bdot != 0.0 and not (hull and b <= b0 and bdot <= 0.0):
+                fast = True
+                direction[lane] = -1.0 if bdot < 0.0 else 1.0
+            if fast:
+                psi[lane] = _lane_psi(t, ex, lane)
+                psi[LANES + lane] = _lane_psi(t + 0.5 * h, ex, lane)
+                psi[2 * LANES + lane] = _lane_psi(t + h, ex, lane)
+        flags[F_FAST * LANES + lane] = fast
+    return any_alive
+
+
+@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+def _finish_substeps(
+    y, full, direction, hull_lanes, p, ex, lanes, flags, params, excitation_table, k0, n, h, step, w, y1
+):
+    """Each live lane's sub-step: the lane path's result unless it crossed an event (lift-off on the hull,
+    a jet switch or hull contact off it), else the scalar path with events from the sub-step's start;
+    then validity (an invalid lane stays at the start)."""
+    for lane in range(n):
+        if not flags[F_ALIVE * LANES + lane]:
+            continue
+        t_end = lanes[L_START_TIME * LANES + lane] + (step + 1) * h
+        on_hull, hull_contact = flags[F_ON_HULL * LANES + lane] != 0, flags[F_HULL_CONTACT * LANES + lane] != 0
+        u, b, bdot = full[U * LANES + lane], full[B * LANES + lane], full[BDOT * LANES + lane]
+        b0 = p[P_B0 * LANES + lane]
+        if not flags[F_FAST * LANES + lane]:
+            event = True
+        elif hull_lanes[lane] != 0.0:
+            suction, stiffness = p[P_ADDED_MASS_SUCTION * LANES + lane], p[P_STIFFNESS * LANES + lane]
+            psi_end = _lane_psi(lanes[L_TIME * LANES + lane] + h, ex, lane)
+            event = _net_push_of(psi_end, u, b, suction, stiffness, b0) > 0.0
+        else:
+            event = direction[lane] * bdot < 0.0 or (p[P_HULL * LANES + lane] != 0.0 and b < b0)
+        if event:
+            k = k0 + lane
+            fast = flags[F_FAST * LANES + lane] != 0
+            for i in range(N_Y):
+                y1[i] = y[i * LANES + lane]
+                if fast:
+                    w[1][i] = full[i * LANES + lane]
+            t = lanes[L_TIME * LANES + lane]
+            on_hull, hull_contact = _substep(
+                y1, on_hull, t, t_end, h, hull_contact, params[k], excitation_table[k], w, fast
+            )
+            x, u, b, bdot = y1[X], y1[U], y1[B], y1[BDOT]
+        else:
+            x = full[X * LANES + lane]
+        flags[F_HULL_CONTACT * LANES + lane] = hull_contact
+        status = _status_of(
+            x, u, b, bdot, p[P_MIN_MINOR_AXIS * LANES + lane], p[P_MAX_MINOR_AXIS * LANES + lane],
+            p[P_MAX_DEFORMATION_RATE * LANES + lane], p[P_MAX_SPEED * LANES + lane],
+        )  # fmt: skip
+        if status != STATUS_VALID:
+            flags[F_ALIVE * LANES + lane] = False
+            flags[F_STATUS * LANES + lane] = status
+            continue
+        if event:
+            for i in range(N_Y):
+                y[i * LANES + lane] = y1[i]
+        else:
+            for i in range(N_Y):
+                y[i * LANES + lane] = full[i * LANES + lane]
+        flags[F_ON_HULL * LANES + lane] = on_hull
+        lanes[L_TIME * LANES + lane] = t_end
+
+
+@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+def _advance_lanes(
+    buf, y, full, psi, direction, hull_lanes, p, ex, lanes, flags, params, excitation_table, k0, n, duration, substeps,
+    w, y1,
+):  # fmt: skip
+    """Advance the n (<= LANES) swimmers loaded into the lane arrays by ``duration``: per sub-step the lane
+    path for all of them at once, then the scalar path for those with an event."""
+    h = duration / substeps
+    for step in range(substeps):
+        if not _classify_lanes(y, psi, direction, hull_lanes, p, ex, lanes, flags, n, h):
+            break
+        _rk4_lanes(buf, h, n)
+        _finish_substeps(
+            y, full, direction, hull_lanes, p, ex, lanes, flags, params, excitation_table, k0, n, h, step, w, y1
+        )
+
+
+@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+def _load_lanes(state, on_hull, time, params, excitation_table, status, active, y, p, ex, lanes, flags, k0, n, y1):
+    for lane in range(n):
+        k = k0 + lane
+        for j in range(4):
+            ex[j * LANES + lane] = excitation_table[k, j]
+        for j in range(4):
+            y[j * LANES + lane] = state[k, j]
+        for j in range(4, N_Y):
+            y[j * LANES + lane] = 0.0
+        for j in range(N_PARAMS):
+            p[j * LANES + lane] = params[k, j]
+        lanes[L_TIME * LANES + lane] = lanes[L_START_TIME * LANES + lane] = time[k]
+        flags[F_ALIVE * LANES + lane] = active[k]
+        flags[F_ON_HULL * LANES + lane] = flags[F_HULL_CONTACT * LANES + lane] = on_hull[k]
+        flags[F_STATUS * LANES + lane] = status[k]
+        if AUDIT:
+            for j in range(4):
+                y1[j] = state[k, j]
+            lanes[L_ENERGY_START * LANES + lane] = mechanical_energy(y1, params[k])
+
+
+@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+def _store_lanes(state, on_hull, time, params, means, hull_contact, status, active, y, lanes, flags, k0, n, y1):
+    for lane in range(n):
+        k = k0 + lane
+        for j in range(N_MEANS):
+            means[k, j] = 0.0
+        if not active[k]:
+            hull_contact[k] = False
+            continue
+        for j in range(N_Y):
+            y1[j] = y[j * LANES + lane]
+        dt = lanes[L_TIME * LANES + lane] - lanes[L_START_TIME * LANES + lane]
+        if dt > 0.0:
+            means[k, M_SPEED] = (y1[X] - state[k, X]) / dt
+            for j in range(N_Y - 4):
+                means[k, 1 + j] = y1[4 + j] / dt
+            if AUDIT:
+                means[k, M_ENERGY_HULL] = y1[4 + I_HULL_ENERGY]
+        means[k, M_ELAPSED] = dt
+        if AUDIT:
+            _audit(means[k], lanes[L_ENERGY_START * LANES + lane], y1, params[k])
+        for j in range(4):
+            state[k, j] = y1[j]
+        on_hull[k] = flags[F_ON_HULL * LANES + lane] != 0
+        time[k] = lanes[L_TIME * LANES + lane]
+        hull_contact[k] = flags[F_HULL_CONTACT * LANES + lane] != 0
+        status[k] = flags[F_STATUS * LANES + lane]
+
+
+# The kernel's work space, one row per chunk, allocated by the caller: the kernel is compiled without numba's
+# runtime (``_nrt=False``), so no array view or call with arrays costs the two atomic reference counts it
+# would otherwise (more than half the time of the lane kernel). Sized for the largest level (N_Y = 16).
+_MAX_N_Y = 4 + N_INTEGRALS
+_LANE_FLOATS = (LANE_BUFFER_ROWS + 4 + 3) * LANES
+WORK_FLOATS = (N_WORK_ROWS + 1) * _MAX_N_Y + _LANE_FLOATS
+WORK_INTS = 5 * LANES
+
+
+def work_arrays(num_swimmers: int) -> tuple[np.ndarray, np.ndarray]:
+    """The (float, int) work arrays of a kernel call over ``num_swimmers`` swimmers (reusable across calls)."""
+    n_chunks = max(1, (num_swimmers + CHUNK - 1) // CHUNK)
+    return np.empty((n_chunks, WORK_FLOATS)), np.empty((n_chunks, WORK_INTS), dtype=np.int64)
+
+
+@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+def _slice(w, offset, size):
+    return w[offset : offset + size], offset + size
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def _advance_chunk(
+    state, on_hull, time, params, excitation_table, duration, substeps, means, hull_contact, status, active, c, work,
+    iwork,
+):  # fmt: skip
+    """Advance the swimmers of chunk c, LANES at a time, in work row c. One compiled function that both
+    kernels call (inlined into the serial kernel's loop it runs 2.4 times slower)."""
+    n = state.shape[0]
+    w = work[c]
+    out, o = _slice(w, 0, N_Y)
+    full_scalar, o = _slice(w, o, N_Y)
+    candidate, o = _slice(w, o, N_Y)
+    deriv, o = _slice(w, o, N_Y)
+    k1, o = _slice(w, o, N_Y)
+    k2, o = _slice(w, o, N_Y)
+    k3, o = _slice(w, o, N_Y)
+    k4, o = _slice(w, o, N_Y)
+    tmp, o = _slice(w, o, N_Y)
+    y1, o = _slice(w, o, N_Y)
+    buf, o = _slice(w, o, LANE_BUFFER_ROWS * LANES)
+    Y, F, PSI, D, HL, P = _lane_offsets()
+    y, full, psi = buf[Y:F], buf[F:PSI], buf[PSI:D]
+    direction, hull_lanes, p = buf[D:HL], buf[HL:P], buf[P : P + N_PARAMS * LANES]
+    ex, o = _slice(w, o, 4 * LANES)
+    lanes, o = _slice(w, o, 3 * LANES)
+    flags = iwork[c]
+    rows = (out, full_scalar, candidate, deriv, k1, k2, k3, k4, tmp)
+    for k0 in range(c * CHUNK, min(n, (c + 1) * CHUNK), LANES):
+        m = min(LANES, n - k0)
+        _load_lanes(state, on_hull, time, params, excitation_table, status, active, y, p, ex, lanes, flags, k0, m, y1)
+        _advance_lanes(
+            buf, y, full, psi, direction, hull_lanes, p, ex, lanes, flags, params, excitation_table, k0, m, duration, substeps,
+            rows, y1,
+        )  # fmt: skip
+        _store_lanes(state, on_hull, time, params, means, hull_contact, status, active, y, lanes, flags, k0, m, y1)
 
 
 def _advance_impl(
-    state, on_hull, time, params, excitation_table, duration, substeps, means, hull_contact, status, active
-):
-    n = state.shape[0]
-    n_chunks = (n + CHUNK - 1) // CHUNK
+    state, on_hull, time, params, excitation_table, duration, substeps, means, hull_contact, status, active, work,
+    iwork,
+):  # fmt: skip
+    n_chunks = (state.shape[0] + CHUNK - 1) // CHUNK
     for c in prange(n_chunks):
-        work = np.empty((N_WORK_ROWS, N_Y))
-        y = np.empty(N_Y)
-        for k in range(c * CHUNK, min(n, (c + 1) * CHUNK)):
-            for j in range(N_MEANS):
-                means[k, j] = 0.0
-            if not active[k]:
-                hull_contact[k] = False
-                continue
-            for j in range(4):
-                y[j] = state[k, j]
-            for j in range(4, N_Y):
-                y[j] = 0.0
-            energy_start = mechanical_energy(y, params[k]) if AUDIT else 0.0
-            on_hull_k, t, dt, hit, st = _advance_one(
-                y, on_hull[k], time[k], duration, substeps, params[k], excitation_table[k], work
-            )
-            if dt > 0.0:
-                means[k, M_SPEED] = (y[X] - state[k, X]) / dt
-                for j in range(N_Y - 4):
-                    means[k, 1 + j] = y[4 + j] / dt
-                if AUDIT:
-                    means[k, M_ENERGY_HULL] = y[4 + I_HULL_ENERGY]
-            means[k, M_ELAPSED] = dt
-            if AUDIT:
-                _audit(means[k], energy_start, y, params[k])
-            for j in range(4):
-                state[k, j] = y[j]
-            on_hull[k] = on_hull_k
-            time[k] = t
-            hull_contact[k] = hit
-            status[k] = st
+        _advance_chunk(
+            state, on_hull, time, params, excitation_table, duration, substeps, means, hull_contact, status, active, c,
+            work, iwork,
+        )  # fmt: skip
 
 
 def _named_copy(function, name: str, namespace: dict | None = None):
@@ -557,8 +855,8 @@ def _named_copy(function, name: str, namespace: dict | None = None):
     return copy
 
 
-_advance_serial = njit(cache=True, error_model="numpy")(_named_copy(_advance_impl, "_advance_serial"))
-_advance_parallel = njit(cache=True, parallel=True, error_model="numpy")(
+_advance_serial = njit(cache=True, error_model="numpy", _nrt=False)(_named_copy(_advance_impl, "_advance_serial"))
+_advance_parallel = njit(cache=True, parallel=True, error_model="numpy", _nrt=False)(
     _named_copy(_advance_impl, "_advance_parallel")
 )
 
@@ -571,7 +869,15 @@ _LEVEL_DEPENDENT = (
     "_locate",
     "_settle_on_hull",
     "_take_event",
-    "_advance_one",
+    "_substep",
+    "_rk4_lanes",
+    "_lane_offsets",
+    "_classify_lanes",
+    "_finish_substeps",
+    "_advance_lanes",
+    "_load_lanes",
+    "_store_lanes",
+    "_advance_chunk",
 )
 _KERNELS: dict[int, tuple] = {LEVEL_AUDIT: (_advance_serial, _advance_parallel)}
 
@@ -584,13 +890,13 @@ def level_kernels(level: int) -> tuple:
         suffix = INFO_LEVELS[level]
         for name in _LEVEL_DEPENDENT:
             dispatcher = globals()[name]
-            options = {k: v for k, v in dispatcher.targetoptions.items() if k in ("error_model", "inline")}
+            options = {k: v for k, v in dispatcher.targetoptions.items() if k in ("error_model", "inline", "_nrt")}
             copy = _named_copy(dispatcher.py_func, f"{name}_{suffix}", namespace)
             namespace[name] = njit(cache=True, **options)(copy)
-        serial = njit(cache=True, error_model="numpy")(
+        serial = njit(cache=True, error_model="numpy", _nrt=False)(
             _named_copy(_advance_impl, f"_advance_serial_{suffix}", namespace)
         )
-        parallel = njit(cache=True, parallel=True, error_model="numpy")(
+        parallel = njit(cache=True, parallel=True, error_model="numpy", _nrt=False)(
             _named_copy(_advance_impl, f"_advance_parallel_{suffix}", namespace)
         )
         _KERNELS[level] = (serial, parallel)
@@ -634,4 +940,5 @@ def advance(
         hull_contact,
         status,
         active,
+        *work_arrays(state.shape[0]),
     )
