@@ -10,6 +10,7 @@ python evaluate.py designs RUN_DIR... [--points 5] [--out DIR]
 python evaluate.py codesign [--objective speed|cot] [--model printed|consistent] [--storage URL]
 python evaluate.py robustness RUN_DIR... [--episodes 3] [--out DIR]
 python evaluate.py video RUN_DIR... [--baselines cosine,bangbang] --out FILE.gif|.mp4
+python evaluate.py tasks [--trained trained/tasks] [--out docs] [--model printed|consistent]
 """
 
 from __future__ import annotations
@@ -180,6 +181,7 @@ def _parser() -> argparse.ArgumentParser:
 
     _optimize_parsers(sub)
     _design_parsers(sub)
+    _tasks_parser(sub)
 
     stu = sub.add_parser("study", help="report an Optuna study (train.py sweep / seeds)")
     stu.add_argument("--storage", required=True, help="SQLAlchemy URL, e.g. sqlite:///runs/studies/NAME/study.db")
@@ -407,6 +409,24 @@ def _optimize_parsers(sub) -> None:
     )
     opa.add_argument("--out", type=Path, default=OPTIMA_FILE)
     opa.set_defaults(handler=optima)
+
+
+def tasks(args: argparse.Namespace) -> int:
+    from evaluation.tasks.command import run_tasks_command
+
+    return run_tasks_command(args)
+
+
+def _tasks_parser(sub) -> None:
+    tsk = sub.add_parser("tasks", help="track, sprint and stop: baselines, MPPI, the open-loop bound, learned runs")
+    tsk.add_argument(
+        "--trained", type=Path, default=Path("trained/tasks"), help="folder of <model>_<task>_<algo>/seed*"
+    )
+    tsk.add_argument("--out", type=Path, default=Path("docs"))
+    tsk.add_argument("--model", choices=model_names(), help="one physics model (default: every one)")
+    tsk.add_argument("--quick", action="store_true", help="a small MPPI (64 samples over 8 steps), for tests")
+    tsk.add_argument("--no-plots", action="store_true")
+    tsk.set_defaults(handler=tasks)
 
 
 def main(argv: list[str] | None = None) -> int:

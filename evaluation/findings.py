@@ -19,6 +19,7 @@ from typing import Any
 
 from agents.gaits import GAITS
 from agents.optima import ROOT, load_optima
+from evaluation.pages import REPRODUCED
 from swimmer_env.models import models
 
 DOCS = ROOT / "docs"
@@ -261,8 +262,31 @@ def _other_findings() -> list[Finding]:
     ]
 
 
+TASKS_SOURCE = "docs/tasks.json"
+
+
+def _task_findings() -> list[Finding]:
+    """The feedback tasks' targets (evaluate.py tasks), each judged on the worst learned seed."""
+    if not (ROOT / TASKS_SOURCE).exists():
+        return []
+    return [
+        Finding(
+            f"task_{t['id']}",
+            t["model"],
+            t["statement"].split(": ", 1)[1],
+            t["value"],
+            "x",
+            TASKS_SOURCE,
+            t["comparison"],
+            _target(t["verdict"] == REPRODUCED),
+        )
+        for t in _load(TASKS_SOURCE)["targets"]
+    ]
+
+
 def findings() -> list[Finding]:
-    return [f for m in models() if m.name in COMPARE for f in _model_findings(m.name)] + _other_findings()
+    model_findings = [f for m in models() if m.name in COMPARE for f in _model_findings(m.name)]
+    return model_findings + _other_findings() + _task_findings()
 
 
 def _cell(f: Finding) -> str:
@@ -290,11 +314,19 @@ def summary_lines(records: list[Finding]) -> list[str]:
             f"({by_id[f'{m.name}_learned_over_cosine'].value:.3g} x the cosine); efficiency agents cut the cost of "
             f"transport to {by_id[f'{m.name}_efficient_cot'].value:.3g} of the cosine's." + _missed(records, m.name)
         )
+        tasks = [f for f in records if f.model == m.name and f.source == TASKS_SOURCE]
+        if tasks:
+            met = [f for f in tasks if f.verdict == MET]
+            missed = "; ".join(f"{f.statement} is {f.value:.3g} ({f.comparison})" for f in tasks if f.verdict != MET)
+            lines.append(
+                f"  Feedback tasks ([docs/tasks.md](docs/tasks.md): track, sprint, stop): the learned agents meet "
+                f"{len(met)} of {len(tasks)} targets on their worst seed" + (f"; missed: {missed}." if missed else ".")
+            )
     return lines
 
 
 def _missed(records: list[Finding], model: str) -> str:
-    missed = [f for f in records if f.model == model and f.verdict == MISSED]
+    missed = [f for f in records if f.model == model and f.verdict == MISSED and f.source != TASKS_SOURCE]
     if not missed:
         return " Every target of the benchmark is met."
     return " Missed: " + "; ".join(f"{f.statement} is {f.value:.3g} ({f.comparison})" for f in missed) + "."

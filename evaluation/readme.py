@@ -18,6 +18,7 @@ from evaluation.performance import performance_claims
 from swimmer_env.models import models
 from swimmer_env.parameters import markdown_rows
 from swimmer_env.quantities import info_keys_markdown
+from swimmer_env.tasks import TASKS
 
 README = Path(__file__).resolve().parent.parent / "README.md"
 # the files with generated sections: the README (the front door) and the environment reference
@@ -39,6 +40,17 @@ def gaits_table() -> str:
     for g in GAITS.values():
         parameters = ", ".join(f"`{p}`" for p in g.parameters) or "-"
         rows.append(f"| `{g.name}` | {g.label} | `{g.cls.__name__}` | {parameters} | {g.description} |")
+    return "\n".join(rows)
+
+
+def tasks_table() -> str:
+    """Each task of the registry (swimmer_env.tasks) in Gymnasium's terms."""
+    rows = ["| task | what it is | extra observation | reward | episode end | `reward=` |", "|---|---|---|---|---|---|"]
+    for t in TASKS.values():
+        rewards = ", ".join(f"`{r}`" for r in t.rewards)
+        rows.append(
+            f"| `{t.name}` | {t.description} | {t.observation_doc} | {t.reward_doc} | {t.episode_end_doc} | {rewards} |"
+        )
     return "\n".join(rows)
 
 
@@ -74,6 +86,7 @@ SECTIONS: dict[str, Callable[[], str]] = {
     "parameters": lambda: "\n".join(markdown_rows()),
     "info-keys": info_keys_markdown,
     "gaits": gaits_table,
+    "tasks": tasks_table,
     "performance": performance_summary,
     "findings": findings_section,
 }

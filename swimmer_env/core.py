@@ -16,6 +16,7 @@ from .design import DesignSpace
 from .models import BASE_SUBSTEPS, DEFAULT_STEPS_PER_PERIOD, PRINTED, TERM_NAMES, get_model, substeps_for
 from .params import PARAM_NAMES, SwimmerParams
 from .quantities import DEFAULT_INFO_LEVEL, INFO_LEVELS, MEAN_COLUMN, StepQuantity, info_level_index, info_quantities
+from .tasks import DEFAULT_TASK, make_task
 
 REWARDS = ("speed", "efficiency")
 # Weight of the mean positive input power in the efficiency reward: 0.5 / COT of the resonant gait
@@ -186,6 +187,14 @@ class StepOutput:
         self.terminated = quantities.status != kernel.STATUS_VALID
         # every quantity of the table that is not a kernel column, by its source
         self._others = {q.name: self._source(q) for q in layout.others}
+        self.task_info: dict[str, np.ndarray] = {}  # the task's own info keys (``swimmer_env.tasks``)
+
+    def apply_task(self, task_reward: np.ndarray, efficient: bool, task_info: dict[str, np.ndarray]) -> None:
+        """A task other than cruise: its term replaces the forward reward (the energy term is still taken
+        off with ``efficiency``); ``reward_task`` and the task's keys join the info."""
+        self.reward_task = np.array(task_reward, dtype=float)
+        self.reward = self.reward_task - self.reward_energy if efficient else self.reward_task
+        self.task_info = {"reward_task": self.reward_task, **{k: np.array(v) for k, v in task_info.items()}}
 
     def _source(self, q: StepQuantity) -> np.ndarray:
         if q.source == "end":
@@ -211,6 +220,8 @@ class StepOutput:
         info: dict[str, Any] = {name: means[column] for name, column in self.layout.means}
         for name, values in self._others.items():
             info[name] = values[i].item()
+        for name, values in self.task_info.items():
+            info[name] = values[i].item()
         if self.terminated[i]:
             info["termination_reason"] = self.termination_reason(i)
         return info
@@ -219,9 +230,10 @@ class StepOutput:
         """Every swimmer's ``info`` at once, equal to ``[info(i) for i in range(N)]``: each key's column
         converted to Python values in one call, then zipped per swimmer."""
         means = self.quantities.means
-        keys = [name for name, _ in self.layout.means] + list(self.layout.other_names)
+        keys = [name for name, _ in self.layout.means] + list(self.layout.other_names) + list(self.task_info)
         columns = [means[:, column].tolist() for _, column in self.layout.means]
         columns += [self._others[name].tolist() for name in self.layout.other_names]
+        columns += [values.tolist() for values in self.task_info.values()]
         infos = [dict(zip(keys, row, strict=True)) for row in zip(*columns, strict=True)]
         for i in np.flatnonzero(self.terminated):
             infos[i]["termination_reason"] = self.termination_reason(i)
@@ -248,6 +260,10 @@ class StepOutput:
             # the reset swimmers carry their reset info
             infos[q.name] = values[q.name] if all_stepped else np.where(stepped, values[q.name], resting)
             infos[f"_{q.name}"] = everyone if q.at_reset else stepped_mask
+        if any_stepped:
+            for name, values in self.task_info.items():
+                infos[name] = values if all_stepped else np.where(stepped, values, 0.0)
+                infos[f"_{name}"] = stepped_mask
         ended = self.terminated & stepped
         if ended.any():
             reasons = np.full(len(stepped), None, dtype=object)
@@ -272,17 +288,21 @@ class SwimmerCore:
         design_ranges: dict[str, Any] | None = None,
         observe_design: bool = False,
         info_level: str = DEFAULT_INFO_LEVEL,
+        task: str = DEFAULT_TASK,
         **param_overrides: Any,
     ) -> None:
         """``control_interval`` (for analyses, not the env) replaces 2 pi / omega_n / steps_per_period;
         ``design_ranges`` and ``observe_design``: ``swimmer_env.design``; ``info_level``: what the kernel
-        integrates and ``info`` gives (``quantities.INFO_LEVELS``)."""
+        integrates and ``info`` gives (``quantities.INFO_LEVELS``); ``task``: a key of
+        ``swimmer_env.tasks.TASKS``."""
         info_level_index(info_level)  # a one-line error for an unknown level
         self.info_layout = INFO_LAYOUTS[info_level]
         param_list = resolve_param_list(params, param_overrides)
         if energy_cost_weight is None:
             energy_cost_weight = default_energy_cost_weight(param_list[0])
         check_reward_settings(reward, energy_cost_weight)
+        if not isinstance(task, str):
+            raise ValueError(f"task must be a task name (swimmer_env.tasks), got {task!r}")
         self.reward = reward
         self._efficient = reward == "efficiency"
         self.energy_cost_weight = float(energy_cost_weight)
@@ -302,6 +322,8 @@ class SwimmerCore:
         )
         self.params = self.batch.params  # one SwimmerParams per swimmer
         self.num_swimmers = self.batch.num_swimmers
+        self.task = make_task(task, self.num_swimmers, param_list[0].model, reward, self.steps_per_period, self.dt)
+        self._cruise = task == DEFAULT_TASK
         self._set_up_design(param_list, design_ranges, observe_design)
 
     def _set_up_design(self, param_list: list[SwimmerParams], ranges: dict | None, observe: bool) -> None:
@@ -330,9 +352,10 @@ class SwimmerCore:
             else (self.batch.observation_low[0], self.batch.observation_high[0])
         )
         k = len(self.design.fields) if self.observe_design else 0
+        task_low, task_high = self.task.observation_bounds()
         return (
-            np.concatenate([low, -np.ones(k, np.float32)]).astype(np.float32),
-            np.concatenate([high, np.ones(k, np.float32)]).astype(np.float32),
+            np.concatenate([low, -np.ones(k, np.float32), task_low]).astype(np.float32),
+            np.concatenate([high, np.ones(k, np.float32), task_high]).astype(np.float32),
         )
 
     def reset(self, indices: np.ndarray | slice, rng, options: dict[str, Any] | None = None) -> None:
@@ -340,6 +363,7 @@ class SwimmerCore:
         if self.design.fields or exact:
             self._draw_designs(np.arange(self.num_swimmers)[indices], rng, exact)
         self.batch.reset(indices, rng, start=start, noise=noise)
+        self.task.reset(np.arange(self.num_swimmers)[indices], rng)  # after the start: its draws come next
 
     def _draw_designs(self, idx: np.ndarray, rng, exact: Any) -> None:
         """Each swimmer's vehicle: ``exact`` fields as given, the other randomised ones drawn from its
@@ -370,7 +394,22 @@ class SwimmerCore:
         """One control step with actions already checked and clipped, shape (N,)."""
         quantities = self.batch.step(clipped, skip)
         psi = clipped * self.batch.psi_max
-        return StepOutput(self.batch, quantities, psi, self.reward, self.energy_cost_weight, self.info_layout)
+        out = StepOutput(self.batch, quantities, psi, self.reward, self.energy_cost_weight, self.info_layout)
+        return self._task_step(out, skip)
+
+    def _task_step(self, out: StepOutput, skip: np.ndarray | None) -> StepOutput:
+        """The task's reward and info for the step just taken, then its clock moves on."""
+        x = self.batch.state[:, kernel.X]
+        if not self._cruise:
+            out.apply_task(self.task.task_reward(out.reward_forward, x), self._efficient, {})
+        self.task.advance(np.ones(self.num_swimmers, dtype=bool) if skip is None else ~skip)
+        if not self._cruise:
+            out.task_info.update({k: np.array(v) for k, v in self.task.info(x).items()})
+        return out
+
+    def task_truncated(self) -> np.ndarray:
+        """(N,) bool: the swimmers at their task's horizon (sprint, stop)."""
+        return self.task.truncated()
 
     def step_excitation(self, excitation: np.ndarray, skip: np.ndarray | None = None) -> StepOutput:
         """One control step under the continuous psi(t) of the (N, 4) ``excitation`` rows (offset,
@@ -378,13 +417,19 @@ class SwimmerCore:
         t = self.batch.time
         psi = excitation[:, 0] + excitation[:, 1] * np.cos(excitation[:, 2] * t + excitation[:, 3])
         quantities = self.batch.step_excitation(excitation, skip)
-        return StepOutput(self.batch, quantities, psi, self.reward, self.energy_cost_weight, self.info_layout)
+        out = StepOutput(self.batch, quantities, psi, self.reward, self.energy_cost_weight, self.info_layout)
+        return self._task_step(out, skip)
 
     def step_single(self, action: float) -> tuple[float, bool, dict[str, Any]]:
         """N = 1, the single env's lean path: one control step under psi = action psi_max (action already
         checked and clipped) and its (reward, terminated, info), read from the kernel's one row as Python
-        scalars; equal to ``step_clipped(...).info(0)`` (a test checks it)."""
+        scalars; equal to ``step_clipped(...).info(0)`` (a test checks it). Tasks other than cruise take
+        the general path."""
+        if not self._cruise:
+            out = self.step_clipped(np.array([action]))
+            return float(out.reward[0]), bool(out.terminated[0]), out.info(0)
         batch = self.batch
+        self.task.steps[0] += 1
         psi = action * float(batch.psi_max[0])
         batch.excitation[0, kernel.E_OFFSET] = psi
         quantities = batch._advance(None)
@@ -409,12 +454,15 @@ class SwimmerCore:
         return reward, status != kernel.STATUS_VALID, info
 
     def observation(self, i: int) -> np.ndarray:
-        """Swimmer i's observation (float32 [u, b, bdot], then its observed design)."""
-        if self.observe_design:
+        """Swimmer i's observation (float32 [u, b, bdot], then its observed design, then the task's)."""
+        if self.observe_design or not self._cruise:
             return self.observations()[i]
         return self.batch.state[i, 1:4].astype(np.float32)
 
     def observations(self) -> np.ndarray:
+        parts = [self.batch.observations()]
         if self.observe_design:
-            return np.concatenate([self.batch.observations(), self.design_observations], axis=1)
-        return self.batch.observations()
+            parts.append(self.design_observations)
+        if not self._cruise:
+            parts.append(self.task.observe(self.batch.state[:, kernel.X]))
+        return np.concatenate(parts, axis=1) if len(parts) > 1 else parts[0]

@@ -19,6 +19,7 @@ from .core import (
 )
 from .params import SwimmerParams
 from .quantities import DEFAULT_INFO_LEVEL
+from .tasks import DEFAULT_TASK
 
 __all__ = [
     "DEFAULT_ENERGY_COST_WEIGHT",
@@ -83,6 +84,11 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
       cosine gait (printed: 270, COT = 1.85e-3; consistent: 71): for that gait the energy term is half the
       forward term.
 
+    With `task="track"`, `"sprint"` or `"stop"` (`swimmer_env.tasks`) the task's term replaces the forward
+    speed (track: -|u_step - u_cmd|; sprint: the speed over a 2-period horizon; stop: -|target - x| / target)
+    and the observation gains the task's components (u_cmd; time_left; distance_left and time_left); sprint
+    and stop truncate at their own horizon (32 and 256 steps).
+
     Both terms are in `info` (`reward_forward`, `reward_energy`) whichever reward is used. `info` holds
     what `info_level` asks for and the kernel integrates only that: `"minimal"` (t, x, psi, the input,
     positive input and towing powers, hull_contact, the reward terms), `"forces"` (the default: + the jet,
@@ -131,6 +137,7 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
     | `refill_momentum`    | `None`           | kappa in [0, 1], refill water brought to speed (None: the model's) |
     | `design_ranges`      | `None`           | randomise these fields at every reset (`swimmer_env.design`)   |
     | `observe_design`     | `False`          | append the randomised fields, scaled to [-1, 1], to the obs    |
+    | `task`               | `"cruise"`       | a task of `swimmer_env.tasks`: `"cruise"`, `"track"`, `"sprint"`, `"stop"` |
     | `info_level`         | `"forces"`       | what the kernel integrates and `info` holds: `"minimal"` (rewards, powers), `"forces"` (+ forces), `"audit"` (+ the energy audit) |
     | `render_mode`        | `None`           | `"rgb_array"`                                                  |
 
@@ -138,7 +145,8 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
 
     * v0: the printed model, to reproduce the paper. Initial version; ``model="consistent"`` and the energy
       audit's info keys added (the printed model's trajectories unchanged bit for bit); ``design_ranges``,
-      ``observe_design`` and the ``params`` reset option (defaults unchanged); ``energy_cost_weight``
+      ``observe_design`` and the ``params`` reset option (defaults unchanged); ``task`` (the default,
+      ``"cruise"``, unchanged); ``energy_cost_weight``
       defaults to the model's (unchanged for the printed model).
     * v1: the energy-consistent model (``model="consistent"``) with its own defaults: energy-cost weight 71,
       64-period episodes (1024 steps), 16 sub-steps. Use it for energy and efficiency work (eta <= 1).
@@ -159,6 +167,7 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
         design_ranges: dict[str, Any] | None = None,
         observe_design: bool = False,
         info_level: str = DEFAULT_INFO_LEVEL,
+        task: str = DEFAULT_TASK,
         **param_overrides: Any,
     ) -> None:
         if params is not None and not isinstance(params, SwimmerParams):
@@ -173,12 +182,14 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
             design_ranges=design_ranges,
             observe_design=observe_design,
             info_level=info_level,
+            task=task,
             **param_overrides,
         )
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be None or one of {self.metadata['render_modes']}, got {render_mode!r}")
         self.params = self._core.params[0]
         self.reward = reward
+        self.task = task
         self.energy_cost_weight = self._core.energy_cost_weight
         self.steps_per_period = self._core.steps_per_period
         self.dt = self._core.dt
@@ -218,7 +229,8 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         reward, terminated, info = self._core.step_single(float(check_actions(action, (1,))[0]))
         self._last_psi = info.get("psi", 0.0)
-        return self._core.observation(0), reward, terminated, False, info
+        truncated = not (terminated or self._core._cruise) and bool(self._core.task_truncated()[0])
+        return self._core.observation(0), reward, terminated, truncated, info
 
     def render(self) -> np.ndarray | None:
         if self.render_mode is None:

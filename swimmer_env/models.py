@@ -76,6 +76,9 @@ class PhysicsModel:
     energy_cost_weight: float  # 0.5 / COT of the cosine at omega_n (benchmarks/reward_weight.py --model NAME)
     episode_periods: int  # default episode length in natural periods
     env_version: int | None = None  # registered as SizeChangingSwimmer-v{env_version}; None: not registered
+    # the steady speed (L omega_n) of the cosine at omega_n, full amplitude, held at 16 steps per period: the
+    # scale of the tasks' commands and targets (swimmer_env.tasks; a test recomputes it); None: no tasks
+    cosine_speed: float | None = None
 
     def __post_init__(self) -> None:
         unknown = sorted(set(self.terms) - set(TERM_NAMES))
@@ -125,6 +128,7 @@ PRINTED = PhysicsModel(
     energy_cost_weight=270.0,
     episode_periods=32,
     env_version=0,
+    cosine_speed=2.0588,
 )
 CONSISTENT = PhysicsModel(
     name="consistent",
@@ -138,6 +142,7 @@ CONSISTENT = PhysicsModel(
     energy_cost_weight=71.0,
     episode_periods=64,  # its transient is slower: compare, optimize and pareto measure it over 64 periods
     env_version=1,
+    cosine_speed=0.6714,
 )
 
 _MODELS: dict[str, PhysicsModel] = {PRINTED.name: PRINTED, CONSISTENT.name: CONSISTENT}

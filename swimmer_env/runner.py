@@ -63,6 +63,8 @@ def recorded_fields(info_level: str = DEFAULT_INFO_LEVEL) -> tuple[str, ...]:
 
 
 BOOLEAN = ("on_hull", "hull_contact")
+# what a whole run of a task other than cruise records besides: the reward, its task term, the task's keys
+TASK_RECORDS = ("reward", "reward_task", "u_cmd", "distance_left")
 # what ``record="window"`` keeps: the fields swimmer_env.metrics reads (a sweep of 10,000 swimmers
 # would otherwise hold every quantity of the table for every step of its window)
 WINDOW_FIELDS = ("b", "x", "mean_speed", "power_in", "power_in_positive", "power_tow")
@@ -123,7 +125,7 @@ def _swimmers(core: SwimmerCore, natural_frequency: np.ndarray, b0: np.ndarray) 
     batch = core.batch
     state = batch.state
     return Swimmers(
-        batch.observations(),
+        core.observations(),  # [u, b, bdot], then the task's components (swimmer_env.tasks)
         state[:, kernel.B],
         state[:, kernel.BDOT],
         batch.time,
@@ -154,6 +156,8 @@ def _record(records: dict[str, np.ndarray], row: int, core: SwimmerCore, out: St
             values[row] = sources[name]
         elif name in INFO_KEYS:
             values[row] = out.values(INFO_BY_NAME[name])
+        elif name in TASK_RECORDS:
+            values[row] = out.reward if name == "reward" else out.task_info[name]
         else:  # the kernel's bookkeeping columns (mean_speed, elapsed)
             values[row] = getattr(kernel_means, name)
 
@@ -169,7 +173,7 @@ def _seed_list(params, seeds, num_swimmers: int | None) -> list[int]:
 
 
 def _started_core(
-    params, seeds, num_swimmers, steps_per_period, control_interval, substeps, info_level, start, noise
+    params, seeds, num_swimmers, steps_per_period, control_interval, substeps, info_level, start, noise, task="cruise"
 ) -> SwimmerCore:
     """N swimmers, reset as the env would be with those seeds and start options."""
     seed_list = _seed_list(params, seeds, num_swimmers)
@@ -180,6 +184,7 @@ def _started_core(
         params=params,
         control_interval=control_interval,
         info_level=info_level,
+        task=task,
     )
     core.reset(slice(None), [seeding.np_random(s)[0] for s in seed_list], {"start": start, "noise": noise})
     return core
@@ -201,6 +206,7 @@ def run_gait(
     initial_state: np.ndarray | None = None,
     record: str = "window",
     info_level: str | None = None,
+    task: str = "cruise",
 ) -> Run:
     """Drive N swimmers with ``gait`` for ``steps`` control steps from the env's seeded start.
 
@@ -211,10 +217,13 @@ def run_gait(
     periods of ``period_steps`` steps (default ``steps_per_period``). ``record="window"`` keeps only the
     steady window's rows of WINDOW_FIELDS, ``"all"`` every step's row of every field of ``info_level``
     (``quantities.INFO_LEVELS``; by default ``"minimal"`` for the window, what the metrics read, and
-    ``"forces"`` for a whole run; ``"audit"`` adds the energy audit)."""
+    ``"forces"`` for a whole run; ``"audit"`` adds the energy audit). ``task`` (``swimmer_env.tasks``): the
+    gait sees the task's observation components after [u, b, bdot] and a whole run also records the
+    reward, its task term and the task's keys (TASK_RECORDS); the swimmers start as the env's reset draws
+    them (a command profile, a target)."""
     info_level = info_level or ("minimal" if record == "window" else DEFAULT_INFO_LEVEL)
     core = _started_core(
-        params, seeds, num_swimmers, steps_per_period, control_interval, substeps, info_level, start, noise
+        params, seeds, num_swimmers, steps_per_period, control_interval, substeps, info_level, start, noise, task
     )
     n = core.num_swimmers
     if initial_state is not None:
@@ -222,6 +231,8 @@ def run_gait(
     period_steps = period_steps or steps_per_period
     first = 0 if record == "all" else steady_window(steps, period_steps).start
     names = recorded_fields(info_level) if record == "all" else WINDOW_FIELDS
+    if record == "all" and task != "cruise":
+        names = (*names, "reward", "reward_task", *core.task.info(core.batch.state[:, kernel.X]))
     records = {name: np.zeros((steps - first, n), dtype=bool if name in BOOLEAN else float) for name in names}
     start_state = core.batch.state.copy()
     stopped_at = np.full(n, math.inf)

@@ -81,6 +81,7 @@ class VectorCore(SwimmerCore):
             truncated = np.zeros(self.num_envs, dtype=bool)
         else:
             truncated = stepped & (self.elapsed_steps >= self.max_episode_steps)
+        truncated |= stepped & self.task_truncated()  # the task's own horizon (sprint, stop)
         self.last = out
         return out, truncated
 

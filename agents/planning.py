@@ -1,0 +1,127 @@
+"""Model-based baselines for the tasks, with the batched engine as the model.
+
+* :func:`best_sequence`: the direct optimizer of an open-loop sequence of held actions over a whole
+  episode (the cross-entropy method: candidates drawn around a mean, the best tenth kept, repeated), each
+  generation one batched run of ``swimmer_env.runner.run_gait``. For the sprint it bounds what any policy
+  can do from a given start.
+* :func:`run_mppi`: model-predictive path integral control. At every control step each episode's state
+  (and its task's state, as a planner knows it: the command now, the target) is copied into ``samples``
+  planning swimmers, which run ``samples`` perturbed action sequences over ``horizon`` steps; the
+  sequences are averaged with weights exp(return / temperature) into the plan, whose first action is
+  applied and the rest shifted to warm-start the next step. Its compute per control step is reported.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+from gymnasium.utils import seeding
+
+from agents.task_policies import SequenceGait
+from swimmer_env import integrate as kernel
+from swimmer_env.core import SwimmerCore
+from swimmer_env.params import SwimmerParams
+from swimmer_env.runner import run_gait
+
+
+def best_sequence(
+    params: SwimmerParams,
+    task: str,
+    steps: int,
+    start: str = "rest",
+    seed: int = 0,
+    samples: int = 512,
+    generations: int = 40,
+    score: str = "x",
+) -> tuple[np.ndarray, float]:
+    """The open-loop sequence (``steps`` held actions) maximising ``score`` at the end of the run ("x": the
+    distance) by the cross-entropy method; returns (sequence, its score)."""
+    rng = np.random.default_rng(seed)
+    mean, std = np.zeros(steps), np.ones(steps)
+    best, best_score = mean.copy(), -np.inf
+    dt = SwimmerCore(1, params=params).dt
+    for _ in range(generations):
+        candidates = np.clip(mean + std * rng.standard_normal((samples, steps)), -1.0, 1.0)
+        candidates[0] = best
+        run = run_gait(SequenceGait(candidates, dt), params, seed, steps, num_swimmers=samples, start=start,
+                       record="all", info_level="minimal", task=task)  # fmt: skip
+        scores = run[score][-1]
+        order = np.argsort(scores)[::-1]
+        if scores[order[0]] > best_score:
+            best, best_score = candidates[order[0]].copy(), float(scores[order[0]])
+        elite = candidates[order[: samples // 10]]
+        mean, std = elite.mean(axis=0), np.maximum(elite.std(axis=0), 0.05)
+    return best, best_score
+
+
+@dataclass
+class MPPIResult:
+    records: dict[str, np.ndarray]  # (steps, episodes): x, u, reward, reward_task and the task's keys
+    seconds_per_step: float  # wall time per control step, all episodes together
+    swimmer_steps_per_step: int  # planning swimmer-steps per control step and episode (samples x horizon)
+
+
+def _planner_core(params: SwimmerParams, task: str, n: int, reward: str) -> SwimmerCore:
+    return SwimmerCore(n, reward=reward, params=params, info_level="minimal", task=task)
+
+
+def _load_plans(plant: SwimmerCore, planner: SwimmerCore, episodes: int, samples: int) -> None:
+    src = np.repeat(np.arange(episodes), samples)
+    dst = np.arange(episodes * samples)
+    batch, source = planner.batch, plant.batch
+    batch.state[dst], batch.on_hull[dst] = source.state[src], source.on_hull[src]
+    batch.time[dst], batch.status[dst] = source.time[src], source.status[src]
+    planner.task.copy_from(plant.task, src, dst)
+
+
+def run_mppi(
+    params: SwimmerParams,
+    task: str,
+    seeds: list[int],
+    steps: int,
+    start: str = "rest",
+    reward: str = "speed",
+    samples: int = 256,
+    horizon: int = 16,
+    noise: float = 0.5,
+    temperature: float = 0.05,
+    seed: int = 0,
+) -> MPPIResult:
+    """MPPI over len(seeds) episodes at once (each started as the env with that seed); the temperature is
+    relative to the spread of the returns at each step."""
+    episodes = len(seeds)
+    plant = SwimmerCore(episodes, reward=reward, params=params, info_level="minimal", task=task)
+    plant.reset(slice(None), [seeding.np_random(s)[0] for s in seeds], {"start": start})
+    planner = _planner_core(params, task, episodes * samples, reward)
+    rng = np.random.default_rng(seed)
+    plan = np.zeros((episodes, horizon))
+    names = ("x", "u", "psi", "reward", "reward_task", *plant.task.info(plant.batch.state[:, kernel.X]))
+    records = {name: np.zeros((steps, episodes)) for name in names}
+    started = time.perf_counter()
+    for k in range(steps):
+        _load_plans(plant, planner, episodes, samples)
+        perturbed = np.clip(plan[:, None, :] + noise * rng.standard_normal((episodes, samples, horizon)), -1, 1)
+        perturbed[:, 0] = plan  # the current plan is one of the candidates
+        returns = np.zeros(episodes * samples)
+        flat = perturbed.reshape(episodes * samples, horizon)
+        for j in range(horizon):
+            within = ~planner.task_truncated()  # past the task's own horizon nothing counts
+            out = planner.step_clipped(flat[:, j])
+            valid = planner.batch.status == kernel.STATUS_VALID
+            returns += within * np.where(valid, out.reward, -1e3)
+        returns = returns.reshape(episodes, samples)
+        spread = np.maximum(returns.std(axis=1, keepdims=True), 1e-12)
+        weights = np.exp((returns - returns.max(axis=1, keepdims=True)) / (temperature * spread))
+        weights /= weights.sum(axis=1, keepdims=True)
+        plan = np.einsum("es,esh->eh", weights, perturbed)
+        out = plant.step_clipped(np.clip(plan[:, 0], -1, 1))
+        values = {"x": plant.batch.state[:, kernel.X], "u": plant.batch.state[:, kernel.U], "reward": out.reward,
+                  "psi": out.psi}  # fmt: skip
+        values.update(out.task_info)
+        for name in names:
+            records[name][k] = values[name]
+        plan = np.concatenate([plan[:, 1:], plan[:, -1:]], axis=1)
+    elapsed = time.perf_counter() - started
+    return MPPIResult(records, elapsed / steps, samples * horizon)

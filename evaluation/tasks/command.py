@@ -1,0 +1,91 @@
+"""``evaluate.py tasks``: every task under every physics model, its baselines, MPPI, the open-loop bound
+and the learned runs found under ``--trained`` (``<trained>/<model>_<task>_<algo>/seed*``), then
+docs/tasks.md, tasks.json and two plots."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from evaluation.plots import plt, save
+from evaluation.tasks.compute import EVAL_SEEDS, baselines, learned, mppi, run_policy
+from evaluation.tasks.page import write
+from swimmer_env.models import model_names
+
+TASK_STARTS = (("track", "rest"), ("sprint", "rest"), ("sprint", "inflated"), ("stop", "rest"))
+
+
+def _runs(trained: Path, model: str, task: str) -> dict[str, list[Path]]:
+    """Run directories by algorithm: <trained>/<model>_<task>_<algo>/seed*/ with a model.zip."""
+    found: dict[str, list[Path]] = {}
+    for algo in ("ppo", "sac"):
+        paths = sorted(p.parent for p in (trained / f"{model}_{task}_{algo}").glob("seed*/model.zip"))
+        if paths:
+            found[algo] = paths
+    return found
+
+
+def measure_entry(model: str, task: str, start: str, trained: Path, quick: bool) -> dict[str, Any]:
+    results = baselines(model, task, start)
+    options = {"samples": 32, "horizon": 8} if quick else {}
+    results.append(mppi(model, task, start, **options))
+    for paths in _runs(trained, model, task).values():
+        entry = learned(paths, model, task, start)
+        if entry is not None:
+            results.append(entry)
+    return {"model": model, "task": task, "start": start, "results": [r.__dict__ for r in results]}
+
+
+def _policy(entry: dict[str, Any], name: str):
+    return next((r for r in entry["results"] if r["name"] == name), None)
+
+
+def _plot(entries: list[dict[str, Any]], docs: Path) -> None:
+    """A tracked profile and a stop: the first evaluation episode, the PI cosine or stop rule against the
+    first learned run, each model in its own panel."""
+    from agents.runs import load_run
+    from agents.task_policies import PICosine, StopRule
+    from evaluation.tasks.compute import _dt
+
+    for task, file, ylabel in (("track", "tasks_track.png", "speed u (L omega_n)"),
+                               ("stop", "tasks_stop.png", "distance x (L)")):  # fmt: skip
+        chosen = [e for e in entries if e["task"] == task]
+        fig, axes = plt.subplots(1, len(chosen), figsize=(5.5 * len(chosen), 3.6), squeeze=False)
+        for ax, entry in zip(axes[0], chosen, strict=True):
+            model, dt = entry["model"], _dt(entry["model"])
+            base = _policy(entry, "pi_cosine" if task == "track" else "stop_rule")
+            gaits = {"PI cosine" if task == "track" else "stop rule": PICosine(base["details"]["kp"], base["details"]["ki"], dt)
+                     if task == "track" else StopRule(base["details"]["lead"], base["details"]["amplitude"])}  # fmt: skip
+            learned_entry = next((r for r in entry["results"] if r["kind"] == "learned"), None)
+            if learned_entry is not None:
+                gaits[learned_entry["name"]] = load_run(learned_entry["details"]["runs"][0])
+            for label, gait in gaits.items():
+                records = run_policy(gait, model, task, EVAL_SEEDS[:1])
+                t = dt * np.arange(1, len(records["x"]) + 1) / (2 * np.pi)
+                ax.plot(t, records["u"][:, 0] if task == "track" else records["x"][:, 0], label=label, lw=1.2)
+            reference = (
+                records["u_cmd"][:, 0] if task == "track" else records["x"][:, 0] + records["distance_left"][:, 0]
+            )
+            ax.plot(t, reference, "k--", lw=1, label="command" if task == "track" else "target")
+            ax.set_xlabel("time (natural periods)")
+            ax.set_ylabel(ylabel)
+            ax.set_title(f"{task}, {model} model, episode seed {EVAL_SEEDS[0]}")
+            ax.legend()
+        save(fig, docs / file)
+
+
+def run_tasks_command(args: argparse.Namespace) -> int:
+    models = [args.model] if args.model else list(model_names())
+    entries = [measure_entry(m, task, start, args.trained, args.quick) for m in models for task, start in TASK_STARTS]
+    report = {"command": args.command_line, "entries": entries}
+    args.out.mkdir(parents=True, exist_ok=True)
+    claims = write(report, args.out, args.command_line)
+    if not args.no_plots:
+        _plot(entries, args.out)
+    for claim in claims:
+        print(f"- {claim.statement}: {claim.value} ({claim.comparison}): {claim.verdict}")
+    print(f"wrote {args.out}/tasks.md and tasks.json")
+    return 0

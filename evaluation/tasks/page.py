@@ -1,0 +1,127 @@
+"""docs/tasks.md and docs/tasks.json: per task and physics model, every policy's score (learned: per seed,
+the worst one judged), the targets as claims with computed verdicts, how each policy acts, and plots of a
+tracked profile and of a stop."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from evaluation.pages import Claim, above, below, cell, targets_table
+from evaluation.tasks.compute import EVAL_SEEDS, HIGHER_IS_BETTER, MPPI_SEEDS, SCORE_NAMES, PolicyScore
+from swimmer_env.tasks import TASKS
+
+COMPUTE_FRACTION = 0.1  # "a small fraction of MPPI's compute per step": at most a tenth of its wall time
+
+
+def _by_name(results: list[PolicyScore]) -> dict[str, PolicyScore]:
+    return {r.name: r for r in results}
+
+
+def claims(model: str, task: str, start: str, results: list[PolicyScore]) -> list[tuple[Claim, float]]:
+    """The targets for one (model, task, start), judged on the worst learned seed, with the measured ratio."""
+    named = _by_name(results)
+    learned = next((r for r in results if r.kind == "learned"), None)
+    if learned is None:
+        return []
+    tag = f"{model}_{task}" + ("" if start == "rest" else f"_{start}")
+    out: list[Claim] = []
+    values: list[float] = []
+    if task == "track":
+        pi, planner = named["pi_cosine"], named.get("mppi")
+        values.append(learned.worst / pi.worst)
+        out.append(below(f"{tag}_vs_pi", f"{model}: learned tracking error / the PI cosine's", "<= 0.7 (30 % below)",
+                         values[-1], 0.7 + 1e-12))  # fmt: skip
+        if planner is not None:
+            values.append(learned.worst / planner.worst)
+            out.append(below(f"{tag}_vs_mppi", f"{model}: learned tracking error / MPPI's", "<= 1.1 (within 10 %)",
+                             values[-1], 1.1 + 1e-12))  # fmt: skip
+            values.append(learned.details["seconds_per_step"] / planner.details["seconds_per_step"])
+            out.append(below(f"{tag}_compute", f"{model}: learned compute per step / MPPI's", "a small fraction",
+                             values[-1], COMPUTE_FRACTION))  # fmt: skip
+    elif task == "sprint":
+        bound = named["open_loop_bound"]
+        note = (
+            (
+                "the learned policy beats the best sequence the optimizer found, so that sequence is a lower "
+                "bound on the open-loop optimum, not the optimum"
+            )
+            if learned.worst > bound.worst
+            else ""
+        )
+        values.append(learned.worst / bound.worst)
+        out.append(above(f"{tag}_vs_bound", f"{model}, from {start}: learned distance / the best open-loop pulse",
+                         ">= 0.98", values[-1], 0.98 - 1e-12, note=note))  # fmt: skip
+    else:
+        rule = named["stop_rule"]
+        values.append(learned.worst / rule.worst)
+        out.append(below(f"{tag}_vs_rule", f"{model}: learned final error / the tuned stop rule's", "< 1",
+                         values[-1], 1.0 - 1e-12))  # fmt: skip
+    return list(zip(out, values, strict=True))
+
+
+def _table(task: str, results: list[PolicyScore]) -> list[str]:
+    better = "higher" if HIGHER_IS_BETTER[task] else "lower"
+    lines = [
+        f"| policy | kind | {SCORE_NAMES[task]} ({better} is better) | per seed | mean abs(psi) / psi_max | "
+        "share of steps at +-psi_max | parameters |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for r in results:
+        d = r.details
+        params = {k: v for k, v in d.items() if k in ("kp", "ki", "lead", "amplitude", "samples", "horizon")}
+        per_seed = ", ".join(cell(s) for s in r.scores) if len(r.scores) > 1 else ""
+        shown = ", ".join(f"{k} {cell(v)}" for k, v in params.items())
+        if "seconds_per_step" in d:
+            shown += (", " if shown else "") + f"{1e3 * d['seconds_per_step']:.3g} ms per step"
+        acts = f"{cell(d.get('mean_abs_action', float('nan')))} | {cell(d.get('share_at_bounds', float('nan')))}"
+        lines.append(f"| {r.name} | {r.kind} | {cell(r.worst)} | {per_seed} | {acts} | {shown} |")
+    return lines
+
+
+def write(report: dict[str, Any], docs: Path, command: str) -> list[Claim]:
+    all_claims: list[Claim] = []
+    targets: list[dict[str, Any]] = []
+    sections: list[str] = []
+    for entry in report["entries"]:
+        results = [PolicyScore(**r) for r in entry["results"]]
+        found = claims(entry["model"], entry["task"], entry["start"], results)
+        all_claims += [c for c, _ in found]
+        targets += [{"model": entry["model"], "value": v, **c.as_dict()} for c, v in found]
+        task = TASKS[entry["task"]]
+        start = "" if entry["start"] == "rest" else f", from the {entry['start']} start"
+        sections += [f"### {task.label}, {entry['model']} model{start}", "", *_table(entry["task"], results), ""]
+    lines = [
+        "# Tasks where feedback matters",
+        "",
+        f"Generated by `{command}`. Each policy is measured on the same {len(EVAL_SEEDS)} held-out episodes",
+        f"(MPPI on {len(MPPI_SEEDS)} of them), each started as `env.reset(seed=s)` for the seeds of",
+        "`evaluation/tasks/compute.py`; a learned entry's score is its worst seed. The tasks, their observations",
+        "and rewards are in [env.md](env.md) and `swimmer_env/tasks.py`.",
+        "",
+        "## Targets",
+        "",
+        targets_table(all_claims) if all_claims else "No learned runs were found, so no target is judged.",
+        "",
+        "## Scores",
+        "",
+        *sections,
+        "![a tracked speed profile](tasks_track.png)",
+        "",
+        "![a stop at a mark](tasks_stop.png)",
+    ]
+    (docs / "tasks.md").write_text("\n".join(lines) + "\n")
+    report = {**report, "targets": targets}
+    (docs / "tasks.json").write_text(json.dumps(report, indent=2, default=_plain) + "\n")
+    return all_claims
+
+
+def _plain(value: Any) -> Any:
+    if isinstance(value, np.generic):
+        return value.item()
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    raise TypeError(f"not JSON: {type(value).__name__}")

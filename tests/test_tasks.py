@@ -1,0 +1,140 @@
+"""The task registry (swimmer_env.tasks): every task through every env kind, its draws, rewards and horizon."""
+
+from __future__ import annotations
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import swimmer_env  # noqa: F401
+from agents.task_policies import PICosine, StopRule
+from swimmer_env.core import SwimmerCore
+from swimmer_env.models import models
+from swimmer_env.params import SwimmerParams
+from swimmer_env.runner import run_gait
+from swimmer_env.tasks import TASKS, TrackTask
+
+ENV_IDS = [m.env_id for m in models() if m.env_id]
+TASK_NAMES = [t for t in TASKS if t != "cruise"]
+
+
+@pytest.mark.parametrize("env_id", ENV_IDS)
+@pytest.mark.parametrize("task", list(TASKS))
+def test_check_env_passes_for_every_task(env_id, task):
+    env = gym.make(env_id, task=task)
+    check_env(env.unwrapped, skip_render_check=True)
+    obs, _ = env.reset(seed=3)
+    assert obs.shape == (3 + len(TASKS[task].observation_names),)
+    assert env.observation_space.contains(obs)
+
+
+@pytest.mark.parametrize("task", TASK_NAMES)
+def test_vector_env_equals_single_env_step_for_step(task):
+    from swimmer_env.vector import SwimmerVecEnv
+
+    seeds = [11, 12, 13]
+    venv = SwimmerVecEnv(3, task=task, max_episode_steps=512)
+    venv.seed(seeds[0])  # SB3 seeds environment i with seeds[0] + i
+    obs = venv.reset()
+    envs = [gym.make("SizeChangingSwimmer-v0", task=task) for _ in seeds]
+    singles = [env.reset(seed=s)[0] for env, s in zip(envs, seeds, strict=True)]
+    np.testing.assert_array_equal(obs, np.stack(singles))
+    rng = np.random.default_rng(0)
+    for _ in range(70):  # past the sprint's horizon: the auto-reset draws from each env's own generator
+        actions = rng.uniform(-1, 1, size=(3, 1)).astype(np.float32)
+        obs, rewards, dones, infos = venv.step(actions)
+        for i, env in enumerate(envs):
+            o, r, te, tr, info = env.step(actions[i])
+            assert rewards[i] == pytest.approx(r, rel=1e-6, abs=1e-7)
+            assert dones[i] == (te or tr)
+            assert info["reward_task"] == pytest.approx(infos[i]["reward_task"])
+            if te or tr:
+                o, _ = env.reset()
+            np.testing.assert_array_equal(obs[i], o)
+
+
+def test_gymnasium_vector_env_runs_every_task():
+    for task in TASK_NAMES:
+        venv = gym.make_vec("SizeChangingSwimmer-v0", num_envs=4, vectorization_mode="vector_entry_point", task=task)
+        venv.reset(seed=0)
+        for _ in range(3):
+            _obs, reward, _terminated, _truncated, info = venv.step(np.zeros((4, 1), np.float32))
+        assert np.all(np.isfinite(reward)) and "reward_task" in info
+
+
+def test_sprint_and_stop_truncate_at_their_horizon():
+    for task, horizon in (("sprint", 32), ("stop", 256)):
+        env = gym.make("SizeChangingSwimmer-v0", task=task)
+        env.reset(seed=0)
+        steps, truncated = 0, False
+        while not truncated:
+            _, _, terminated, truncated, _ = env.step(np.array([0.5], np.float32))
+            assert not terminated
+            steps += 1
+        assert steps == horizon
+
+
+def test_track_command_is_piecewise_constant_within_its_documented_range():
+    core = SwimmerCore(64, task="track")
+    core.reset(slice(None), np.random.default_rng(1))
+    low, high = (f * core.task.cosine_speed for f in TrackTask.LEVELS)
+    commands = []
+    for _ in range(512):
+        commands.append(core.observations()[:, 3].copy())
+        core.step_clipped(np.zeros(64))
+    commands = np.array(commands)
+    assert np.all((commands >= low - 1e-6) & (commands <= high + 1e-6))
+    switches = (np.diff(commands, axis=0) != 0).sum(axis=0)
+    shortest = TrackTask.SEGMENT_PERIODS[0] * 16
+    assert switches.max() <= 512 // shortest and switches.min() >= 512 // (TrackTask.SEGMENT_PERIODS[1] * 16 + 1)
+
+
+def test_track_reward_is_minus_the_speed_error_and_efficiency_takes_off_the_energy_term():
+    speed = SwimmerCore(2, task="track")
+    efficient = SwimmerCore(2, task="track", reward="efficiency")
+    for core in (speed, efficient):
+        core.reset(slice(None), np.random.default_rng(5))
+    command = speed.observations()[:, 3].astype(float)
+    out = speed.step_clipped(np.array([0.3, -0.2]))
+    out_e = efficient.step_clipped(np.array([0.3, -0.2]))
+    np.testing.assert_allclose(out.reward, -np.abs(out.reward_forward - command), rtol=1e-6)
+    np.testing.assert_allclose(out_e.reward, out.reward - out_e.reward_energy)
+
+
+def test_stop_reward_and_observation_follow_the_target():
+    core = SwimmerCore(3, task="stop")
+    core.reset(slice(None), np.random.default_rng(2))
+    target = core.task.target.copy()
+    out = core.step_clipped(np.ones(3))
+    x = core.batch.state[:, 0]
+    np.testing.assert_allclose(core.observations()[:, 3], target - x, rtol=1e-6)
+    np.testing.assert_allclose(out.reward, -np.abs(target - x) / target)
+
+
+@pytest.mark.parametrize("bad", [{"task": "swim"}, {"task": 3}, {"task": "sprint", "reward": "efficiency"}])
+def test_bad_task_settings_are_one_line_errors(bad):
+    with pytest.raises(ValueError) as error:
+        gym.make("SizeChangingSwimmer-v0", **bad)
+    assert "\n" not in str(error.value) and "task" in str(error.value)
+
+
+@pytest.mark.parametrize("task", TASK_NAMES)
+def test_the_batched_runner_runs_every_task(task):
+    params = SwimmerParams()
+    dt = SwimmerCore(1, params=params).dt
+    gait = {"track": PICosine(1.0, 0.1, dt), "stop": StopRule(10.0)}.get(task)
+    steps = {"sprint": 32, "stop": 256, "track": 128}[task]
+    run = run_gait(gait or PICosine(1.0, 0.0, dt), params, [0, 1], steps, record="all", task=task)
+    assert run["reward"].shape == (steps, 2) and np.all(np.isfinite(run["reward"]))
+    np.testing.assert_allclose(run["reward"], run["reward_task"])
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("model", [m for m in models() if m.cosine_speed is not None], ids=lambda m: m.name)
+def test_cosine_speed_is_the_resonant_cosines_steady_speed(model):
+    from agents.baselines import CosinePolicy
+    from swimmer_env.metrics import measure
+
+    metrics = measure(CosinePolicy(), SwimmerParams(model=model.name), [0], model.max_episode_steps)
+    assert float(metrics.mean_speed[0]) == pytest.approx(model.cosine_speed, rel=0.01)
