@@ -602,7 +602,7 @@ def _audit(row, energy_start, y, p):
 
 
 LANES = 32  # swimmers integrated side by side (the vector width the compiler fills)
-CHUNK = 64  # swimmers per parallel task (and per row of the work space): N = 256 fills both cores
+CHUNK = 256  # swimmers per work-buffer allocation (and per parallel task)
 # rows of the lanes' bookkeeping arrays
 L_TIME, L_START_TIME, L_ENERGY_START = range(3)
 F_ALIVE, F_FAST, F_ON_HULL, F_HULL_CONTACT, F_STATUS = range(5)
