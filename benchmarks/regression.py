@@ -59,6 +59,13 @@ def _table(base: list[dict], current: list[dict], labels: tuple[str, str]) -> tu
     return "\n".join(lines), summary
 
 
+def _commit(tree: Path) -> str:
+    """The tree's commit, with "+changes" when its tracked files differ from it."""
+    head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=tree, capture_output=True, text=True).stdout
+    dirty = subprocess.run(["git", "diff", "--quiet", "HEAD", "--"], cwd=tree).returncode != 0
+    return head.strip() + ("+changes" if dirty else "")
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     where = parser.add_mutually_exclusive_group(required=True)
@@ -96,7 +103,8 @@ def main() -> int:
     print(f"{args.rounds} rounds, medians; base {labels[0]} against the current tree, alternating")
     print(table)
     if args.json:
-        args.json.write_text(json.dumps({"base": labels[0], "rounds": args.rounds, "results": summary}, indent=2))
+        record = {"base": labels[0], "current": _commit(ROOT), "rounds": args.rounds, "results": summary}
+        args.json.write_text(json.dumps(record, indent=2))
     return 0
 
 

@@ -17,7 +17,7 @@ from evaluation.pages import Claim, above, below, cell, targets_table
 
 N = 4096
 # what each kernel or step-path change did, as measured by benchmarks/regression.py against the commit
-# before it (medians of 3 rounds; ratios current / base, higher is faster except for ns); each run's whole
+# before it (medians of the rounds its log names; ratios current / base, higher is faster except for ns); each run's whole
 # output is in docs/performance_log/<commit>.md
 KERNEL_LOG = (
     (
@@ -34,6 +34,21 @@ KERNEL_LOG = (
         "single env 0.67x -> 1.47x Pendulum-v1 (1.89), SB3 info_mode=full N = 4096 2.50x -> 7.29x (2.56); "
         "the batched rates unchanged within the run's noise",
     ),
+    (
+        "b1c6539",
+        "32 swimmers integrated side by side (structure of arrays, one lane buffer, the event-free RK4 step "
+        "vectorized across swimmers, the scalar path only for the lanes with an event), compiled without "
+        "numba's runtime (no reference counts)",
+        "make_vec N = 4096 20.41x -> 45.16x Pendulum-v1 (1.84), consistent 2.18, full audit 1.79; kernel at the "
+        "minimal level 877 -> 347 ns per swimmer-step serial (0.40), 531 -> 216 parallel (0.41); single env "
+        "unchanged within the run's noise",
+    ),
+    (
+        "218f3eb",
+        "64 swimmers per parallel task instead of 256 (reverted by 8b0c8e6)",
+        "no rate improved beyond the run's noise (make_vec N = 4096 44.03x -> 40.63x, kernel serial 346 -> 373 ns "
+        "at the minimal level, with the same serial code path): reverted",
+    ),
 )
 
 
@@ -48,6 +63,7 @@ FLOPS_PER_STEP = 8 * (4 * RHS_FLOPS + 3 * 4 * 2 + 7 * 6)
 # this core) and about 10 dependent multiplications and additions (4 cycles each)
 RHS_CHAIN_CYCLES = 2 * 14 + 10 * 4
 PEAK_FLOPS_PER_CYCLE = 32  # AVX-512: two FMA units x 8 doubles x 2 operations
+VECTOR_DOUBLES = 4  # the compiler vectorizes the lane loop 4 doubles wide (256-bit; its remark says so)
 
 
 def cost_lines(regression: dict[str, Any]) -> list[str]:
@@ -67,11 +83,15 @@ def cost_lines(regression: dict[str, Any]) -> list[str]:
         f"{FLOPS_PER_STEP} floating-point operations (counted from the source: {RHS_EVALUATIONS_PER_STEP} right-hand",
         f"sides of about {RHS_FLOPS} operations, RK4's stage updates and combination), so one core does",
         f"{achieved:.2f} GFLOP/s against a peak of {peak:.0f} ({PEAK_FLOPS_PER_CYCLE} per cycle at {mhz:.0f} MHz),",
-        f"{achieved / peak:.1%} of it. The bound that binds is latency: the right-hand side's dependent chain",
+        f"{achieved / peak:.1%} of it. One swimmer alone is bound by latency: the right-hand side's dependent chain",
         f"(two divisions and about ten multiply-adds, about {RHS_CHAIN_CYCLES} cycles) taken",
-        f"{RHS_EVALUATIONS_PER_STEP} times in sequence is about {chain_ns:.0f} ns per step for one swimmer,",
-        f"{serial / chain_ns:.2f} x the measured time: the scalar kernel runs at its latency bound. Beyond it lies",
-        "interleaving independent swimmers (structure of arrays, SIMD lanes with events as masks), not tried yet.",
+        f"{RHS_EVALUATIONS_PER_STEP} times in sequence is about {chain_ns:.0f} ns per step; the kernel now takes",
+        f"{serial / chain_ns:.2f} x that per swimmer because it integrates 32 swimmers side by side, the event-free",
+        f"RK4 step {VECTOR_DOUBLES} doubles per instruction. What is left: the sub-steps with an event (a jet switch,",
+        "a hull contact or lift-off: random actions give one in a few sub-steps) redo the step on the scalar path",
+        "with the event located by Newton iterations, each a scalar RK4 step at the latency bound; the lanes'",
+        "bookkeeping (which lanes can take the vector path, psi at the stage times) is scalar too; and the",
+        "vectors are 4 doubles wide where the core has 8.",
     ]
 
 
@@ -125,6 +145,7 @@ def performance_claims(regression: dict[str, Any], scaling: dict[str, Any]) -> l
             consistent / printed,
             0.8 - 1e-12,
             "x",
+            note="it takes 16 sub-steps per step where the printed model takes 8; a cheaper scheme (item 3) is not built",
         ),
         below(
             "flat",
@@ -133,6 +154,7 @@ def performance_claims(regression: dict[str, Any], scaling: dict[str, Any]) -> l
             max(flat) / min(flat),
             1.25 + 1e-12,
             "x",
+            note="below a few thousand swimmers the step's fixed cost in Python (actions, observations, infos) shows",
         ),
     ]
     return claims
@@ -140,7 +162,7 @@ def performance_claims(regression: dict[str, Any], scaling: dict[str, Any]) -> l
 
 def _results_table(regression: dict[str, Any]) -> list[str]:
     lines = [
-        f"| measurement | {regression['base']} | this tree | this / base |",
+        f"| measurement | {regression['base']} | {regression.get('current', 'this tree')} | this / base |",
         "|---|---|---|---|",
     ]
     for key, entry in regression["results"].items():
@@ -193,7 +215,7 @@ def write_page(docs: Path, page: Path) -> list[Claim]:
         "",
         targets_table(claims),
         "",
-        f"## This tree against {regression['base']}",
+        f"## {regression.get('current', 'This tree')} against {regression['base']}",
         "",
         *_results_table(regression),
         "",
