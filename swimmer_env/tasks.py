@@ -116,9 +116,7 @@ class TrackTask(Task):
     description = "follow a commanded speed, piecewise constant, drawn at reset"
     observation_names = ("u_cmd",)
     observation_doc = "u_cmd, the commanded speed now (L omega_n)"
-    reward_doc = (
-        "minus the absolute error of the step's mean speed, -|u_step - u_cmd|; `efficiency`: minus the energy term too"
-    )
+    reward_doc = "minus the absolute error of the step's mean speed, -abs(u_step - u_cmd); `efficiency`: minus the energy term too"
     episode_end_doc = "the registration's time limit; the command changes every 4 to 12 natural periods"
     rewards = ("speed", "efficiency")
     LEVELS = (0.2, 0.8)  # of the model's cosine speed
@@ -197,7 +195,7 @@ class StopTask(Task):
     observation_names = ("distance_left", "time_left")
     observation_doc = "distance_left = target - x (L), then time_left, the fraction of the horizon still to go"
     reward_doc = (
-        "minus the distance to the mark after the step over the target, -|target - x| / target: its sum "
+        "minus the distance to the mark after the step over the target, -abs(target - x) / target: its sum "
         "weighs the time taken and the final error"
     )
     episode_end_doc = "truncated after 16 natural periods (256 steps at 16 per period)"

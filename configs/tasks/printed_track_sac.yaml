@@ -7,7 +7,7 @@ env:
     task: track
     reward: speed
 n_envs: 4
-n_timesteps: 100000
+n_timesteps: 60000
 seeds: [0, 1, 2]
 normalize:
   norm_obs: true
@@ -19,7 +19,7 @@ policy_kwargs:
   activation_fn: relu
 hyperparams:
   learning_rate: 1.0e-3
-  buffer_size: 100000
+  buffer_size: 60000
   learning_starts: 2000
   batch_size: 256
   tau: 0.01

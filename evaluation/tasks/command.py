@@ -10,8 +10,10 @@ from typing import Any
 
 import numpy as np
 
+from agents.runs import load_run
+from agents.task_policies import PICosine, StopRule
 from evaluation.plots import plt, save
-from evaluation.tasks.compute import EVAL_SEEDS, baselines, learned, mppi, run_policy
+from evaluation.tasks.compute import EVAL_SEEDS, baselines, control_interval, learned, mppi, run_policy
 from evaluation.tasks.page import write
 from swimmer_env.models import model_names
 
@@ -46,16 +48,12 @@ def _policy(entry: dict[str, Any], name: str):
 def _plot(entries: list[dict[str, Any]], docs: Path) -> None:
     """A tracked profile and a stop: the first evaluation episode, the PI cosine or stop rule against the
     first learned run, each model in its own panel."""
-    from agents.runs import load_run
-    from agents.task_policies import PICosine, StopRule
-    from evaluation.tasks.compute import _dt
-
     for task, file, ylabel in (("track", "tasks_track.png", "speed u (L omega_n)"),
                                ("stop", "tasks_stop.png", "distance x (L)")):  # fmt: skip
         chosen = [e for e in entries if e["task"] == task]
         fig, axes = plt.subplots(1, len(chosen), figsize=(5.5 * len(chosen), 3.6), squeeze=False)
         for ax, entry in zip(axes[0], chosen, strict=True):
-            model, dt = entry["model"], _dt(entry["model"])
+            model, dt = entry["model"], control_interval(entry["model"])
             base = _policy(entry, "pi_cosine" if task == "track" else "stop_rule")
             gaits = {"PI cosine" if task == "track" else "stop rule": PICosine(base["details"]["kp"], base["details"]["ki"], dt)
                      if task == "track" else StopRule(base["details"]["lead"], base["details"]["amplitude"])}  # fmt: skip

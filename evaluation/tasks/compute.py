@@ -76,7 +76,7 @@ def action_stats(psi: np.ndarray, model: str) -> dict[str, float]:
     return {"mean_abs_action": float(action.mean()), "share_at_bounds": float((action >= 0.99).mean())}
 
 
-def _dt(model: str) -> float:
+def control_interval(model: str) -> float:
     return SwimmerCore(1, params=SwimmerParams(model=model)).dt
 
 
@@ -105,7 +105,7 @@ class PolicyScore:
 
 
 def baselines(model: str, task: str, start: str) -> list[PolicyScore]:
-    dt, out = _dt(model), []
+    dt, out = control_interval(model), []
     if task == "track":
         for name, cls in (("pi_cosine", PICosine), ("pi_bang_bang", PIBangBang)):
             gains, tuned = _grid(lambda kp, ki, cls=cls: cls(kp, ki, dt), PI_GAINS, model, task)
