@@ -424,7 +424,7 @@ def _tasks_parser(sub) -> None:
     )
     tsk.add_argument("--out", type=Path, default=Path("docs"))
     tsk.add_argument("--model", choices=model_names(), help="one physics model (default: every one)")
-    tsk.add_argument("--quick", action="store_true", help="a small MPPI (64 samples over 8 steps), for tests")
+    tsk.add_argument("--quick", action="store_true", help="a small MPPI and open-loop optimizer, for tests")
     tsk.add_argument("--no-plots", action="store_true")
     tsk.set_defaults(handler=tasks)
 

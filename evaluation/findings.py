@@ -273,8 +273,8 @@ def _task_findings() -> list[Finding]:
         Finding(
             f"task_{t['id']}",
             t["model"],
-            t["statement"].split(": ", 1)[1],
-            t["value"],
+            t["statement"].removeprefix(f"{t['model']}, "),
+            t["ratio"],
             "x",
             TASKS_SOURCE,
             t["comparison"],
@@ -318,8 +318,8 @@ def summary_lines(records: list[Finding]) -> list[str]:
         if tasks:
             met = [f for f in tasks if f.verdict == MET]
             missed = "; ".join(f"{f.statement} is {f.value:.3g} ({f.comparison})" for f in tasks if f.verdict != MET)
-            lines.append(
-                f"  Feedback tasks ([docs/tasks.md](docs/tasks.md): track, sprint, stop): the learned agents meet "
+            lines[-1] += (
+                f" Feedback tasks ([docs/tasks.md](docs/tasks.md): track, sprint, stop): the learned agents meet "
                 f"{len(met)} of {len(tasks)} targets on their worst seed" + (f"; missed: {missed}." if missed else ".")
             )
     return lines

@@ -138,3 +138,29 @@ def test_cosine_speed_is_the_resonant_cosines_steady_speed(model):
 
     metrics = measure(CosinePolicy(), SwimmerParams(model=model.name), [0], model.max_episode_steps)
     assert float(metrics.mean_speed[0]) == pytest.approx(model.cosine_speed, rel=0.01)
+
+
+def test_the_committed_task_verdicts_are_computed_from_the_committed_scores():
+    import json
+    from pathlib import Path
+
+    from evaluation.tasks.compute import PolicyScore
+    from evaluation.tasks.page import claims, target_record
+
+    report = json.loads((Path(__file__).resolve().parents[1] / "docs" / "tasks.json").read_text())
+    recomputed = []
+    for entry in report["entries"]:
+        results = [PolicyScore(**r) for r in entry["results"]]
+        found = claims(entry["model"], entry["task"], entry["start"], results)
+        recomputed += [target_record(entry["model"], c, v) for c, v in found]
+    assert recomputed == report["targets"] and recomputed
+
+
+@pytest.mark.slow
+def test_evaluate_tasks_writes_its_page(tmp_path):
+    import evaluate
+
+    assert evaluate.main(["tasks", "--model", "printed", "--quick", "--no-plots", "--trained", str(tmp_path),
+                          "--out", str(tmp_path)]) == 0  # fmt: skip
+    page = (tmp_path / "tasks.md").read_text()
+    assert "No learned runs were found" in page and "pi_cosine" in page and "mppi" in page

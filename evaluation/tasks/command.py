@@ -13,7 +13,7 @@ import numpy as np
 from agents.runs import load_run
 from agents.task_policies import PICosine, StopRule
 from evaluation.plots import plt, save
-from evaluation.tasks.compute import EVAL_SEEDS, baselines, control_interval, learned, mppi, run_policy
+from evaluation.tasks.compute import CEM, EVAL_SEEDS, baselines, control_interval, learned, mppi, run_policy
 from evaluation.tasks.page import write
 from swimmer_env.models import model_names
 
@@ -31,7 +31,7 @@ def _runs(trained: Path, model: str, task: str) -> dict[str, list[Path]]:
 
 
 def measure_entry(model: str, task: str, start: str, trained: Path, quick: bool) -> dict[str, Any]:
-    results = baselines(model, task, start)
+    results = baselines(model, task, start, {"samples": 64, "generations": 3} if quick else CEM)
     options = {"samples": 32, "horizon": 8} if quick else {}
     results.append(mppi(model, task, start, **options))
     for paths in _runs(trained, model, task).values():

@@ -37,8 +37,8 @@ MPPI_HORIZON = {"track": 16, "sprint": 32, "stop": 64}
 CEM = {"samples": 1024, "generations": 80}
 HIGHER_IS_BETTER = {"track": False, "sprint": True, "stop": False}
 SCORE_NAMES = {"track": "tracking error (L omega_n)", "sprint": "distance (L)", "stop": "final error / target"}
-PI_GAINS = {"kp": (0.25, 0.5, 1.0, 2.0, 4.0), "ki": (0.0, 0.05, 0.1, 0.2, 0.4)}
-STOP_RULE = {"lead": (2.0, 5.0, 10.0, 20.0, 40.0, 80.0), "amplitude": (0.1, 0.2, 0.3, 0.5, 1.0)}
+PI_GAINS = {"kp": (0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0), "ki": (0.0, 0.05, 0.1, 0.2, 0.4)}
+STOP_RULE = {"lead": (5.0, 10.0, 20.0, 40.0, 80.0, 160.0, 320.0), "amplitude": (0.05, 0.1, 0.2, 0.3, 0.5, 1.0)}
 
 
 def task_steps(task: str, model: str) -> int:
@@ -104,7 +104,7 @@ class PolicyScore:
         return min(self.scores) if HIGHER_IS_BETTER[self.details["task"]] else max(self.scores)
 
 
-def baselines(model: str, task: str, start: str) -> list[PolicyScore]:
+def baselines(model: str, task: str, start: str, cem: dict[str, int] = CEM) -> list[PolicyScore]:
     dt, out = control_interval(model), []
     if task == "track":
         for name, cls in (("pi_cosine", PICosine), ("pi_bang_bang", PIBangBang)):
@@ -119,9 +119,9 @@ def baselines(model: str, task: str, start: str) -> list[PolicyScore]:
         for name, gait in (("escape", ZeroPolicy()), ("cosine", CosinePolicy(dt=dt))):
             value, acts = evaluate(gait, model, task, EVAL_SEEDS, start)
             out.append(PolicyScore(name, "baseline", [value], {"task": task, **acts}))
-        sequence, _ = best_sequence(SwimmerParams(model=model), task, task_steps(task, model), start, seed=0, **CEM)
+        sequence, _ = best_sequence(SwimmerParams(model=model), task, task_steps(task, model), start, seed=0, **cem)
         value, acts = evaluate(SequenceGait(sequence, dt), model, task, EVAL_SEEDS, start)
-        details = {"task": task, "sequence": sequence.tolist(), **CEM, **acts}
+        details = {"task": task, "sequence": sequence.tolist(), **cem, **acts}
         out.append(PolicyScore("open_loop_bound", "bound", [value], details))
     return out
 

@@ -17,50 +17,59 @@ from swimmer_env.tasks import TASKS
 COMPUTE_FRACTION = 0.1  # "a small fraction of MPPI's compute per step": at most a tenth of its wall time
 
 
+def target_record(model: str, claim: Claim, ratio: float) -> dict[str, Any]:
+    """A target as docs/tasks.json holds it: the claim (its value formatted) and the measured ratio."""
+    return {"model": model, **claim.as_dict(), "ratio": ratio}
+
+
 def _by_name(results: list[PolicyScore]) -> dict[str, PolicyScore]:
     return {r.name: r for r in results}
 
 
 def claims(model: str, task: str, start: str, results: list[PolicyScore]) -> list[tuple[Claim, float]]:
-    """The targets for one (model, task, start), judged on the worst learned seed, with the measured ratio."""
-    named = _by_name(results)
-    learned = next((r for r in results if r.kind == "learned"), None)
-    if learned is None:
-        return []
-    tag = f"{model}_{task}" + ("" if start == "rest" else f"_{start}")
-    out: list[Claim] = []
-    values: list[float] = []
+    """The targets for one (model, task, start) and each learned algorithm, judged on its worst seed, with
+    the measured ratio."""
+    found: list[tuple[Claim, float]] = []
+    for learned in (r for r in results if r.kind == "learned"):
+        found += _claims_of(learned, model, task, start, _by_name(results))
+    return found
+
+
+def _claims_of(learned: PolicyScore, model: str, task: str, start: str, named: dict) -> list[tuple[Claim, float]]:
+    algo = learned.name.removeprefix("learned_")
+    tag = f"{model}_{task}" + ("" if start == "rest" else f"_{start}") + f"_{algo}"
+    who = f"{model}, {algo.upper()}" + ("" if start == "rest" else f", from {start}")
+    out: list[tuple[Claim, float]] = []
     if task == "track":
-        pi, planner = named["pi_cosine"], named.get("mppi")
-        values.append(learned.worst / pi.worst)
-        out.append(below(f"{tag}_vs_pi", f"{model}: learned tracking error / the PI cosine's", "<= 0.7 (30 % below)",
-                         values[-1], 0.7 + 1e-12))  # fmt: skip
+        ratio = learned.worst / named["pi_cosine"].worst
+        out.append((below(f"{tag}_vs_pi", f"{who}: learned tracking error / the PI cosine's", "<= 0.7 (30 % below)",
+                          ratio, 0.7 + 1e-12), ratio))  # fmt: skip
+        planner = named.get("mppi")
         if planner is not None:
-            values.append(learned.worst / planner.worst)
-            out.append(below(f"{tag}_vs_mppi", f"{model}: learned tracking error / MPPI's", "<= 1.1 (within 10 %)",
-                             values[-1], 1.1 + 1e-12))  # fmt: skip
-            values.append(learned.details["seconds_per_step"] / planner.details["seconds_per_step"])
-            out.append(below(f"{tag}_compute", f"{model}: learned compute per step / MPPI's", "a small fraction",
-                             values[-1], COMPUTE_FRACTION))  # fmt: skip
+            ratio = learned.worst / planner.worst
+            out.append((below(f"{tag}_vs_mppi", f"{who}: learned tracking error / MPPI's", "<= 1.1 (within 10 %)",
+                              ratio, 1.1 + 1e-12), ratio))  # fmt: skip
+            ratio = learned.details["seconds_per_step"] / planner.details["seconds_per_step"]
+            out.append((below(f"{tag}_compute", f"{who}: learned compute per step / MPPI's", "a small fraction",
+                              ratio, COMPUTE_FRACTION), ratio))  # fmt: skip
     elif task == "sprint":
         bound = named["open_loop_bound"]
+        ratio = learned.worst / bound.worst
         note = (
             (
                 "the learned policy beats the best sequence the optimizer found, so that sequence is a lower "
                 "bound on the open-loop optimum, not the optimum"
             )
-            if learned.worst > bound.worst
+            if ratio > 1
             else ""
         )
-        values.append(learned.worst / bound.worst)
-        out.append(above(f"{tag}_vs_bound", f"{model}, from {start}: learned distance / the best open-loop pulse",
-                         ">= 0.98", values[-1], 0.98 - 1e-12, note=note))  # fmt: skip
+        out.append((above(f"{tag}_vs_bound", f"{who}: learned distance / the best open-loop pulse", ">= 0.98",
+                          ratio, 0.98 - 1e-12, note=note), ratio))  # fmt: skip
     else:
-        rule = named["stop_rule"]
-        values.append(learned.worst / rule.worst)
-        out.append(below(f"{tag}_vs_rule", f"{model}: learned final error / the tuned stop rule's", "< 1",
-                         values[-1], 1.0 - 1e-12))  # fmt: skip
-    return list(zip(out, values, strict=True))
+        ratio = learned.worst / named["stop_rule"].worst
+        out.append((below(f"{tag}_vs_rule", f"{who}: learned final error / the tuned stop rule's", "< 1",
+                          ratio, 1.0 - 1e-12), ratio))  # fmt: skip
+    return out
 
 
 def _table(task: str, results: list[PolicyScore]) -> list[str]:
@@ -90,7 +99,7 @@ def write(report: dict[str, Any], docs: Path, command: str) -> list[Claim]:
         results = [PolicyScore(**r) for r in entry["results"]]
         found = claims(entry["model"], entry["task"], entry["start"], results)
         all_claims += [c for c, _ in found]
-        targets += [{"model": entry["model"], "value": v, **c.as_dict()} for c, v in found]
+        targets += [target_record(entry["model"], c, v) for c, v in found]
         task = TASKS[entry["task"]]
         start = "" if entry["start"] == "rest" else f", from the {entry['start']} start"
         sections += [f"### {task.label}, {entry['model']} model{start}", "", *_table(entry["task"], results), ""]
