@@ -190,6 +190,15 @@ def _started_core(
     return core
 
 
+def _empty_records(core: SwimmerCore, record: str, info_level: str, task: str, rows: int) -> dict[str, np.ndarray]:
+    """The arrays a run fills: the window's fields, or every field of the level (and a task's records)."""
+    names = recorded_fields(info_level) if record == "all" else WINDOW_FIELDS
+    if record == "all" and task != "cruise":
+        names = (*names, "reward", "reward_task", *core.task.info(core.batch.state[:, kernel.X]))
+    n = core.num_swimmers
+    return {name: np.zeros((rows, n), dtype=bool if name in BOOLEAN else float) for name in names}
+
+
 def run_gait(
     gait: Any,
     params: SwimmerParams | Sequence[SwimmerParams],
@@ -230,10 +239,7 @@ def run_gait(
         core.batch.state[:] = np.asarray(initial_state, dtype=float).reshape(n, 4)
     period_steps = period_steps or steps_per_period
     first = 0 if record == "all" else steady_window(steps, period_steps).start
-    names = recorded_fields(info_level) if record == "all" else WINDOW_FIELDS
-    if record == "all" and task != "cruise":
-        names = (*names, "reward", "reward_task", *core.task.info(core.batch.state[:, kernel.X]))
-    records = {name: np.zeros((steps - first, n), dtype=bool if name in BOOLEAN else float) for name in names}
+    records = _empty_records(core, record, info_level, task, steps - first)
     start_state = core.batch.state.copy()
     stopped_at = np.full(n, math.inf)
     natural_frequency = np.array([p.natural_frequency for p in core.params])
@@ -245,14 +251,5 @@ def run_gait(
         stopped_at[newly] = core.batch.time[newly]
         if k >= first:
             _record(records, k - first, core, out)
-    return Run(
-        records,
-        first,
-        steps,
-        period_steps,
-        core.dt,
-        list(core.params),
-        start_state,
-        core.batch.status.copy(),
-        stopped_at,
-    )
+    status = core.batch.status.copy()
+    return Run(records, first, steps, period_steps, core.dt, list(core.params), start_state, status, stopped_at)
