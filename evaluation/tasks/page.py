@@ -121,6 +121,13 @@ def write(report: dict[str, Any], docs: Path, command: str) -> list[Claim]:
         "![a tracked speed profile](tasks_track.png)",
         "",
         "![a stop at a mark](tasks_stop.png)",
+        "",
+        "What the stop task measures: the vehicle has no brake but drag and, while it inflates, the added-mass",
+        "force (and in the consistent model the refill water's momentum); a stroke that brakes must be followed",
+        "by one that jets, and quadratic drag slows a coasting body only as 1 / t, so no policy",
+        "here comes to rest in the horizon. The plot shows the tuned rule's way through: swim gently and pass",
+        "the mark close to the horizon's end, which the final error rewards. A task that asks for rest needs a",
+        "speed criterion at the end or a longer horizon; it is left as it is, measured as it is.",
     ]
     (docs / "tasks.md").write_text("\n".join(lines) + "\n")
     report = {**report, "targets": targets}
