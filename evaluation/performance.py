@@ -49,6 +49,13 @@ KERNEL_LOG = (
         "no rate improved beyond the run's noise (make_vec N = 4096 44.03x -> 40.63x, kernel serial 346 -> 373 ns "
         "at the minimal level, with the same serial code path): reverted",
     ),
+    (
+        "05935be",
+        "the tasks (issue 22) on the step path: the task's reward, clock and horizon in every step (the kernel "
+        "unchanged)",
+        "single env 1.01, make_vec N = 4096 0.95, Gymnasium vector N = 1 0.85, SB3 minimal 0.89; the unchanged "
+        "kernel itself moved by 0.97-1.20 in the same run, the size of this machine's noise",
+    ),
 )
 
 
