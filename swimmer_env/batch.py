@@ -60,6 +60,16 @@ def observation_bounds(params_table: np.ndarray) -> tuple[np.ndarray, np.ndarray
     return low, high
 
 
+def uniform_draws(rng: np.random.Generator | Sequence[np.random.Generator], idx: np.ndarray, size: int) -> np.ndarray:
+    """(len(idx), size) uniform draws at a reset: from one generator in index order, or each swimmer from its
+    own (``rng[i]``), so a swimmer of a vector env draws what it would as a single env with the same seed."""
+    if isinstance(rng, np.random.Generator):
+        return rng.uniform(size=(len(idx), size))
+    if not len(idx):
+        return np.zeros((0, size))
+    return np.concatenate([rng[i].uniform(size=(1, size)) for i in idx])
+
+
 class SwimmerBatch:
     """N swimmers, each with its own state and (optionally) its own parameters."""
 
@@ -149,12 +159,8 @@ class SwimmerBatch:
         if not (isinstance(noise, (int, float, np.floating)) and np.isfinite(noise) and 0 <= noise <= 0.01):
             raise ValueError(f"noise must be a number in [0, 0.01], got {noise!r}")
         idx = np.arange(self.num_swimmers)[indices]
-        k = idx.size
         b_start = self.b0[idx] * (np.sqrt(3.5) if start == "inflated" else 1.0)
-        if isinstance(rng, np.random.Generator):
-            draws = rng.uniform(size=(k, 3))
-        else:
-            draws = np.concatenate([rng[i].uniform(size=(1, 3)) for i in idx]) if k else np.zeros((0, 3))
+        draws = uniform_draws(rng, idx, 3)
         self.state[idx, kernel.X] = 0.0
         self.state[idx, kernel.U] = noise * (2.0 * draws[:, 0] - 1.0)
         self.state[idx, kernel.B] = b_start + noise * draws[:, 1]

@@ -402,7 +402,7 @@ class SwimmerCore:
         x = self.batch.state[:, kernel.X]
         if not self._cruise:
             out.apply_task(self.task.task_reward(out.reward_forward, x), self._efficient, {})
-        self.task.advance(np.ones(self.num_swimmers, dtype=bool) if skip is None else ~skip)
+        self.task.advance(skip)
         if not self._cruise:
             out.task_info.update({k: np.array(v) for k, v in self.task.info(x).items()})
         return out

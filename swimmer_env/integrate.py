@@ -310,10 +310,9 @@ def _land(y, p):
         y[4 + I_HULL_ENERGY] += before - mechanical_energy(y, p)
 
 
-# rows of the per-swimmer work buffer (views of them are taken once per swimmer and passed down
-# explicitly: taking row views inside the hot loop costs 30 % of the kernel's throughput)
-W_OUT, W_K1, W_K2, W_K3, W_K4, W_TMP, W_DERIV, W_START, W_FULL, W_CANDIDATE = range(10)
-N_WORK_ROWS = 10
+# rows of the scalar path's work space (out, full, candidate, deriv, k1 .. k4, tmp: sliced once per chunk in
+# _advance_chunk and passed down, so the hot loop takes no views)
+N_WORK_ROWS = 9
 
 
 @njit(cache=True, error_model="numpy", inline="always", _nrt=False)

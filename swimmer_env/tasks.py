@@ -20,23 +20,14 @@ A new task is one ``Task`` subclass and its ``TASKS`` entry.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from typing import Any, ClassVar
 
 import numpy as np
 
+from .batch import uniform_draws
 from .models import DEFAULT_STEPS_PER_PERIOD, get_model
 
 DEFAULT_TASK = "cruise"
-
-
-def _draw(rng: np.random.Generator | Sequence[np.random.Generator], idx: np.ndarray, size: int) -> np.ndarray:
-    """(len(idx), size) uniform draws: from one generator in index order, or from each swimmer's own."""
-    if isinstance(rng, np.random.Generator):
-        return rng.uniform(size=(len(idx), size))
-    if not len(idx):
-        return np.zeros((0, size))
-    return np.concatenate([rng[i].uniform(size=(1, size)) for i in idx])
 
 
 class Task:
@@ -78,8 +69,12 @@ class Task:
         """The task's term of the reward for the step just taken (before ``advance``)."""
         return mean_speed
 
-    def advance(self, stepped: np.ndarray) -> None:
-        self.steps[stepped] += 1
+    def advance(self, skip: np.ndarray | None) -> None:
+        """The clock of every swimmer not skipped this step moves on."""
+        if skip is None:
+            self.steps += 1
+        else:
+            self.steps[~skip] += 1
 
     def truncated(self) -> np.ndarray:
         """(N,) bool: the swimmers at the task's horizon."""
@@ -132,7 +127,7 @@ class TrackTask(Task):
 
     def reset(self, idx: np.ndarray, rng: Any) -> None:
         super().reset(idx, rng)
-        draws = _draw(rng, idx, 2 * self.MAX_SEGMENTS)
+        draws = uniform_draws(rng, idx, 2 * self.MAX_SEGMENTS)
         low, high = (f * self.cosine_speed for f in self.LEVELS)
         self.levels[idx] = low + (high - low) * draws[:, : self.MAX_SEGMENTS]
         a, b = self.SEGMENT_PERIODS
@@ -154,8 +149,8 @@ class TrackTask(Task):
     def task_reward(self, mean_speed: np.ndarray, x: np.ndarray) -> np.ndarray:
         return -np.abs(mean_speed - self.command)
 
-    def advance(self, stepped: np.ndarray) -> None:
-        super().advance(stepped)
+    def advance(self, skip: np.ndarray | None) -> None:
+        super().advance(skip)
         self._update(self._rows)
 
     def info(self, x: np.ndarray) -> dict[str, np.ndarray]:
@@ -209,7 +204,7 @@ class StopTask(Task):
     def reset(self, idx: np.ndarray, rng: Any) -> None:
         super().reset(idx, rng)
         low, high = (f * self.cosine_speed for f in self.TARGET)
-        self.target[idx] = low + (high - low) * _draw(rng, idx, 1)[:, 0]
+        self.target[idx] = low + (high - low) * uniform_draws(rng, idx, 1)[:, 0]
 
     def observe(self, x: np.ndarray) -> np.ndarray:
         left = self.target - x

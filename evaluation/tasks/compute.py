@@ -23,7 +23,7 @@ from agents.planning import best_sequence, run_mppi
 from agents.runs import load_run
 from agents.task_policies import PIBangBang, PICosine, SequenceGait, StopRule
 from swimmer_env.core import SwimmerCore
-from swimmer_env.models import get_model
+from swimmer_env.models import DEFAULT_STEPS_PER_PERIOD, get_model
 from swimmer_env.params import SwimmerParams
 from swimmer_env.runner import run_gait
 from swimmer_env.tasks import get_task
@@ -44,7 +44,7 @@ STOP_RULE = {"lead": (5.0, 10.0, 20.0, 40.0, 80.0, 160.0, 320.0), "amplitude": (
 def task_steps(task: str, model: str) -> int:
     """Control steps of one episode: the task's horizon, or the model's registered episode."""
     horizon = get_task(task).horizon_periods
-    return round(horizon * 16) if horizon is not None else get_model(model).max_episode_steps
+    return round(horizon * DEFAULT_STEPS_PER_PERIOD) if horizon is not None else get_model(model).max_episode_steps
 
 
 def score(task: str, records: dict[str, np.ndarray]) -> np.ndarray:
