@@ -26,12 +26,12 @@ GENERATED_FILES = (README, README.parent / "docs" / "env.md")
 
 
 def env_ids_table() -> str:
-    rows = ["| id | model | what it is | energy-cost weight | episode | sub-steps |", "|---|---|---|---|---|---|"]
+    rows = ["| id | model | what it is | energy-cost weight | episode |", "|---|---|---|---|---|"]
     for m in models():
         if m.env_id is not None:
             episode = f"{m.max_episode_steps} steps ({m.episode_periods} periods)"
             weight = f"{m.energy_cost_weight:g}"
-            rows.append(f"| `{m.env_id}` | `{m.name}` | {m.description} | {weight} | {episode} | {m.substeps} |")
+            rows.append(f"| `{m.env_id}` | `{m.name}` | {m.description} | {weight} | {episode} |")
     return "\n".join(rows)
 
 

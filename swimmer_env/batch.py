@@ -80,19 +80,25 @@ class SwimmerBatch:
         control_interval: float,
         substeps: int,
         level: int = kernel.LEVEL_AUDIT,
+        stiffness_limit: float = 0.0,
     ) -> None:
-        """``level``: what the kernel integrates (an index of ``quantities.INFO_LEVELS``)."""
+        """``level``: what the kernel integrates (an index of ``quantities.INFO_LEVELS``); ``stiffness_limit``
+        > 0: at least ``substeps`` per control step, more where a swimmer's wall is stiff (``integrate.advance``);
+        0: exactly ``substeps``."""
         if not (isinstance(num_swimmers, (int, np.integer)) and num_swimmers >= 1):
             raise ValueError(f"num_swimmers must be an integer >= 1, got {num_swimmers!r}")
         if not (np.isfinite(control_interval) and control_interval > 0):
             raise ValueError(f"control_interval must be finite and > 0, got {control_interval!r}")
         if not (isinstance(substeps, (int, np.integer)) and substeps >= 1):
             raise ValueError(f"substeps must be an integer >= 1, got {substeps!r}")
+        if not (np.isfinite(stiffness_limit) and stiffness_limit >= 0):
+            raise ValueError(f"stiffness_limit must be finite and >= 0, got {stiffness_limit!r}")
         n = int(num_swimmers)
         self.num_swimmers = n
         self.params = _as_param_list(params, n)
         self.control_interval = float(control_interval)
         self.substeps = int(substeps)
+        self.stiffness_limit = float(stiffness_limit)
         self.level = int(level)
         self.params_table = np.stack([kernel.params_row(p) for p in self.params])
         self.psi_max = np.array([p.psi_max for p in self.params])
@@ -196,6 +202,7 @@ class SwimmerBatch:
             self.excitation,
             self.control_interval,
             self.substeps,
+            self.stiffness_limit,
             self._means,
             self._hull_contact,
             self.status,

@@ -13,7 +13,7 @@ import numpy as np
 from . import integrate as kernel
 from .batch import DEFAULT_RESET_NOISE, START_STATES, StepQuantities, SwimmerBatch, observation_bounds
 from .design import DesignSpace
-from .models import BASE_SUBSTEPS, DEFAULT_STEPS_PER_PERIOD, PRINTED, TERM_NAMES, get_model, substeps_for
+from .models import BASE_SUBSTEPS, DEFAULT_STEPS_PER_PERIOD, PRINTED, STIFFNESS_LIMIT, get_model
 from .params import PARAM_NAMES, SwimmerParams
 from .quantities import DEFAULT_INFO_LEVEL, INFO_LEVELS, MEAN_COLUMN, StepQuantity, info_level_index, info_quantities
 from .tasks import DEFAULT_TASK, make_task
@@ -35,12 +35,6 @@ def efficiency_reward(mean_speed, power_in_positive, energy_cost_weight: float):
     """The efficiency reward, u - w (psi bdot)^+: a step's means in the env, a steady window's in the
     direct optimizer (scalars or arrays)."""
     return mean_speed - energy_cost_weight * power_in_positive
-
-
-def default_substeps(params: Sequence[SwimmerParams]) -> int:
-    """RK4 sub-steps per control step when none are given: the most any swimmer's energy terms need
-    (8; 16 with the jet back-pressure)."""
-    return max(substeps_for({name: getattr(p, name) for name in TERM_NAMES}) for p in params)
 
 
 def default_energy_cost_weight(params: SwimmerParams) -> float:
@@ -312,13 +306,13 @@ class SwimmerCore:
             shared_control_interval(param_list[:1], steps_per_period)  # validates steps_per_period
             self.dt = float(control_interval)
         self.steps_per_period = int(steps_per_period)
-        substeps = default_substeps(param_list) if substeps is None else substeps
         self.batch = SwimmerBatch(
             param_list if len(param_list) > 1 else param_list[0],
             num_swimmers,
             self.dt,
-            substeps,
+            BASE_SUBSTEPS if substeps is None else substeps,
             self.info_layout.index,
+            STIFFNESS_LIMIT if substeps is None else 0.0,  # given sub-steps are exact
         )
         self.params = self.batch.params  # one SwimmerParams per swimmer
         self.num_swimmers = self.batch.num_swimmers

@@ -120,7 +120,7 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
     | `reward`             | `"speed"`        | `"speed"` or `"efficiency"`                                   |
     | `energy_cost_weight` | `None`           | weight of the mean positive input power (None: the model's, 270 / 71) |
     | `steps_per_period`   | 16               | control steps per natural period; dt = 2 pi / omega_n / this   |
-    | `substeps`           | `None`           | RK4 sub-steps per control step (None: 8; 16 with the jet back-pressure) |
+    | `substeps`           | `None`           | RK4 sub-steps per control step (None: 8, more where the wall is stiff; an int: exactly that many) |
     | `params`             | `None`           | a `SwimmerParams`; or pass its fields as keywords:             |
     | `b0`                 | 0.2              | resting minor semi-axis B0 / L                                 |
     | `exit_area`          | 0.05             | nozzle area A_e / L^2, < pi b0^2                               |
@@ -149,7 +149,9 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
       ``"cruise"``, unchanged); ``energy_cost_weight``
       defaults to the model's (unchanged for the printed model).
     * v1: the energy-consistent model (``model="consistent"``) with its own defaults: energy-cost weight 71,
-      64-period episodes (1024 steps), 16 sub-steps. Use it for energy and efficiency work (eta <= 1).
+      64-period episodes (1024 steps). Use it for energy and efficiency work (eta <= 1). Its default sub-steps
+      were 16 per control step; they now follow the wall's stiffness (8, 13 at the inflated start), which moves
+      its trajectories within the integrator's tolerance (one control step within 1e-6 of solve_ivp).
       Gymnasium warns that v0 is "out of date" when v1 is registered; here they are two physics models,
       and ``import swimmer_env`` silences that warning.
     """
@@ -193,7 +195,7 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
         self.energy_cost_weight = self._core.energy_cost_weight
         self.steps_per_period = self._core.steps_per_period
         self.dt = self._core.dt
-        self.substeps = self._core.batch.substeps
+        self.substeps, self.stiffness_limit = self._core.batch.substeps, self._core.batch.stiffness_limit
         self.render_mode = render_mode
         self.metadata = {**self.metadata, "render_fps": self.steps_per_period}  # one natural period per second
         self.observation_space = spaces.Box(*self._core.observation_bounds, dtype=np.float32)

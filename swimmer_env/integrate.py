@@ -1,8 +1,10 @@
 """Fixed-step RK4 integrator with located events, over a batch of swimmers.
 
-One call of :func:`advance` moves N swimmers (N = 1 for the environment) by the same duration, in
-``substeps`` equal RK4 sub-steps. Inside a sub-step three events are located to round-off on the RK4
-flow (safeguarded Newton on the step fraction), and the sub-step is split there:
+One call of :func:`advance` moves N swimmers (N = 1 for the environment) by the same duration, each in
+equal RK4 sub-steps: ``substeps`` of them, or, with a ``stiffness_limit``, more for a swimmer whose wall
+is stiff at the start of the call (the jet back-pressure on an inflated body; :func:`_stiff_substeps`).
+Inside a sub-step three events are located to round-off on the RK4 flow (safeguarded Newton on the step
+fraction), and the sub-step is split there:
 
 * jet switch: bdot changes sign. The jet (tau ~ bdot^2 only while deflating) and the quadratic damping
   (|bdot| bdot) are not smooth at bdot = 0; integrating across it would drop RK4 to low order, so each
@@ -513,30 +515,34 @@ def _substep(y, on_hull, t, t_end, h, hull_contact, p, e, w, full_ready):
 @njit(cache=True, error_model="numpy", inline="always", _nrt=False)
 def _lane_offsets():
     """Offsets in the lane buffer, rows of LANES: the state and integrals (N_Y rows), the full step (N_Y),
-    psi at the three stage times (3), the direction (1), on the hull (1), the parameters (N_PARAMS)."""
+    psi at the three stage times (3), the direction (1), on the hull (1), the sub-step length (1), the
+    parameters (N_PARAMS)."""
     full = N_Y * LANES
     psi = 2 * N_Y * LANES
     direction = psi + 3 * LANES
     hull_lanes = direction + LANES
-    return 0, full, psi, direction, hull_lanes, hull_lanes + LANES
+    step = hull_lanes + LANES
+    return 0, full, psi, direction, hull_lanes, step, step + LANES
 
 
-LANE_BUFFER_ROWS = 2 * (4 + N_INTEGRALS) + 3 + 1 + 1 + N_PARAMS  # at the largest N_Y
+LANE_BUFFER_ROWS = 2 * (4 + N_INTEGRALS) + 3 + 1 + 1 + 1 + N_PARAMS  # at the largest N_Y
 
 
 @njit(cache=True, error_model="numpy", inline="always", _nrt=False)
-def _rk4_lanes(buf, h, n):
+def _rk4_lanes(buf, n):
     """The event-free RK4 sub-step of n swimmers side by side (structure of arrays: buf[Y + component * LANES +
     lane]): a loop over lanes of scalar code with no calls and no branches the compiler cannot turn into
     selects, which it vectorizes across swimmers. The same arithmetic as :func:`_rk4` on the same piece.
     buf is the lane buffer (:func:`_lane_offsets`): one array, so that the compiler sees every access at a
     constant offset from one pointer and needs no run-time alias checks (with separate arrays it needs more
     than it allows, and gives up at the audit level). psi holds psi(t), psi(t + h/2), psi(t + h) of each
-    lane; hull_lanes is 1 where the lane is on the hull. Writes the step into the ``full`` rows."""
-    Y, F, PSI, D, HL, P = _lane_offsets()
-    half = 0.5 * h
-    sixth = h / 6.0
+    lane; hull_lanes is 1 where the lane is on the hull; the sub-step row holds each lane's h. Writes the
+    step into the ``full`` rows."""
+    Y, F, PSI, D, HL, H, P = _lane_offsets()
     for lane in range(n):
+        h = buf[H + lane]
+        half = 0.5 * h
+        sixth = h / 6.0
         d, on_hull = buf[D + lane], buf[HL + lane] != 0.0
         q = _rhs_parameters(buf, P + lane, LANES)
         u, b = buf[Y + U * LANES + lane], buf[Y + B * LANES + lane]
@@ -604,7 +610,32 @@ LANES = 32  # swimmers integrated side by side (the vector width the compiler fi
 CHUNK = 256  # swimmers per work-buffer allocation (and per parallel task)
 # rows of the lanes' bookkeeping arrays
 L_TIME, L_START_TIME, L_ENERGY_START = range(3)
-F_ALIVE, F_FAST, F_ON_HULL, F_HULL_CONTACT, F_STATUS = range(5)
+F_ALIVE, F_FAST, F_ON_HULL, F_HULL_CONTACT, F_STATUS, F_SUBSTEPS = range(6)
+MAX_SUBSTEPS = 1024  # the most sub-steps the stiffness rule gives one swimmer in one call
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def _stiff_substeps(y, p, e, duration, substeps, stiffness_limit):
+    """Sub-steps for one swimmer's call: ``substeps``, or more where the wall's damping is stiff, so that
+    h lambda <= ``stiffness_limit``. The wall's damping force is D bdot^2 with D = (1/2) C_F + (1/2)
+    (8/3 pi)^3 b^3 / a_e^2 with the jet back-pressure ((1/2) u_j^2 dV/db, u_j = dV/dt / a_e), so its rate is
+    lambda = 2 D |bdot| / m_b; bdot relaxes towards the rate where D bdot^2 balances the net push on the
+    wall, so lambda is taken at the larger of |bdot| and that rate (a swimmer at rest about to deflate)."""
+    b, bdot, u = y[B], y[BDOT], y[U]
+    damping = 0.5 * p[P_FRICTION_FACTOR]
+    if p[P_JET_BACK_PRESSURE] != 0.0:
+        dv_db = (8.0 / 3.0) * PI * b
+        damping += 0.5 * dv_db * dv_db * dv_db * p[P_INVERSE_EXIT_AREA] * p[P_INVERSE_EXIT_AREA]
+    push = abs(e[E_OFFSET]) + abs(e[E_AMPLITUDE]) + p[P_STIFFNESS] * abs(b - p[P_B0])
+    if p[P_ADDED_MASS_SUCTION] != 0.0:
+        push += PI * b * b * u * u
+    rate = 2.0 * max(damping * abs(bdot), np.sqrt(damping * push)) / p[P_DEFORMATION_INERTIA]
+    needed = duration * rate / stiffness_limit
+    if needed >= MAX_SUBSTEPS:
+        return max(substeps, MAX_SUBSTEPS)
+    if not needed > substeps:  # also NaN (the status check stops such a swimmer)
+        return substeps
+    return int(np.ceil(needed))
 
 
 @njit(cache=True, error_model="numpy", inline="always", _nrt=False)
@@ -613,17 +644,18 @@ def _lane_psi(t, ex, lane):
 
 
 @njit(cache=True, error_model="numpy", inline="always", _nrt=False)
-def _classify_lanes(y, psi, direction, hull_lanes, p, ex, lanes, flags, n, h):
-    """Which lanes can take the lane path this sub-step, with their direction, contact state and psi at
-    the RK4 stage times: those off the hull with bdot != 0 that are not about to land, and those resting
+def _classify_lanes(y, psi, direction, hull_lanes, step_length, p, ex, lanes, flags, n, step):
+    """Which lanes can take the lane path in sub-step ``step``, with their direction, contact state and psi
+    at the RK4 stage times: those off the hull with bdot != 0 that are not about to land, and those resting
     on the hull that stay there (what :func:`_settle_on_hull` and :func:`_direction` would decide without
-    an event). Returns False where no lane is alive."""
+    an event). A lane takes part while it is alive and has sub-steps left. Returns False where none does."""
     any_alive = False
     for lane in range(n):
         fast = False
         direction[lane], hull_lanes[lane] = 1.0, 0.0
         psi[lane] = psi[LANES + lane] = psi[2 * LANES + lane] = 0.0
-        if flags[F_ALIVE * LANES + lane]:
+        h = step_length[lane]
+        if flags[F_ALIVE * LANES + lane] and step < flags[F_SUBSTEPS * LANES + lane]:
             any_alive = True
             t, u, b, bdot = (
                 lanes[L_TIME * LANES + lane],
@@ -649,14 +681,15 @@ def _classify_lanes(y, psi, direction, hull_lanes, p, ex, lanes, flags, n, h):
 
 @njit(cache=True, error_model="numpy", inline="always", _nrt=False)
 def _finish_substeps(
-    y, full, direction, hull_lanes, p, ex, lanes, flags, params, excitation_table, k0, n, h, step, w, y1
+    y, full, direction, hull_lanes, step_length, p, ex, lanes, flags, params, excitation_table, k0, n, step, w, y1
 ):
     """Each live lane's sub-step: the lane path's result unless it crossed an event (lift-off on the hull,
     a jet switch or hull contact off it), else the scalar path with events from the sub-step's start;
     then validity (an invalid lane stays at the start)."""
     for lane in range(n):
-        if not flags[F_ALIVE * LANES + lane]:
+        if not flags[F_ALIVE * LANES + lane] or step >= flags[F_SUBSTEPS * LANES + lane]:
             continue
+        h = step_length[lane]
         t_end = lanes[L_START_TIME * LANES + lane] + (step + 1) * h
         on_hull, hull_contact = flags[F_ON_HULL * LANES + lane] != 0, flags[F_HULL_CONTACT * LANES + lane] != 0
         u, b, bdot = full[U * LANES + lane], full[B * LANES + lane], full[BDOT * LANES + lane]
@@ -704,23 +737,29 @@ def _finish_substeps(
 
 @njit(cache=True, error_model="numpy", inline="always", _nrt=False)
 def _advance_lanes(
-    buf, y, full, psi, direction, hull_lanes, p, ex, lanes, flags, params, excitation_table, k0, n, duration, substeps,
-    w, y1,
+    buf, y, full, psi, direction, hull_lanes, step_length, p, ex, lanes, flags, params, excitation_table, k0, n,
+    most_substeps, w, y1,
 ):  # fmt: skip
-    """Advance the n (<= LANES) swimmers loaded into the lane arrays by ``duration``: per sub-step the lane
-    path for all of them at once, then the scalar path for those with an event."""
-    h = duration / substeps
-    for step in range(substeps):
-        if not _classify_lanes(y, psi, direction, hull_lanes, p, ex, lanes, flags, n, h):
+    """Advance the n (<= LANES) swimmers loaded into the lane arrays by the call's duration, each in its own
+    number of sub-steps (F_SUBSTEPS, at most ``most_substeps``): per sub-step the lane path for all of them
+    at once, then the scalar path for those with an event."""
+    for step in range(most_substeps):
+        if not _classify_lanes(y, psi, direction, hull_lanes, step_length, p, ex, lanes, flags, n, step):
             break
-        _rk4_lanes(buf, h, n)
+        _rk4_lanes(buf, n)
         _finish_substeps(
-            y, full, direction, hull_lanes, p, ex, lanes, flags, params, excitation_table, k0, n, h, step, w, y1
-        )
+            y, full, direction, hull_lanes, step_length, p, ex, lanes, flags, params, excitation_table, k0, n, step, w,
+            y1,
+        )  # fmt: skip
 
 
 @njit(cache=True, error_model="numpy", inline="always", _nrt=False)
-def _load_lanes(state, on_hull, time, params, excitation_table, status, active, y, p, ex, lanes, flags, k0, n, y1):
+def _load_lanes(
+    state, on_hull, time, params, excitation_table, status, active, y, p, ex, lanes, flags, step_length, k0, n, y1,
+    duration, substeps, stiffness_limit,
+):  # fmt: skip
+    """Load n swimmers into the lanes with their sub-step counts and lengths; returns the largest count."""
+    most = 1
     for lane in range(n):
         k = k0 + lane
         for j in range(4):
@@ -735,10 +774,18 @@ def _load_lanes(state, on_hull, time, params, excitation_table, status, active, 
         flags[F_ALIVE * LANES + lane] = active[k]
         flags[F_ON_HULL * LANES + lane] = flags[F_HULL_CONTACT * LANES + lane] = on_hull[k]
         flags[F_STATUS * LANES + lane] = status[k]
+        count = substeps
+        if active[k] and stiffness_limit > 0.0:
+            count = _stiff_substeps(state[k], params[k], excitation_table[k], duration, substeps, stiffness_limit)
+        flags[F_SUBSTEPS * LANES + lane] = count
+        step_length[lane] = duration / count
+        if active[k]:
+            most = max(most, count)
         if AUDIT:
             for j in range(4):
                 y1[j] = state[k, j]
             lanes[L_ENERGY_START * LANES + lane] = mechanical_energy(y1, params[k])
+    return most
 
 
 @njit(cache=True, error_model="numpy", inline="always", _nrt=False)
@@ -776,7 +823,7 @@ def _store_lanes(state, on_hull, time, params, means, hull_contact, status, acti
 _MAX_N_Y = 4 + N_INTEGRALS
 _LANE_FLOATS = (LANE_BUFFER_ROWS + 4 + 3) * LANES
 WORK_FLOATS = (N_WORK_ROWS + 1) * _MAX_N_Y + _LANE_FLOATS
-WORK_INTS = 5 * LANES
+WORK_INTS = 6 * LANES
 
 
 def work_arrays(num_swimmers: int) -> tuple[np.ndarray, np.ndarray]:
@@ -792,8 +839,8 @@ def _slice(w, offset, size):
 
 @njit(cache=True, error_model="numpy", _nrt=False)
 def _advance_chunk(
-    state, on_hull, time, params, excitation_table, duration, substeps, means, hull_contact, status, active, c, work,
-    iwork,
+    state, on_hull, time, params, excitation_table, duration, substeps, stiffness_limit, means, hull_contact, status,
+    active, c, work, iwork,
 ):  # fmt: skip
     """Advance the swimmers of chunk c, LANES at a time, in work row c. One compiled function that both
     kernels call (inlined into the serial kernel's loop it runs 2.4 times slower)."""
@@ -810,32 +857,35 @@ def _advance_chunk(
     tmp, o = _slice(w, o, N_Y)
     y1, o = _slice(w, o, N_Y)
     buf, o = _slice(w, o, LANE_BUFFER_ROWS * LANES)
-    Y, F, PSI, D, HL, P = _lane_offsets()
+    Y, F, PSI, D, HL, H, P = _lane_offsets()
     y, full, psi = buf[Y:F], buf[F:PSI], buf[PSI:D]
-    direction, hull_lanes, p = buf[D:HL], buf[HL:P], buf[P : P + N_PARAMS * LANES]
+    direction, hull_lanes, step_length, p = buf[D:HL], buf[HL:H], buf[H:P], buf[P : P + N_PARAMS * LANES]
     ex, o = _slice(w, o, 4 * LANES)
     lanes, o = _slice(w, o, 3 * LANES)
     flags = iwork[c]
     rows = (out, full_scalar, candidate, deriv, k1, k2, k3, k4, tmp)
     for k0 in range(c * CHUNK, min(n, (c + 1) * CHUNK), LANES):
         m = min(LANES, n - k0)
-        _load_lanes(state, on_hull, time, params, excitation_table, status, active, y, p, ex, lanes, flags, k0, m, y1)
+        most = _load_lanes(
+            state, on_hull, time, params, excitation_table, status, active, y, p, ex, lanes, flags, step_length, k0, m,
+            y1, duration, substeps, stiffness_limit,
+        )  # fmt: skip
         _advance_lanes(
-            buf, y, full, psi, direction, hull_lanes, p, ex, lanes, flags, params, excitation_table, k0, m, duration, substeps,
-            rows, y1,
+            buf, y, full, psi, direction, hull_lanes, step_length, p, ex, lanes, flags, params, excitation_table, k0, m,
+            most, rows, y1,
         )  # fmt: skip
         _store_lanes(state, on_hull, time, params, means, hull_contact, status, active, y, lanes, flags, k0, m, y1)
 
 
 def _advance_impl(
-    state, on_hull, time, params, excitation_table, duration, substeps, means, hull_contact, status, active, work,
-    iwork,
+    state, on_hull, time, params, excitation_table, duration, substeps, stiffness_limit, means, hull_contact, status,
+    active, work, iwork,
 ):  # fmt: skip
     n_chunks = (state.shape[0] + CHUNK - 1) // CHUNK
     for c in prange(n_chunks):
         _advance_chunk(
-            state, on_hull, time, params, excitation_table, duration, substeps, means, hull_contact, status, active, c,
-            work, iwork,
+            state, on_hull, time, params, excitation_table, duration, substeps, stiffness_limit, means, hull_contact,
+            status, active, c, work, iwork,
         )  # fmt: skip
 
 
@@ -918,11 +968,14 @@ def advance(
     status: np.ndarray,
     active: np.ndarray | None = None,
     level: int = LEVEL_AUDIT,
+    stiffness_limit: float = 0.0,
 ) -> None:
     """Advance every swimmer by ``duration`` in place (see the module docstring for the arrays).
     ``active`` (bool, N) selects the swimmers to advance; by default those whose status is valid.
     ``level`` (an index of ``quantities.INFO_LEVELS``) is what the kernel integrates: the means of the
-    quantities above it stay 0."""
+    quantities above it stay 0. ``stiffness_limit`` > 0: each swimmer takes at least ``substeps`` sub-steps,
+    more where its wall's damping rate lambda needs them for h lambda <= stiffness_limit (:func:`_stiff_substeps`);
+    0: exactly ``substeps``."""
     if active is None:
         active = status == STATUS_VALID
     serial, parallel = level_kernels(level)
@@ -935,6 +988,7 @@ def advance(
         excitation_table,
         float(duration),
         int(substeps),
+        float(stiffness_limit),
         means,
         hull_contact,
         status,

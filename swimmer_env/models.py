@@ -2,7 +2,7 @@
 
 An entry names which of the energy terms (``ENERGY_TERMS``) it switches on, its calibration (the emptying
 rule and the natural frequency in rad/s that it gives), its default energy-cost weight and episode length,
-and the Gymnasium id it is registered under. The SwimmerParams presets, the default sub-steps, the
+and the Gymnasium id it is registered under. The SwimmerParams presets, the
 solve_ivp reference's calibration, the env ids, every ``--model`` choice list and the analyses' loops over
 models are generated from this table; a model is only ever named by its key.
 
@@ -19,7 +19,13 @@ from contextlib import contextmanager
 from dataclasses import dataclass
 
 DEFAULT_STEPS_PER_PERIOD = 16  # control steps per natural period
-BASE_SUBSTEPS = 8  # RK4 sub-steps per control step of the printed equations (1e-6 of solve_ivp per step)
+# The default sub-steps of every model: BASE_SUBSTEPS RK4 sub-steps per control step, more for a swimmer whose
+# wall is stiff at the step's start, so that h lambda <= STIFFNESS_LIMIT (lambda: the rate of the wall's
+# damping, swimmer_env.integrate._stiff_substeps). With the jet back-pressure on an inflated body (the
+# consistent model's start) the outflow relaxes to its Bernoulli rate at lambda ~ 16 per time unit, and 13
+# sub-steps keep that control step within 1e-6 of solve_ivp where 8 give 3.6e-6; elsewhere 8 do.
+BASE_SUBSTEPS = 8
+STIFFNESS_LIMIT = 0.5
 ENV_NAME = "SizeChangingSwimmer"
 
 
@@ -32,22 +38,14 @@ class EnergyTerm:
     off: bool | float  # the field's value when the term is off
     on: bool | float  # ... and when a model switches it on
     description: str
-    substeps: int = BASE_SUBSTEPS  # RK4 sub-steps it needs for 1e-6 of solve_ivp per control step
 
     def is_on(self, value: bool | float) -> bool:
         return value != self.off
 
 
 ENERGY_TERMS: tuple[EnergyTerm, ...] = (
-    # With the jet back-pressure on, the outflow relaxes to its Bernoulli rate about 16 times per time unit
-    # near the inflated start; 16 sub-steps keep one control step within 1e-6 of solve_ivp there.
     EnergyTerm(
-        "jet_back_pressure",
-        "jet back-pressure",
-        False,
-        True,
-        "the jet's pressure (1/2) u_j^2 dV/db on the wall",
-        substeps=16,
+        "jet_back_pressure", "jet back-pressure", False, True, "the jet's pressure (1/2) u_j^2 dV/db on the wall"
     ),
     EnergyTerm(
         "added_mass_suction", "added-mass suction", False, True, "the added-mass suction (1/2) dm_a/db u^2 on the wall"
@@ -95,11 +93,6 @@ class PhysicsModel:
         return {term.name: term.on if term.name in self.terms else term.off for term in ENERGY_TERMS}
 
     @property
-    def substeps(self) -> int:
-        """Default RK4 sub-steps per control step: the most any of its terms needs."""
-        return substeps_for(self.term_values)
-
-    @property
     def max_episode_steps(self) -> int:
         return self.episode_periods * DEFAULT_STEPS_PER_PERIOD
 
@@ -110,11 +103,6 @@ class PhysicsModel:
     @property
     def energy_consistent(self) -> bool:
         return set(self.terms) == set(TERM_NAMES)
-
-
-def substeps_for(term_values: dict[str, bool | float]) -> int:
-    """RK4 sub-steps per control step for these energy-term values: the most any term switched on needs."""
-    return max([BASE_SUBSTEPS] + [t.substeps for t in ENERGY_TERMS if t.is_on(term_values[t.name])])
 
 
 PRINTED = PhysicsModel(

@@ -19,8 +19,10 @@ def kernel_run(
     excitation=(0.0, 0.0, 0.0, 0.0),
     on_hull: bool = False,
     t0: float = 0.0,
+    stiffness_limit: float = 0.0,
 ):
-    """Advance one swimmer by ``duration``; returns (state, on_hull, status, means, hull_contact)."""
+    """Advance one swimmer by ``duration`` (``substeps`` exactly, or at least that many under a
+    ``stiffness_limit``); returns (state, on_hull, status, means, hull_contact)."""
     state = np.array([y0], dtype=float)
     contact_state = np.array([on_hull])
     time = np.array([t0])
@@ -38,6 +40,7 @@ def kernel_run(
         means,
         hull_contact,
         status,
+        stiffness_limit=stiffness_limit,
     )
     return state[0], bool(contact_state[0]), int(status[0]), means[0], bool(hull_contact[0])
 

@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 
 from agents.baselines import CosinePolicy, FourierGait
 from swimmer_env import integrate as kernel
-from swimmer_env.core import default_substeps
+from swimmer_env.models import BASE_SUBSTEPS, STIFFNESS_LIMIT
 from swimmer_env.params import SwimmerParams
 from swimmer_env.reference import calibrated_natural_frequency, reference_solve
 from swimmer_env.runner import run_gait
@@ -45,7 +45,9 @@ STATES = [
 def test_one_control_step_matches_solve_ivp(terms, hull, name, y0, psi, on_hull):
     params = SwimmerParams(hull=hull, **TERMS[terms])
     on_hull = on_hull and hull
-    y, contact, status, _, _ = kernel_run(params, y0, DT, default_substeps([params]), (psi, 0, 0, 0), on_hull)
+    y, contact, status, _, _ = kernel_run(
+        params, y0, DT, BASE_SUBSTEPS, (psi, 0, 0, 0), on_hull, stiffness_limit=STIFFNESS_LIMIT
+    )
     ref, ref_contact = reference_solve(params, np.array(y0, float), (0.0, DT), psi=lambda t: psi, on_hull=on_hull)
     assert status == kernel.STATUS_VALID and contact == ref_contact
     assert abs(y[2] - ref[2]) <= 1e-6 and abs(y[3] - ref[3]) <= 1e-6
@@ -188,3 +190,52 @@ def test_consistent_env_passes_both_checkers_and_reports_the_audit():
         "energy_residual",
     ):
         assert key in info and math.isfinite(info[key])
+
+
+def _stiff_substeps(params: SwimmerParams, y, psi: float) -> int:
+    row, excitation = kernel.params_row(params), np.array([psi, 0.0, 0.0, 0.0])
+    return int(kernel._stiff_substeps(np.asarray(y, float), row, excitation, DT, BASE_SUBSTEPS, STIFFNESS_LIMIT))
+
+
+def test_the_stiffness_rule_adds_substeps_only_where_the_wall_is_stiff():
+    inflated = [0.0, 0.0, CONSISTENT.inflated_minor_axis, 0.0]
+    assert _stiff_substeps(CONSISTENT, inflated, 0.0) == 13  # the back-pressure on an inflated body
+    assert _stiff_substeps(CONSISTENT, [0.0, 1.0, CONSISTENT.b0, 0.0], PSI) == BASE_SUBSTEPS
+    # the printed model's wall (friction only) never needs more, even at the edge of the valid range
+    printed = SwimmerParams()
+    edge = [0.0, printed.max_speed, 0.999 * printed.max_minor_axis, -printed.max_deformation_rate]
+    assert _stiff_substeps(printed, edge, -printed.psi_max) == BASE_SUBSTEPS
+    # and 8 fixed sub-steps miss 1e-6 of solve_ivp at the inflated start, which is why the rule exists
+    ref, _ = reference_solve(CONSISTENT, np.array(inflated), (0.0, DT))
+    fixed = kernel_run(CONSISTENT, inflated, DT, BASE_SUBSTEPS)[0]
+    ruled = kernel_run(CONSISTENT, inflated, DT, BASE_SUBSTEPS, stiffness_limit=STIFFNESS_LIMIT)[0]
+    assert abs(fixed[3] - ref[3]) > 1e-6 > abs(ruled[3] - ref[3])
+
+
+def _episode_states(hull: bool, start: str, seed: int) -> list:
+    """(state, on_hull, time, psi) at the steps of one v1 episode under random actions that the test
+    checks: the first six (the release from the start state) and every tenth up to step 200."""
+    env = gym.make("SizeChangingSwimmer-v1", hull=hull)
+    env.reset(seed=seed, options={"start": start})
+    batch, rng, states = env.unwrapped._core.batch, np.random.default_rng(seed), []
+    for step in range(200):
+        action = rng.uniform(-1.0, 1.0)
+        if step < 6 or step % 10 == 0:
+            states.append((batch.state[0].copy(), bool(batch.on_hull[0]), float(batch.time[0]), action * PSI))
+        env.step(np.array([action], np.float32))
+    return states
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("start", ["inflated", "rest"])
+@pytest.mark.parametrize("hull", [True, False], ids=["hull on", "hull off"])
+def test_default_substeps_keep_every_control_step_within_1e6_of_solve_ivp(hull, start):
+    params = SwimmerParams(model="consistent", hull=hull)
+    for y0, on_hull, t0, psi in _episode_states(hull, start, seed=3):
+        ref, ref_contact = reference_solve(params, y0, (t0, t0 + DT), psi=lambda t, psi=psi: psi, on_hull=on_hull)
+        y, contact, status, _, _ = kernel_run(
+            params, y0, DT, BASE_SUBSTEPS, (psi, 0, 0, 0), on_hull, t0, stiffness_limit=STIFFNESS_LIMIT
+        )
+        assert status == kernel.STATUS_VALID and contact == ref_contact
+        assert abs(y[2] - ref[2]) <= 1e-6 and abs(y[3] - ref[3]) <= 1e-6
+        assert abs(y[1] - ref[1]) <= 1e-5 * max(abs(ref[1]), 1e-3)

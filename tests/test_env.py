@@ -9,7 +9,7 @@ from gymnasium.utils.env_checker import check_env as gym_check_env
 
 import swimmer_env
 from swimmer_env import SizeChangingSwimmerEnv, SwimmerParams
-from swimmer_env.models import models
+from swimmer_env.models import BASE_SUBSTEPS, STIFFNESS_LIMIT, models
 from tests.golden import INFO_KEYS as V0_INFO_KEYS
 from tests.helpers import warnings_as_errors
 
@@ -56,7 +56,7 @@ def test_env_ids_come_from_the_model_registry():
         assert env.unwrapped.params.model == model.name
         assert env.spec.max_episode_steps == model.max_episode_steps
         assert env.unwrapped.energy_cost_weight == model.energy_cost_weight
-        assert env.unwrapped.substeps == model.substeps
+        assert (env.unwrapped.substeps, env.unwrapped.stiffness_limit) == (BASE_SUBSTEPS, STIFFNESS_LIMIT)
         vec = gym.make_vec(model.env_id, num_envs=2, vectorization_mode="vector_entry_point")
         assert vec.unwrapped.core.params[0].model == model.name
         assert vec.unwrapped.core.max_episode_steps == model.max_episode_steps

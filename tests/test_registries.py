@@ -41,7 +41,6 @@ def test_a_model_is_its_registry_entry():
     printed, consistent = get_model("printed"), get_model("consistent")
     assert SwimmerParams().natural_frequency_rad_s == printed.natural_frequency_rad_s
     assert SwimmerParams(model="consistent").energy_consistent and consistent.energy_consistent
-    assert (printed.substeps, consistent.substeps) == (8, 16)
     assert gym.spec(printed.env_id).kwargs == {} and gym.spec(consistent.env_id).kwargs == {"model": "consistent"}
     with pytest.raises(ValueError, match=r"SwimmerParams.model='nope' is invalid: allowed one of \['printed'"):
         SwimmerParams(model="nope")
