@@ -56,6 +56,15 @@ KERNEL_LOG = (
         "single env 1.01, make_vec N = 4096 0.95, Gymnasium vector N = 1 0.85, SB3 minimal 0.89; the unchanged "
         "kernel itself moved by 0.97-1.20 in the same run, the size of this machine's noise",
     ),
+    (
+        "2acb6f4",
+        "the consistent model's sub-steps follow the wall's stiffness (8 a control step, more where h lambda of the "
+        "wall's damping would exceed 0.5: 13 at the inflated start) instead of 16 always; each lane of the kernel "
+        "takes its own count",
+        "model='consistent' make_vec N = 4096 1.32 (26.39x -> 35.24x Pendulum-v1), so 0.89 of the printed model's "
+        "rate in that run; the printed model's rates 0.93-1.13, the kernel 0.97-1.10 (its code path gained the "
+        "per-lane sub-step length)",
+    ),
 )
 
 
@@ -152,7 +161,8 @@ def performance_claims(regression: dict[str, Any], scaling: dict[str, Any]) -> l
             consistent / printed,
             0.8 - 1e-12,
             "x",
-            note="it takes 16 sub-steps per step where the printed model takes 8; a cheaper scheme (item 3) is not built",
+            note="its default sub-steps follow the wall's stiffness (8 a step, 13 at the inflated start; 16 a step before "
+            "2acb6f4), and its right-hand side has three more terms",
         ),
         below(
             "flat",
@@ -196,9 +206,39 @@ def _scaling_table(scaling: dict[str, Any]) -> list[str]:
     return lines
 
 
+# the accuracy bar of one control step against solve_ivp (issue 20): b and bdot absolute, u relative
+STEP_ERROR_BAR, SPEED_ERROR_BAR = 1e-6, 1e-5
+
+
+def _substeps_section(substeps: dict[str, Any]) -> list[str]:
+    """The consistent model's sub-step schemes, accuracy against cost (benchmarks/substeps.py)."""
+    lines = [
+        "## Sub-steps of the consistent model",
+        "",
+        "From `python benchmarks/substeps.py --json docs/substeps.json`:",
+        f"{substeps['checked_steps']} control steps of {substeps['episodes']} {substeps['episode_steps']}-step v1 "
+        "episodes (random actions, hull on and off, from rest and from the inflated start) against solve_ivp, and",
+        "the mean sub-steps a control step takes over those episodes (the kernel's cost is about proportional to it).",
+        f"The bar: {STEP_ERROR_BAR:g} in b and bdot, {SPEED_ERROR_BAR:g} relative in u. An embedded error estimate",
+        "would cost right-hand sides on every sub-step; the stiffness rule costs one square root per swimmer and step.",
+        "",
+        "| scheme | worst b, bdot error | worst u error (relative) | within the bar | mean sub-steps from rest "
+        "| from inflated |",
+        "|---|---|---|---|---|---|",
+    ]
+    for s in substeps["schemes"]:
+        within = s["worst_b_bdot_error"] <= STEP_ERROR_BAR and s["worst_u_relative_error"] <= SPEED_ERROR_BAR
+        lines.append(
+            f"| {s['scheme']} | {s['worst_b_bdot_error']:.2e} | {s['worst_u_relative_error']:.2e} | "
+            f"{'yes' if within else 'no'} | {s['mean_substeps_from_rest']:.3f} | {s['mean_substeps_from_inflated']:.3f} |"
+        )
+    return lines
+
+
 def write_page(docs: Path, page: Path) -> list[Claim]:
     regression = json.loads((docs / "regression.json").read_text())
     scaling = json.loads((docs / "scaling.json").read_text())
+    substeps = json.loads((docs / "substeps.json").read_text())
     cost = cost_lines(regression)
     claims = performance_claims(regression, scaling)
     lines = [
@@ -231,6 +271,8 @@ def write_page(docs: Path, page: Path) -> list[Claim]:
         *_scaling_table(scaling),
         "",
         *cost,
+        "",
+        *_substeps_section(substeps),
         "",
         "## Log of kernel and step-path changes",
         "",
