@@ -44,6 +44,7 @@ from __future__ import annotations
 
 import types
 
+import numba
 import numpy as np
 from numba import njit, prange
 
@@ -607,7 +608,7 @@ def _audit(row, energy_start, y, p):
 
 
 LANES = 32  # swimmers integrated side by side (the vector width the compiler fills)
-CHUNK = 256  # swimmers per work-buffer allocation (and per parallel task)
+CHUNK = 256  # the most swimmers per parallel task (one work-buffer row each; fewer where N is small)
 # rows of the lanes' bookkeeping arrays
 L_TIME, L_START_TIME, L_ENERGY_START = range(3)
 F_ALIVE, F_FAST, F_ON_HULL, F_HULL_CONTACT, F_STATUS, F_SUBSTEPS = range(6)
@@ -827,8 +828,12 @@ WORK_INTS = 6 * LANES
 
 
 def work_arrays(num_swimmers: int) -> tuple[np.ndarray, np.ndarray]:
-    """The (float, int) work arrays of a kernel call over ``num_swimmers`` swimmers (reusable across calls)."""
-    n_chunks = max(1, (num_swimmers + CHUNK - 1) // CHUNK)
+    """The (float, int) work arrays of a kernel call over ``num_swimmers`` swimmers (reusable across calls):
+    one row per parallel task. Each task takes CHUNK swimmers, or fewer where that leaves a thread idle
+    (N = 256 on 2 threads: 2 tasks of 128); the kernel splits the swimmers evenly over the rows it is given."""
+    per_thread = -(-num_swimmers // max(1, numba.get_num_threads()))
+    chunk = min(CHUNK, max(LANES, -(-per_thread // LANES) * LANES))
+    n_chunks = max(1, -(-num_swimmers // chunk))
     return np.empty((n_chunks, WORK_FLOATS)), np.empty((n_chunks, WORK_INTS), dtype=np.int64)
 
 
@@ -840,10 +845,10 @@ def _slice(w, offset, size):
 @njit(cache=True, error_model="numpy", _nrt=False)
 def _advance_chunk(
     state, on_hull, time, params, excitation_table, duration, substeps, stiffness_limit, means, hull_contact, status,
-    active, c, work, iwork,
+    active, c, chunk, work, iwork,
 ):  # fmt: skip
-    """Advance the swimmers of chunk c, LANES at a time, in work row c. One compiled function that both
-    kernels call (inlined into the serial kernel's loop it runs 2.4 times slower)."""
+    """Advance the swimmers of chunk c (``chunk`` of them), LANES at a time, in work row c. One compiled
+    function that both kernels call (inlined into the serial kernel's loop it runs 2.4 times slower)."""
     n = state.shape[0]
     w = work[c]
     out, o = _slice(w, 0, N_Y)
@@ -864,7 +869,7 @@ def _advance_chunk(
     lanes, o = _slice(w, o, 3 * LANES)
     flags = iwork[c]
     rows = (out, full_scalar, candidate, deriv, k1, k2, k3, k4, tmp)
-    for k0 in range(c * CHUNK, min(n, (c + 1) * CHUNK), LANES):
+    for k0 in range(c * chunk, min(n, (c + 1) * chunk), LANES):
         m = min(LANES, n - k0)
         most = _load_lanes(
             state, on_hull, time, params, excitation_table, status, active, y, p, ex, lanes, flags, step_length, k0, m,
@@ -881,11 +886,13 @@ def _advance_impl(
     state, on_hull, time, params, excitation_table, duration, substeps, stiffness_limit, means, hull_contact, status,
     active, work, iwork,
 ):  # fmt: skip
-    n_chunks = (state.shape[0] + CHUNK - 1) // CHUNK
+    n_chunks = work.shape[0]  # one per row of the work space, LANES-aligned, covering every swimmer
+    per_chunk = (state.shape[0] + n_chunks - 1) // n_chunks
+    chunk = (per_chunk + LANES - 1) // LANES * LANES
     for c in prange(n_chunks):
         _advance_chunk(
             state, on_hull, time, params, excitation_table, duration, substeps, stiffness_limit, means, hull_contact,
-            status, active, c, work, iwork,
+            status, active, c, chunk, work, iwork,
         )  # fmt: skip
 
 

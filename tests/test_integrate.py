@@ -178,3 +178,43 @@ def test_batch_rows_are_independent_and_equal_single_runs():
         single = kernel_run(params[i], y0s[i], DT, 8, (psis[i], 0, 0, 0))
         np.testing.assert_array_equal(state[i], single[0])
         np.testing.assert_array_equal(means[i], single[3])
+
+
+def _advance_all(params, state, on_hull, excitation, level):
+    n = len(state)
+    means, touched, status = np.zeros((n, kernel.N_MEANS)), np.zeros(n, bool), np.zeros(n, np.int64)
+    time, table = np.zeros(n), np.tile(kernel.params_row(params), (n, 1))
+    kernel.advance(
+        state, on_hull, time, table, excitation, DT, 8, means, touched, status, level=level, stiffness_limit=0.5
+    )
+    return means, touched, status
+
+
+@pytest.mark.parametrize("model", ["printed", "consistent"])
+def test_the_parallel_kernel_equals_each_swimmer_alone_bit_for_bit(model):
+    """300 swimmers take the parallel kernel (tasks of up to 160 swimmers, lanes of 32), with events, hull
+    contacts and, under the consistent model, different sub-step counts side by side; each must come out
+    as it does alone (N = 1, the serial kernel)."""
+    params, n, rng = SwimmerParams(model=model), 300, np.random.default_rng(1)
+    state = np.column_stack(
+        [
+            np.zeros(n),
+            rng.uniform(-0.5, 1.0, n),
+            rng.uniform(P.b0, P.inflated_minor_axis, n),
+            rng.uniform(-0.05, 0.05, n),
+        ]
+    )
+    on_hull = rng.uniform(size=n) < 0.2
+    state[on_hull, kernel.B], state[on_hull, kernel.BDOT] = P.b0, 0.0
+    excitation = np.column_stack([rng.uniform(-1, 1, n) * PSI, np.zeros((n, 3))])
+    row = kernel.params_row(params)
+    counts = {int(kernel._stiff_substeps(state[i], row, excitation[i], DT, 8, 0.5)) for i in range(n)}
+    assert counts == {8} if model == "printed" else len(counts) > 2
+    together, together_hull = state.copy(), on_hull.copy()
+    outputs = _advance_all(params, together, together_hull, excitation, kernel.LEVEL_AUDIT)
+    for i in range(n):
+        alone, alone_hull = state[i : i + 1].copy(), on_hull[i : i + 1].copy()
+        single = _advance_all(params, alone, alone_hull, excitation[i : i + 1], kernel.LEVEL_AUDIT)
+        assert np.array_equal(alone[0], together[i]) and alone_hull[0] == together_hull[i]
+        for one, all_ in zip(single, outputs, strict=True):
+            assert np.array_equal(one[0], all_[i])
