@@ -109,10 +109,15 @@ def shared_control_interval(params: Sequence[SwimmerParams], steps_per_period: i
 
 def check_actions(actions: Any, shape: tuple[int, ...]) -> np.ndarray:
     """Validate and clip actions: right shape, finite; values outside [-1, 1] are clipped."""
-    if type(actions) is np.ndarray and actions.shape == shape == (1,):  # the common single-env case, fast
-        value = float(actions[0])
-        if math.isfinite(value):
-            return np.array([min(1.0, max(-1.0, value))])
+    if type(actions) is np.ndarray and actions.shape == shape:  # the common case, without the wrappers' cost
+        if shape == (1,):  # the single env
+            value = float(actions[0])
+            if math.isfinite(value):
+                return np.array([min(1.0, max(-1.0, value))])
+        else:
+            array = actions.astype(np.float64)
+            if np.isfinite(array).all():  # clipped as np.clip does, in place
+                return np.minimum(np.maximum(array, -1.0, out=array), 1.0, out=array)
     try:
         array = np.asarray(actions, dtype=np.float64)
     except (TypeError, ValueError) as error:
@@ -150,6 +155,16 @@ class InfoLayout:
         self.others = tuple(q for q in self.quantities if q.name not in MEAN_COLUMN)
         self.other_names = tuple(q.name for q in self.others)
         self.reset = {q.name: False if q.source == "flag" else 0.0 for q in self.quantities if q.at_reset}
+        # Gymnasium's dict of arrays, for a step in which some swimmers stepped (True) or all were reset (False):
+        # (its quantities, the kernel columns' names and columns among them, the other quantities)
+        self.array_parts = {any_stepped: self._array_part(any_stepped) for any_stepped in (True, False)}
+
+    def _array_part(self, any_stepped: bool) -> tuple:
+        quantities = tuple(q for q in self.quantities if q.at_reset or any_stepped)
+        kernel_columns = [q for q in quantities if q.name in MEAN_COLUMN]
+        columns = np.array([MEAN_COLUMN[q.name] for q in kernel_columns], dtype=np.intp)
+        others = tuple(q for q in quantities if q.name not in MEAN_COLUMN)
+        return quantities, tuple(q.name for q in kernel_columns), columns, others
 
 
 INFO_LAYOUTS = {level: InfoLayout(level) for level in INFO_LEVELS}
@@ -242,11 +257,8 @@ class StepOutput:
         all_stepped = any_stepped and bool(stepped.all())
         everyone = np.ones(len(stepped), dtype=bool)
         stepped_mask = everyone if all_stepped else stepped.copy()
-        quantities = [q for q in self.layout.quantities if q.at_reset or any_stepped]
-        kernel_columns = [q for q in quantities if q.name in MEAN_COLUMN]
-        block = self.quantities.means[:, [MEAN_COLUMN[q.name] for q in kernel_columns]].T
-        others = [q for q in quantities if q.name not in MEAN_COLUMN]
-        values = dict(zip((q.name for q in kernel_columns), block, strict=True))
+        quantities, kernel_names, columns, others = self.layout.array_parts[any_stepped]
+        values = dict(zip(kernel_names, self.quantities.means[:, columns].T, strict=True))
         values.update((q.name, np.array(self._others[q.name])) for q in others)
         infos: dict[str, Any] = {}
         for q in quantities:

@@ -75,13 +75,18 @@ class VectorCore(SwimmerCore):
     def step_envs(self, actions: Any, skip: np.ndarray | None = None) -> tuple[StepOutput, np.ndarray]:
         """One step of every environment not skipped; returns (output, truncated)."""
         out = self.step(actions, skip)
-        stepped = np.ones(self.num_envs, dtype=bool) if skip is None else ~skip
-        self.elapsed_steps[stepped] += 1
+        if skip is None:
+            self.elapsed_steps += 1
+        else:
+            self.elapsed_steps[~skip] += 1
         if self.max_episode_steps is None:
             truncated = np.zeros(self.num_envs, dtype=bool)
         else:
-            truncated = stepped & (self.elapsed_steps >= self.max_episode_steps)
-        truncated |= stepped & self.task_truncated()  # the task's own horizon (sprint, stop)
+            truncated = self.elapsed_steps >= self.max_episode_steps
+        if self.task.horizon is not None:  # the task's own horizon (sprint, stop)
+            truncated |= self.task_truncated()
+        if skip is not None:
+            truncated &= ~skip
         self.last = out
         return out, truncated
 
@@ -283,15 +288,16 @@ class SwimmerVectorEnv(gym.vector.VectorEnv):
 
     def step(self, actions):
         # the environments that ended last step are reset now: their actions are ignored, reward 0
-        resetting = self._autoreset.copy()
+        resetting = self._autoreset
         any_resetting = bool(resetting.any())
         actions = np.where(resetting[:, None], 0.0, actions) if any_resetting else actions
         out, truncated = self.core.step_envs(actions, skip=resetting if any_resetting else None)
         stepped = ~resetting
         if any_resetting:
             self.core.reset_envs(np.flatnonzero(resetting))
-        terminated = out.terminated & stepped
-        reward = np.where(stepped, out.reward, 0.0)
+            terminated, reward = out.terminated & stepped, np.where(stepped, out.reward, 0.0)
+        else:
+            terminated, reward = out.terminated.copy(), out.reward
         self._autoreset = terminated | truncated
         infos = out.info_arrays(stepped)
         if self.core.design.fields:  # the reset swimmers' vehicles, merged as SyncVectorEnv merges dicts
