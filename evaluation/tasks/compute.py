@@ -144,6 +144,20 @@ def mppi(model: str, task: str, start: str, **options: Any) -> PolicyScore:
     return PolicyScore("mppi", "planner", [float(np.mean(score(task, result.records)))], details)
 
 
+def predict_seconds(run, observation: np.ndarray, calls: int = 200, blocks: int = 5) -> float:
+    """One vehicle's control step of a learned policy (the normalization and the forward pass), in seconds:
+    the median over ``blocks`` blocks of ``calls`` calls, after a warm-up (torch's first calls are slow)."""
+    for _ in range(calls // 4):
+        run.predict(observation)
+    times = []
+    for _ in range(blocks):
+        started = time.perf_counter()
+        for _ in range(calls):
+            run.predict(observation)
+        times.append((time.perf_counter() - started) / calls)
+    return float(np.median(times))
+
+
 def learned(run_dirs: list[Path], model: str, task: str, start: str) -> PolicyScore | None:
     """Each run's mean score over the evaluation episodes, and the policy's compute per control step."""
     if not run_dirs:
@@ -151,11 +165,7 @@ def learned(run_dirs: list[Path], model: str, task: str, start: str) -> PolicySc
     runs = [load_run(path) for path in run_dirs]
     measured = [evaluate(run, model, task, EVAL_SEEDS, start) for run in runs]
     scores = [value for value, _ in measured]
-    observation = np.zeros((1, 3 + len(get_task(task).observation_names)), np.float32)
-    started = time.perf_counter()
-    for _ in range(200):  # one vehicle's control step: the normalization and the policy's forward pass
-        runs[0].predict(observation)
-    per_step = (time.perf_counter() - started) / 200
+    per_step = predict_seconds(runs[0], np.zeros((1, 3 + len(get_task(task).observation_names)), np.float32))
     algo = runs[0].config.algo
     worst = int(np.argmin(scores) if HIGHER_IS_BETTER[task] else np.argmax(scores))
     details = {"task": task, "runs": [str(p) for p in run_dirs], "seconds_per_step": per_step, **measured[worst][1]}
