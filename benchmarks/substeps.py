@@ -23,10 +23,10 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-import swimmer_env  # noqa: F401,E402  (registers the environments)
-from swimmer_env import integrate as kernel  # noqa: E402
-from swimmer_env.models import BASE_SUBSTEPS, STIFFNESS_LIMIT, get_model  # noqa: E402
-from swimmer_env.reference import reference_solve  # noqa: E402
+import swimmer_env  # noqa: F401  (registers the environments)
+from swimmer_env import integrate as kernel
+from swimmer_env.models import BASE_SUBSTEPS, STIFFNESS_LIMIT, get_model
+from swimmer_env.reference import reference_solve
 
 MODEL = get_model("consistent")
 SCHEMES = (  # (name, sub-steps, stiffness limit)
