@@ -163,8 +163,10 @@ class InfoLayout:
         quantities = tuple(q for q in self.quantities if q.at_reset or any_stepped)
         kernel_columns = [q for q in quantities if q.name in MEAN_COLUMN]
         columns = np.array([MEAN_COLUMN[q.name] for q in kernel_columns], dtype=np.intp)
-        others = tuple(q for q in quantities if q.name not in MEAN_COLUMN)
-        return quantities, tuple(q.name for q in kernel_columns), columns, others
+        others = tuple(q.name for q in quantities if q.name not in MEAN_COLUMN)
+        # per quantity: its key, its mask's key, whether its mask is every swimmer's, a reset swimmer's value
+        keys = tuple((q.name, f"_{q.name}", q.at_reset, False if q.source == "flag" else 0.0) for q in quantities)
+        return keys, tuple(q.name for q in kernel_columns), columns, others
 
 
 INFO_LAYOUTS = {level: InfoLayout(level) for level in INFO_LEVELS}
@@ -257,15 +259,15 @@ class StepOutput:
         all_stepped = any_stepped and bool(stepped.all())
         everyone = np.ones(len(stepped), dtype=bool)
         stepped_mask = everyone if all_stepped else stepped.copy()
-        quantities, kernel_names, columns, others = self.layout.array_parts[any_stepped]
+        keys, kernel_names, columns, others = self.layout.array_parts[any_stepped]
         values = dict(zip(kernel_names, self.quantities.means[:, columns].T, strict=True))
-        values.update((q.name, np.array(self._others[q.name])) for q in others)
+        for name in others:
+            values[name] = np.array(self._others[name])
         infos: dict[str, Any] = {}
-        for q in quantities:
-            resting = False if q.source == "flag" else 0.0
+        for name, mask_name, at_reset, resting in keys:
             # the reset swimmers carry their reset info
-            infos[q.name] = values[q.name] if all_stepped else np.where(stepped, values[q.name], resting)
-            infos[f"_{q.name}"] = everyone if q.at_reset else stepped_mask
+            infos[name] = values[name] if all_stepped else np.where(stepped, values[name], resting)
+            infos[mask_name] = everyone if at_reset else stepped_mask
         if any_stepped:
             for name, values in self.task_info.items():
                 infos[name] = values if all_stepped else np.where(stepped, values, 0.0)
