@@ -65,6 +65,15 @@ KERNEL_LOG = (
         "rate in that run; the printed model's rates 0.93-1.13, the kernel 0.97-1.10 (its code path gained the "
         "per-lane sub-step length)",
     ),
+    (
+        "363dc67, 2c31f34",
+        "the parallel tasks split small N evenly over the threads (N = 256 on 2 threads: 2 tasks of 128, was one of "
+        "256 and an idle core); the vector step path without per-step temporaries (actions clipped without "
+        "np.clip's wrappers, the info arrays' layout worked out once)",
+        "Gymnasium vector N = 1 1.57 (0.23x -> 0.35x Pendulum-v1), make_vec N = 4096 1.35, consistent 1.31, SB3 "
+        "minimal 1.33, SB3 full 1.20, audit 1.11; the kernel 0.93-0.99 (ns); single env 0.82 in that run, "
+        "unchanged in a direct A/B of 3 alternating pairs (80k-120k steps/s for both trees)",
+    ),
 )
 
 
@@ -171,7 +180,8 @@ def performance_claims(regression: dict[str, Any], scaling: dict[str, Any]) -> l
             max(flat) / min(flat),
             1.25 + 1e-12,
             "x",
-            note="below a few thousand swimmers the step's fixed cost in Python (actions, observations, infos) shows",
+            note="at a few hundred swimmers the step's fixed cost in Python (checking the actions, the info arrays, "
+            "the observations) is about as large as the kernel's",
         ),
     ]
     return claims
