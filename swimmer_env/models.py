@@ -2,13 +2,13 @@
 
 An entry names which of the energy terms (``ENERGY_TERMS``) it switches on, its calibration (the emptying
 rule and the natural frequency in rad/s that it gives), its default energy-cost weight and episode length,
-and the Gymnasium id it is registered under. The SwimmerParams presets, the
-solve_ivp reference's calibration, the env ids, every ``--model`` choice list and the analyses' loops over
-models are generated from this table; a model is only ever named by its key.
+and the Gymnasium id it is registered under. The SwimmerParams presets, the solve_ivp reference's
+calibration, the env ids, every ``--model`` choice list and the analyses' loops over models are generated
+from this table; a model is only ever named by its key.
 
 A new model that reuses the existing terms is one ``PhysicsModel`` passed to ``register_model``; a new
-physical term is one ``EnergyTerm`` here plus its lines in the kernel (``swimmer_env.integrate``) and the
-reference (``swimmer_env.reference``).
+physical term is one ``EnergyTerm`` here plus its lines in the kernel (``swimmer_env.integrate``; in
+``_stiff_substeps`` too if it damps the wall) and the reference (``swimmer_env.reference``).
 """
 
 from __future__ import annotations
@@ -38,9 +38,6 @@ class EnergyTerm:
     off: bool | float  # the field's value when the term is off
     on: bool | float  # ... and when a model switches it on
     description: str
-
-    def is_on(self, value: bool | float) -> bool:
-        return value != self.off
 
 
 ENERGY_TERMS: tuple[EnergyTerm, ...] = (
