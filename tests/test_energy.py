@@ -226,7 +226,6 @@ def _episode_states(hull: bool, start: str, seed: int) -> list:
     return states
 
 
-@pytest.mark.slow
 @pytest.mark.parametrize("start", ["inflated", "rest"])
 @pytest.mark.parametrize("hull", [True, False], ids=["hull on", "hull off"])
 def test_default_substeps_keep_every_control_step_within_1e6_of_solve_ivp(hull, start):
