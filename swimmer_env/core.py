@@ -114,7 +114,7 @@ def check_actions(actions: Any, shape: tuple[int, ...]) -> np.ndarray:
             value = float(actions[0])
             if math.isfinite(value):
                 return np.array([min(1.0, max(-1.0, value))])
-        else:
+        elif actions.dtype.kind == "f":
             array = actions.astype(np.float64)
             if np.isfinite(array).all():  # clipped as np.clip does, in place
                 return np.minimum(np.maximum(array, -1.0, out=array), 1.0, out=array)

@@ -181,8 +181,14 @@ def test_minimal_info_mode_and_bad_actions():
     assert venv.step_quantities.mean_speed.shape == (2,)
     with pytest.raises(ValueError, match="action"):
         venv.step(np.zeros((3, 1)))
-    with pytest.raises(ValueError, match="action"):
+    with pytest.raises(ValueError, match="action must be finite"):
         venv.step(np.array([[np.nan], [0.0]]))
+    with pytest.raises(ValueError, match=r"action must be a numeric array of shape \(2, 1\)"):
+        venv.step(np.array([["fast"], ["slow"]], dtype=object))
+    gym_venv = gym.make_vec("SizeChangingSwimmer-v0", num_envs=2, vectorization_mode="vector_entry_point")
+    gym_venv.reset(seed=0)
+    with pytest.raises(ValueError, match="action must be finite"):
+        gym_venv.step(np.array([[np.inf], [0.0]], np.float32))
 
 
 def test_native_training_env_from_config_keeps_the_time_limit():
