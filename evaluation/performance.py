@@ -74,6 +74,12 @@ KERNEL_LOG = (
         "minimal 1.33, SB3 full 1.20, audit 1.11; the kernel 0.93-0.99 (ns); single env 0.82 in that run, "
         "unchanged in a direct A/B of 3 alternating pairs (80k-120k steps/s for both trees)",
     ),
+    (
+        "43d0116",
+        "the vector action check's fast path takes float arrays only (a non-numeric array gets the one-line error)",
+        "every rate 0.77-0.96 and the unchanged kernel 0.98-1.15 (ns) in that run: the machine's noise; the single "
+        "env's path is not touched",
+    ),
 )
 
 
