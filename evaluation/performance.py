@@ -71,8 +71,8 @@ KERNEL_LOG = (
         "256 and an idle core); the vector step path without per-step temporaries (actions clipped without "
         "np.clip's wrappers, the info arrays' layout worked out once)",
         "Gymnasium vector N = 1 1.57 (0.23x -> 0.35x Pendulum-v1), make_vec N = 4096 1.35, consistent 1.31, SB3 "
-        "minimal 1.33, SB3 full 1.20, audit 1.11; the kernel 0.93-0.99 (ns); single env 0.82 in that run, "
-        "unchanged in a direct A/B of 3 alternating pairs (80k-120k steps/s for both trees)",
+        "minimal 1.33, SB3 full 1.20, audit 1.11; the kernel 0.93-0.99 (ns); single env 0.82 in that run (its path "
+        "gained one tuple comparison; its multiple went 1.32x -> 1.34x in the run of 652e19a against 65ffef0)",
     ),
     (
         "43d0116",
