@@ -156,7 +156,7 @@ class InfoLayout:
         self.other_names = tuple(q.name for q in self.others)
         self.reset = {q.name: False if q.source == "flag" else 0.0 for q in self.quantities if q.at_reset}
         # Gymnasium's dict of arrays, for a step in which some swimmers stepped (True) or all were reset (False):
-        # (its quantities, the kernel columns' names and columns among them, the other quantities)
+        # (each quantity's keys, the kernel columns' names and columns among them, the other quantities' names)
         self.array_parts = {any_stepped: self._array_part(any_stepped) for any_stepped in (True, False)}
 
     def _array_part(self, any_stepped: bool) -> tuple:
