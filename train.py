@@ -195,7 +195,7 @@ def _resume(args: argparse.Namespace) -> int:
     the latest checkpoint) by --timesteps (default: up to its n_timesteps)."""
     from stable_baselines3 import PPO  # noqa: F401  (fail early if training extras are missing)
 
-    from agents.checkpoints import newest_state
+    from agents.checkpoints import newest_state, remove_orphaned_temporaries
     from agents.config import load_config
     from agents.training import train
 
@@ -204,6 +204,7 @@ def _resume(args: argparse.Namespace) -> int:
         raise FileNotFoundError(f"{run_dir}: not a run directory (no config.yaml); start a run with --config")
     config = load_config(run_dir / "config.yaml", args.set)
     stop = _stop_target(config, args)
+    remove_orphaned_temporaries(run_dir)  # a kill in the middle of a save leaves its temporary
     done = newest_state(run_dir).timesteps
     remaining = args.timesteps if args.timesteps is not None else config.n_timesteps - done
     if remaining <= 0:

@@ -3,7 +3,9 @@ and the newest complete state to resume from.
 
 * Every run file (model, VecNormalize statistics, replay buffer, resolved config, stop record, state) is
   written to a temporary file in the same directory, then renamed over the old one (``atomic_write``): a
-  kill at any moment leaves the previous complete version.
+  kill at any moment leaves the previous complete version. A kill during a write leaves that temporary
+  (``.tmp-PID-NAME``) behind; ``remove_orphaned_temporaries`` deletes those of processes that are gone, and
+  ``train.py --resume`` calls it first.
 * ``Checkpoints`` saves the model, its VecNormalize statistics and, for off-policy algorithms, the replay
   buffer every ``checkpoint_freq`` steps into ``checkpoints/`` (SB3's file names), keeping the newest
   ``checkpoint_keep`` of each (config keys; default 2).
@@ -33,6 +35,7 @@ REPLAY_BUFFER_FILE = "replay_buffer.pkl"
 STATE_FILE = "run.json"
 CHECKPOINTS = "checkpoints"
 _CHECKPOINT = re.compile(r"model_(\d+)_steps\.zip$")
+_TEMPORARY = re.compile(r"\.tmp-(\d+)-")
 
 
 def atomic_write(path: Path, write: Callable[[Path], Any]) -> None:
@@ -46,6 +49,30 @@ def atomic_write(path: Path, write: Callable[[Path], Any]) -> None:
     finally:
         if temporary.exists():
             temporary.unlink()
+
+
+def _process_alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # alive, owned by another user
+        return True
+    return True
+
+
+def remove_orphaned_temporaries(run_dir: Path) -> list[Path]:
+    """Delete the temporaries (``.tmp-PID-NAME``) in a run directory and its checkpoints whose writing
+    process no longer runs, left by a kill in the middle of ``atomic_write``; returns what it deleted."""
+    run_dir = Path(run_dir)
+    removed = []
+    for directory in (run_dir, run_dir / CHECKPOINTS):
+        for path in directory.glob(".tmp-*") if directory.is_dir() else ():
+            match = _TEMPORARY.match(path.name)
+            if match and int(match.group(1)) != os.getpid() and not _process_alive(int(match.group(1))):
+                path.unlink(missing_ok=True)
+                removed.append(path)
+    return removed
 
 
 def write_text(path: Path, text: str) -> None:

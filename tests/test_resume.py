@@ -4,6 +4,7 @@ configured total; a failed save leaves the previous file; a truncated model is a
 from __future__ import annotations
 
 import json
+import os
 import random
 import shutil
 import signal
@@ -16,7 +17,14 @@ import pytest
 
 pytest.importorskip("stable_baselines3")
 
-from agents.checkpoints import CHECKPOINTS, atomic_write, checkpoint_steps, model_timesteps, read_state
+from agents.checkpoints import (
+    CHECKPOINTS,
+    atomic_write,
+    checkpoint_steps,
+    model_timesteps,
+    read_state,
+    remove_orphaned_temporaries,
+)
 from agents.runs import load_run
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -79,6 +87,18 @@ def test_a_failed_save_leaves_the_previous_file(tmp_path):
         atomic_write(path, half_write)
     assert path.read_bytes() == b"the previous complete version"
     assert [p.name for p in tmp_path.iterdir()] == ["model.zip"]
+
+
+def test_a_kill_in_the_middle_of_a_save_leaves_a_temporary_that_resume_removes(tmp_path):
+    gone = subprocess.Popen([sys.executable, "-c", "pass"])
+    gone.wait()  # a process that wrote half a file and was killed: its pid is no longer running
+    (tmp_path / CHECKPOINTS).mkdir()
+    orphans = [tmp_path / f".tmp-{gone.pid}-run.json", tmp_path / CHECKPOINTS / f".tmp-{gone.pid}-model_64_steps.zip"]
+    live = tmp_path / CHECKPOINTS / f".tmp-{os.getppid()}-model_128_steps.zip"  # a writer still running
+    for path in [*orphans, live]:
+        path.write_bytes(b"the first half of")
+    assert sorted(remove_orphaned_temporaries(tmp_path)) == sorted(orphans)
+    assert [p for p in tmp_path.rglob(".tmp-*")] == [live]
 
 
 def _committed_run(tmp_path: Path) -> Path:
