@@ -119,10 +119,9 @@ def cost_lines(regression: dict[str, Any]) -> list[str]:
         f"{RHS_EVALUATIONS_PER_STEP} times in sequence is about {chain_ns:.0f} ns per step; the kernel now takes",
         f"{serial / chain_ns:.2f} x that per swimmer because it integrates 32 swimmers side by side, the event-free",
         f"RK4 step {VECTOR_DOUBLES} doubles per instruction. What is left: the sub-steps with an event (a jet switch,",
-        "a hull contact or lift-off: random actions give one in a few sub-steps) redo the step on the scalar path",
-        "with the event located by Newton iterations, each a scalar RK4 step at the latency bound; the lanes'",
-        "bookkeeping (which lanes can take the vector path, psi at the stage times) is scalar too; and the",
-        "vectors are 4 doubles wide where the core has 8.",
+        "a hull contact or lift-off) redo the step on the scalar path with the event located by Newton iterations,",
+        "each a scalar RK4 step (measured below); the lanes' bookkeeping (which lanes can take the vector path, psi",
+        "at the stage times) is scalar too; and the vectors are 4 doubles wide where the core has 8.",
     ]
 
 
@@ -251,10 +250,37 @@ def _substeps_section(substeps: dict[str, Any]) -> list[str]:
     return lines
 
 
+def _events_section(events: dict[str, Any]) -> list[str]:
+    """The kernel's cost without events and per event, by excitation schedule (benchmarks/events.py)."""
+    rows = {row["schedule"]: row for row in events["schedules"]}
+    random = next(row for name, row in rows.items() if name.startswith("random"))
+    lines = [
+        "## Where the kernel's time goes: events",
+        "",
+        f"From `python benchmarks/events.py --rounds {events['rounds']} --json docs/events.json`: the serial kernel "
+        f"({events['swimmers']} swimmers, one core, the minimal level, {events['substeps']} sub-steps) under four",
+        "excitation schedules, and the sub-steps with an event each gives per control step. A line through the held",
+        f"schedules (largest residual {events['fit_residual_ns']:.0f} ns): {events['ns_event_free_step']:.0f} ns per "
+        f"control step without events, {events['ns_per_event']:.0f} ns per event. Random actions, the benchmark's",
+        f"load, spend {random['event_share']:.0%} of the kernel's time on events. A continuous excitation also",
+        "evaluates a cosine at the three RK4 stage times of every sub-step, in scalar code: its cost above the line.",
+        "",
+        "| schedule | sub-steps with an event per control step | ns per swimmer-step | events' share | ns above the line |",
+        "|---|---|---|---|---|",
+    ]
+    for name, row in rows.items():
+        lines.append(
+            f"| {name} | {row['events_per_step']:.3f} | {row['ns_per_swimmer_step']:.0f} | {row['event_share']:.0%} "
+            f"| {row['ns_above_the_line']:.0f} |"
+        )
+    return lines
+
+
 def write_page(docs: Path, page: Path) -> list[Claim]:
     regression = json.loads((docs / "regression.json").read_text())
     scaling = json.loads((docs / "scaling.json").read_text())
     substeps = json.loads((docs / "substeps.json").read_text())
+    events = json.loads((docs / "events.json").read_text())
     cost = cost_lines(regression)
     claims = performance_claims(regression, scaling)
     lines = [
@@ -287,6 +313,8 @@ def write_page(docs: Path, page: Path) -> list[Claim]:
         *_scaling_table(scaling),
         "",
         *cost,
+        "",
+        *_events_section(events),
         "",
         *_substeps_section(substeps),
         "",
