@@ -60,7 +60,7 @@ def _table(base: list[dict], current: list[dict], labels: tuple[str, str]) -> tu
 
 
 def _commit(tree: Path) -> str:
-    """The tree's commit, with "+changes" when its tracked files differ from it."""
+    """The tree's commit, with "+changes" when its tracked files differ from it (taken when the run starts)."""
     head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=tree, capture_output=True, text=True).stdout
     dirty = subprocess.run(["git", "diff", "--quiet", "HEAD", "--"], cwd=tree).returncode != 0
     return head.strip() + ("+changes" if dirty else "")
@@ -76,6 +76,7 @@ def main() -> int:
     parser.add_argument("--quick", action="store_true")
     parser.add_argument("--json", type=Path)
     args = parser.parse_args()
+    measured = _commit(ROOT)  # what is measured: the tree as it is now (an edit during the run is not)
     with tempfile.TemporaryDirectory() as scratch:
         if args.base:
             base_tree = Path(scratch) / "base"
@@ -103,7 +104,7 @@ def main() -> int:
     print(f"{args.rounds} rounds, medians; base {labels[0]} against the current tree, alternating")
     print(table)
     if args.json:
-        record = {"base": labels[0], "current": _commit(ROOT), "rounds": args.rounds, "results": summary}
+        record = {"base": labels[0], "current": measured, "rounds": args.rounds, "results": summary}
         args.json.write_text(json.dumps(record, indent=2))
     return 0
 
