@@ -122,7 +122,8 @@ def cost_lines(regression: dict[str, Any]) -> list[str]:
         f"RK4 step {VECTOR_DOUBLES} doubles per instruction. What is left: the sub-steps with an event (a jet switch,",
         "a hull contact or lift-off) redo the step on the scalar path with the event located by Newton iterations,",
         "each a scalar RK4 step (measured below); the lanes' bookkeeping (which lanes can take the vector path, psi",
-        "at the stage times) is scalar too; and the vectors are 4 doubles wide where the core has 8.",
+        "at the stage times) is scalar too. The vectors are 4 doubles wide where the core has 8; compiled for 8",
+        "the kernel ran slower ([performance_log/512-bit-vectors.md](performance_log/512-bit-vectors.md)).",
     ]
 
 
