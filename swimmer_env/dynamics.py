@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 from numba import njit
 
 PI = math.pi
@@ -78,9 +79,43 @@ def deformation_acceleration(
     return (psi - damping - stiffness * (b - b0)) / deformation_inertia
 
 
+# cos(x) in arithmetic the compiler can vectorize (libm's cos is a call): x reduced by the nearest multiple
+# k pi/2 (pi/2 split in three, exact products for |k| < 2^20: |x| up to about 1.6e6), then fdlibm's
+# polynomials for cos and sin on [-pi/4, pi/4], the quadrant k mod 4 picking one by selects. Within
+# 2.2e-16 of math.cos (tests/test_integrate.py).
+_PI_2_PARTS = (1.57079632673412561417e00, 6.07710050630396597660e-11, 2.02226624871116645580e-21)
+_COS_COEFFICIENTS = (
+    4.16666666666666019037e-02, -1.38888888888741095749e-03, 2.48015872894767294178e-05,
+    -2.75573143513906633035e-07, 2.08757232129817482790e-09, -1.13596475577881948265e-11,
+)  # fmt: skip
+_SIN_COEFFICIENTS = (
+    -1.66666666666666324348e-01, 8.33333333332248946124e-03, -1.98412698298579493134e-04,
+    2.75573137070700676789e-06, -2.50507602534068634195e-08, 1.58969099521155010221e-10,
+)  # fmt: skip
+
+
+@njit(cache=True, error_model="numpy")
+def cosine(x: float) -> float:
+    """cos(x) without a call: the kernel evaluates psi(t) of a continuous excitation side by side for 32
+    swimmers at once (see the constants above)."""
+    k = np.rint(x * (2.0 / PI))
+    r = ((x - k * _PI_2_PARTS[0]) - k * _PI_2_PARTS[1]) - k * _PI_2_PARTS[2]
+    z = r * r
+    c0, c1, c2, c3, c4, c5 = _COS_COEFFICIENTS
+    s0, s1, s2, s3, s4, s5 = _SIN_COEFFICIENTS
+    cos_r = 1.0 - 0.5 * z + z * z * (c0 + z * (c1 + z * (c2 + z * (c3 + z * (c4 + z * c5)))))
+    sin_r = r + r * z * (s0 + z * (s1 + z * (s2 + z * (s3 + z * (s4 + z * s5)))))
+    quadrant = k - 4.0 * np.floor(0.25 * k)
+    if quadrant == 0.0:
+        return cos_r
+    if quadrant == 1.0:
+        return -sin_r
+    return -cos_r if quadrant == 2.0 else sin_r
+
+
 @njit(cache=True, error_model="numpy")
 def excitation(t: float, offset: float, amplitude: float, frequency: float, phase: float) -> float:
     """psi(t) = offset + amplitude cos(frequency t + phase): a held value (amplitude 0) or a cosine (eq. 16)."""
     if amplitude == 0.0:
         return offset
-    return offset + amplitude * math.cos(frequency * t + phase)
+    return offset + amplitude * cosine(frequency * t + phase)

@@ -147,7 +147,9 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
       audit's info keys added (the printed model's trajectories unchanged bit for bit); ``design_ranges``,
       ``observe_design`` and the ``params`` reset option (defaults unchanged); ``task`` (the default,
       ``"cruise"``, unchanged); ``energy_cost_weight``
-      defaults to the model's (unchanged for the printed model).
+      defaults to the model's (unchanged for the printed model). The continuous excitations of the batched
+      runner (the cosine gaits, not this env's held actions) evaluate psi(t) with the kernel's polynomial
+      cosine, within 2.3e-16 of libm's: their trajectories move at round-off.
     * v1: the energy-consistent model (``model="consistent"``) with its own defaults: energy-cost weight 71,
       64-period episodes (1024 steps). Use it for energy and efficiency work (eta <= 1). Its default sub-steps
       were 16 per control step; they now follow the wall's stiffness (8, 13 at the inflated start), which moves

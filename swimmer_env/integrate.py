@@ -18,7 +18,9 @@ event-free RK4 step of every lane at once (:func:`_rk4_lanes`, a loop the compil
 swimmers), for the lanes whose contact state and direction are known at its start; a lane whose step
 crossed an event, or whose start needs a decision (bdot = 0, landing, lift-off), redoes the sub-step on the
 scalar path with events located (:func:`_substep`). Both paths run the same arithmetic on the same piece,
-so the result is the same bit for bit as one swimmer at a time. The kernel is compiled without numba's
+so the result is the same bit for bit as one swimmer at a time. A continuous excitation's psi at the RK4 stage
+times is one loop over the lanes too: its cosine is :func:`dynamics.cosine`, a polynomial (libm's is a call,
+which the compiler cannot vectorize). The kernel is compiled without numba's
 runtime (``_nrt=False``: no reference counts; its work space comes from :func:`work_arrays`).
 
 After each sub-step the state is checked against the model's valid range (b_min < b < b_max,
@@ -645,44 +647,42 @@ def _lane_psi(t, ex, lane):
 
 
 @njit(cache=True, error_model="numpy", inline="always", _nrt=False)
-def _classify_lanes(y, psi, direction, hull_lanes, step_length, p, ex, lanes, flags, n, step):
+def _classify_lanes(y, psi, direction, hull_lanes, step_length, p, ex, lanes, flags, n, step, continuous):
     """Which lanes can take the lane path in sub-step ``step``, with their direction, contact state and psi
     at the RK4 stage times: those off the hull with bdot != 0 that are not about to land, and those resting
     on the hull that stay there (what :func:`_settle_on_hull` and :func:`_direction` would decide without
     an event). A lane takes part while it is alive and has sub-steps left. Returns False where none does."""
+    if continuous:  # psi at the RK4 stage times: no calls, so vectorized across lanes
+        for lane in range(n):
+            t, h = lanes[L_TIME * LANES + lane], step_length[lane]
+            psi[lane] = _lane_psi(t, ex, lane)
+            psi[LANES + lane] = _lane_psi(t + 0.5 * h, ex, lane)
+            psi[2 * LANES + lane] = _lane_psi(t + h, ex, lane)
+    else:  # every lane's psi held: its offset (what excitation() gives at amplitude 0)
+        for lane in range(n):
+            psi[lane] = psi[LANES + lane] = psi[2 * LANES + lane] = ex[E_OFFSET * LANES + lane]
     any_alive = False
     for lane in range(n):
         fast = False
         direction[lane], hull_lanes[lane] = 1.0, 0.0
-        psi[lane] = psi[LANES + lane] = psi[2 * LANES + lane] = 0.0
-        h = step_length[lane]
         if flags[F_ALIVE * LANES + lane] and step < flags[F_SUBSTEPS * LANES + lane]:
             any_alive = True
-            t, u, b, bdot = (
-                lanes[L_TIME * LANES + lane],
-                y[U * LANES + lane],
-                y[B * LANES + lane],
-                y[BDOT * LANES + lane],
-            )
+            u, b, bdot = y[U * LANES + lane], y[B * LANES + lane], y[BDOT * LANES + lane]
             hull, b0 = p[P_HULL * LANES + lane] != 0.0, p[P_B0 * LANES + lane]
             if flags[F_ON_HULL * LANES + lane]:
                 suction, stiffness = p[P_ADDED_MASS_SUCTION * LANES + lane], p[P_STIFFNESS * LANES + lane]
-                fast = hull and _net_push_of(_lane_psi(t, ex, lane), u, b, suction, stiffness, b0) <= 0.0
+                fast = hull and _net_push_of(psi[lane], u, b, suction, stiffness, b0) <= 0.0
                 hull_lanes[lane] = 1.0
             elif bdot != 0.0 and not (hull and b <= b0 and bdot <= 0.0):
                 fast = True
                 direction[lane] = -1.0 if bdot < 0.0 else 1.0
-            if fast:
-                psi[lane] = _lane_psi(t, ex, lane)
-                psi[LANES + lane] = _lane_psi(t + 0.5 * h, ex, lane)
-                psi[2 * LANES + lane] = _lane_psi(t + h, ex, lane)
         flags[F_FAST * LANES + lane] = fast
     return any_alive
 
 
 @njit(cache=True, error_model="numpy", inline="always", _nrt=False)
 def _finish_substeps(
-    y, full, direction, hull_lanes, step_length, p, ex, lanes, flags, params, excitation_table, k0, n, step, w, y1
+    y, full, direction, hull_lanes, step_length, p, psi, lanes, flags, params, excitation_table, k0, n, step, w, y1
 ):
     """Each live lane's sub-step: the lane path's result unless it crossed an event (lift-off on the hull,
     a jet switch or hull contact off it), else the scalar path with events from the sub-step's start;
@@ -699,8 +699,7 @@ def _finish_substeps(
             event = True
         elif hull_lanes[lane] != 0.0:
             suction, stiffness = p[P_ADDED_MASS_SUCTION * LANES + lane], p[P_STIFFNESS * LANES + lane]
-            psi_end = _lane_psi(lanes[L_TIME * LANES + lane] + h, ex, lane)
-            event = _net_push_of(psi_end, u, b, suction, stiffness, b0) > 0.0
+            event = _net_push_of(psi[2 * LANES + lane], u, b, suction, stiffness, b0) > 0.0  # psi(t + h)
         else:
             event = direction[lane] * bdot < 0.0 or (p[P_HULL * LANES + lane] != 0.0 and b < b0)
         if event:
@@ -744,13 +743,16 @@ def _advance_lanes(
     """Advance the n (<= LANES) swimmers loaded into the lane arrays by the call's duration, each in its own
     number of sub-steps (F_SUBSTEPS, at most ``most_substeps``): per sub-step the lane path for all of them
     at once, then the scalar path for those with an event."""
+    continuous = False  # any lane with a time-varying psi
+    for lane in range(n):
+        continuous = continuous or ex[E_AMPLITUDE * LANES + lane] != 0.0
     for step in range(most_substeps):
-        if not _classify_lanes(y, psi, direction, hull_lanes, step_length, p, ex, lanes, flags, n, step):
+        if not _classify_lanes(y, psi, direction, hull_lanes, step_length, p, ex, lanes, flags, n, step, continuous):
             break
         _rk4_lanes(buf, n)
         _finish_substeps(
-            y, full, direction, hull_lanes, step_length, p, ex, lanes, flags, params, excitation_table, k0, n, step, w,
-            y1,
+            y, full, direction, hull_lanes, step_length, p, psi, lanes, flags, params, excitation_table, k0, n, step,
+            w, y1,
         )  # fmt: skip
 
 

@@ -218,3 +218,23 @@ def test_the_parallel_kernel_equals_each_swimmer_alone_bit_for_bit(model):
         assert np.array_equal(alone[0], together[i]) and alone_hull[0] == together_hull[i]
         for one, all_ in zip(single, outputs, strict=True):
             assert np.array_equal(one[0], all_[i])
+
+
+def test_the_kernels_cosine_is_libms_to_a_unit_in_the_last_place():
+    """psi(t) of a continuous excitation uses a polynomial cosine (vectorized across lanes): within 2.3e-16
+    of math.cos over the arguments an episode reaches and beyond, at the quadrant boundaries and at 0."""
+    from swimmer_env.dynamics import cosine
+
+    rng = np.random.default_rng(0)
+    arguments = np.concatenate(
+        [
+            rng.uniform(-10.0, 10.0, 4000),
+            rng.uniform(-1e6, 1e6, 4000),
+            np.arange(-64, 65) * (math.pi / 4),  # the quadrant boundaries and their midpoints
+            np.nextafter(np.arange(-8, 9) * (math.pi / 4), np.inf),
+            [0.0, -0.0, 1e-300],
+        ]
+    )
+    worst = max(abs(cosine(x) - math.cos(x)) for x in arguments)
+    assert worst <= 2.3e-16, worst
+    assert cosine(0.0) == 1.0
