@@ -81,6 +81,14 @@ KERNEL_LOG = (
         "every rate 0.77-0.96 and the unchanged kernel 0.98-1.15 (ns) in that run: the machine's noise; the single "
         "env's path is not touched",
     ),
+    (
+        "f995991",
+        "a continuous excitation's psi at the RK4 stage times in one loop over the lanes, vectorized, with a "
+        "polynomial cosine (dynamics.cosine, within 2.3e-16 of libm's); held lanes copy the offset",
+        "the cosine at omega_n 763 / 750 -> 518 / 503 ns per swimmer-step (serial kernel, benchmarks/events.py, "
+        "two alternating pairs); held schedules 0.95-0.99; the held-action rates of regression.py 0.94-1.17 and "
+        "the kernel 0.80-0.99 (ns) in that run",
+    ),
 )
 
 
@@ -265,7 +273,8 @@ def _events_section(events: dict[str, Any]) -> list[str]:
         f"schedules (largest residual {events['fit_residual_ns']:.0f} ns): {events['ns_event_free_step']:.0f} ns per "
         f"control step without events, {events['ns_per_event']:.0f} ns per event. Random actions, the benchmark's",
         f"load, spend {random['event_share']:.0%} of the kernel's time on events. A continuous excitation also",
-        "evaluates a cosine at the three RK4 stage times of every sub-step, in scalar code: its cost above the line.",
+        "evaluates a cosine at the three RK4 stage times of every sub-step (one vectorized loop over the lanes since",
+        "f995991; the scalar path's Newton iterations evaluate it too): its cost above the line.",
         "",
         "| schedule | sub-steps with an event per control step | ns per swimmer-step | events' share | ns above the line |",
         "|---|---|---|---|---|",
