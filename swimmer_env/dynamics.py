@@ -82,7 +82,7 @@ def deformation_acceleration(
 # cos(x) in arithmetic the compiler can vectorize (libm's cos is a call): x reduced by the nearest multiple
 # k pi/2 (pi/2 split in three, exact products for |k| < 2^20: |x| up to about 1.6e6), then fdlibm's
 # polynomials for cos and sin on [-pi/4, pi/4], the quadrant k mod 4 picking one by selects. Within
-# 2.2e-16 of math.cos (tests/test_integrate.py).
+# 2.3e-16 of math.cos (tests/test_integrate.py).
 _PI_2_PARTS = (1.57079632673412561417e00, 6.07710050630396597660e-11, 2.02226624871116645580e-21)
 _COS_COEFFICIENTS = (
     4.16666666666666019037e-02, -1.38888888888741095749e-03, 2.48015872894767294178e-05,
