@@ -352,10 +352,12 @@ def findings(args: argparse.Namespace) -> int:
 
 
 def readme(args: argparse.Namespace) -> int:
+    from agents.zoo import write_zoo_file
     from evaluation.readme import write_readme
 
     changed = write_readme()
-    print("README.md: generated sections " + ("rewritten" if changed else "already current"))
+    print("README.md, docs/env.md: generated sections " + ("rewritten" if changed else "already current"))
+    print("configs/zoo/ppo.yml: " + ("rewritten" if write_zoo_file() else "already current"))
     return 0
 
 
@@ -395,7 +397,9 @@ def _optimize_parsers(sub) -> None:
     fnd = sub.add_parser("findings", help="docs/findings.md and findings.json: the answer, from the committed results")
     fnd.set_defaults(handler=findings)
 
-    rdm = sub.add_parser("readme", help="rewrite the README's generated tables from the registries")
+    rdm = sub.add_parser(
+        "readme", help="rewrite the README's generated tables and configs/zoo/ppo.yml from the registries and configs"
+    )
     rdm.set_defaults(handler=readme)
 
     pag = sub.add_parser(

@@ -54,7 +54,8 @@ RANGES.update(
         "substeps": (1, None, False, False),
     }
 )
-ACTIVATIONS = ("tanh", "relu", "elu", "leaky_relu", "gelu", "silu")  # policy_kwargs.activation_fn: torch.nn names
+# policy_kwargs.activation_fn: each name's torch.nn class
+ACTIVATIONS = {"tanh": "Tanh", "relu": "ReLU", "elu": "ELU", "leaky_relu": "LeakyReLU", "gelu": "GELU", "silu": "SiLU"}
 
 
 @dataclass
@@ -178,7 +179,7 @@ def hyperparam_schema(algo: str) -> dict[str, Field]:
 def policy_schema(algo: str) -> dict[str, Field]:
     policy = algorithm_class(algo).policy_aliases["MlpPolicy"]
     schema = field_schema(policy.__init__, skip={"observation_space", "action_space", "lr_schedule", "use_sde"})
-    schema["activation_fn"] = Field(Literal[ACTIVATIONS], "activation_fn")
+    schema["activation_fn"] = Field(Literal[tuple(ACTIVATIONS)], "activation_fn")
     return schema
 
 

@@ -10,7 +10,7 @@ from pathlib import Path
 from typing import Any
 
 from .checkpoints import FINAL_NAMES, Checkpoints, ResumeState, newest_state, save_model, write_state, write_text
-from .config import Experiment, algorithm_class, parse_schedule
+from .config import ACTIVATIONS, Experiment, algorithm_class, parse_schedule
 from .runs import MODEL_FILE, make_vec_env_from_config, save_config
 from .solve import STOP_FILE, describe, stop_callback
 
@@ -28,16 +28,8 @@ def _policy_kwargs(config: Experiment) -> dict[str, Any]:
     import torch.nn as nn
 
     kwargs = dict(config.policy_kwargs)
-    activations = {
-        "tanh": nn.Tanh,
-        "relu": nn.ReLU,
-        "elu": nn.ELU,
-        "leaky_relu": nn.LeakyReLU,
-        "gelu": nn.GELU,
-        "silu": nn.SiLU,
-    }
     if "activation_fn" in kwargs:
-        kwargs["activation_fn"] = activations[kwargs["activation_fn"]]
+        kwargs["activation_fn"] = getattr(nn, ACTIVATIONS[kwargs["activation_fn"]])
     return kwargs
 
 

@@ -81,6 +81,21 @@ def findings_section() -> str:
     )
 
 
+def client_pins() -> dict[str, str]:
+    """The ``clients`` extra of pyproject.toml, distribution -> pinned version (the client matrix's libraries)."""
+    text = (README.parent / "pyproject.toml").read_text()
+    block = re.search(r"^clients = \[(.*?)^\]", text, re.S | re.M)
+    if block is None:
+        raise KeyError("pyproject.toml has no clients extra")
+    return dict(re.findall(r'"([A-Za-z0-9_.-]+)==([^"]+)"', block.group(1)))
+
+
+def clients_table() -> str:
+    rows = ["| library | version |", "|---|---|"]
+    rows += [f"| {name} | {version} |" for name, version in client_pins().items()]
+    return "\n".join(rows)
+
+
 SECTIONS: dict[str, Callable[[], str]] = {
     "env-ids": env_ids_table,
     "parameters": lambda: "\n".join(markdown_rows()),
@@ -89,6 +104,7 @@ SECTIONS: dict[str, Callable[[], str]] = {
     "tasks": tasks_table,
     "performance": performance_summary,
     "findings": findings_section,
+    "clients": clients_table,
 }
 
 

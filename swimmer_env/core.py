@@ -4,8 +4,9 @@ reset-option checks, rewards, and every ``info`` format, all made from the one t
 
 from __future__ import annotations
 
+import inspect
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
@@ -46,11 +47,35 @@ RESET_OPTIONS = ("start", "noise", "params")
 
 
 # --- checks -------------------------------------------------------------------------------------
+def constructor_arguments(*constructors: Callable) -> tuple[str, ...]:
+    """The keyword arguments the given ``__init__`` functions name, in order (without ``self``)."""
+    names: dict[str, None] = {}
+    for constructor in constructors:
+        for name, parameter in inspect.signature(constructor).parameters.items():
+            keyword = parameter.kind in (parameter.POSITIONAL_OR_KEYWORD, parameter.KEYWORD_ONLY)
+            if keyword and name not in ("self", "num_swimmers"):  # num_swimmers: the vector envs' num_envs
+                names[name] = None
+    return tuple(names)
+
+
+def check_keywords(owner: str, keywords: dict[str, Any], *constructors: Callable) -> None:
+    """A keyword that is neither an argument of ``constructors`` nor a model parameter raises Python's own
+    ``TypeError`` wording (clients such as TorchRL match it to drop an argument they pass every env, like
+    ``frameskip``), followed by what ``owner`` takes."""
+    arguments = constructor_arguments(*constructors) if constructors else ()
+    unknown = [name for name in keywords if name not in PARAM_NAMES and name not in arguments]
+    if unknown:
+        also = f" (and {unknown[1:]})" if len(unknown) > 1 else ""
+        takes = f"the arguments {list(arguments)} and " if arguments else ""
+        raise TypeError(
+            f"{owner}.__init__() got an unexpected keyword argument {unknown[0]!r}{also}; "
+            f"it takes {takes}the model parameters {list(PARAM_NAMES)}"
+        )
+
+
 def resolve_params(params: SwimmerParams | None, overrides: dict[str, Any]) -> SwimmerParams:
     """``params`` or the defaults, with keyword overrides named as the SwimmerParams fields."""
-    unknown = sorted(set(overrides) - set(PARAM_NAMES))
-    if unknown:
-        raise TypeError(f"unknown SizeChangingSwimmer argument(s) {unknown}; model parameters are {list(PARAM_NAMES)}")
+    check_keywords("SwimmerCore", overrides, SwimmerCore.__init__)
     if params is not None:
         if not isinstance(params, SwimmerParams):
             raise TypeError(f"params must be a SwimmerParams, got {type(params).__name__}")

@@ -16,6 +16,7 @@ from .core import (
     REWARDS,
     SwimmerCore,
     check_actions,
+    check_keywords,
 )
 from .params import SwimmerParams
 from .quantities import DEFAULT_INFO_LEVEL
@@ -156,6 +157,8 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
       its trajectories within the integrator's tolerance (one control step within 1e-6 of solve_ivp).
       Gymnasium warns that v0 is "out of date" when v1 is registered; here they are two physics models,
       and ``import swimmer_env`` silences that warning.
+    * Both: an unknown constructor keyword raises ``TypeError`` in Python's own words ("got an unexpected
+      keyword argument"), which TorchRL's ``GymEnv`` relies on to drop ``frameskip``.
     """
 
     metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array"], "render_fps": DEFAULT_STEPS_PER_PERIOD}
@@ -174,6 +177,7 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
         task: str = DEFAULT_TASK,
         **param_overrides: Any,
     ) -> None:
+        check_keywords(type(self).__name__, param_overrides, type(self).__init__)
         if params is not None and not isinstance(params, SwimmerParams):
             raise TypeError(f"params must be a SwimmerParams, got {type(params).__name__}")
         self._core = SwimmerCore(

@@ -28,6 +28,7 @@ from .core import (
     DEFAULT_MAX_EPISODE_STEPS,
     StepOutput,
     SwimmerCore,
+    check_keywords,
 )
 from .env import SizeChangingSwimmerEnv
 from .params import SwimmerParams
@@ -125,6 +126,7 @@ if _SB3VecEnv is not None:
         ) -> None:
             """``info_level`` (``quantities.INFO_LEVELS``): by default ``"minimal"`` with
             ``info_mode="minimal"`` (the kernel integrates only what training reads), else ``"forces"``."""
+            check_keywords(type(self).__name__, kwargs, type(self).__init__, VectorCore.__init__, SwimmerCore.__init__)
             if info_mode not in ("full", "minimal"):
                 raise ValueError(f"info_mode must be 'full' or 'minimal', got {info_mode!r}")
             if info_level is None:
@@ -254,6 +256,7 @@ class SwimmerVectorEnv(gym.vector.VectorEnv):
     def __init__(self, num_envs: int, render_mode: str | None = None, **kwargs: Any) -> None:
         if render_mode is not None:
             raise ValueError("SwimmerVectorEnv does not render; use the single environment for videos")
+        check_keywords(type(self).__name__, kwargs, type(self).__init__, VectorCore.__init__, SwimmerCore.__init__)
         self.core = VectorCore(num_envs, **kwargs)
         self.num_envs = self.core.num_envs
         self.single_observation_space = self.core.single_observation_space

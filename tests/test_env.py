@@ -5,13 +5,11 @@ import sys
 import gymnasium as gym
 import numpy as np
 import pytest
-from gymnasium.utils.env_checker import check_env as gym_check_env
 
 import swimmer_env
 from swimmer_env import SizeChangingSwimmerEnv, SwimmerParams
 from swimmer_env.models import BASE_SUBSTEPS, STIFFNESS_LIMIT, models
 from tests.golden import INFO_KEYS as V0_INFO_KEYS
-from tests.helpers import warnings_as_errors
 
 INFO_KEYS = set(V0_INFO_KEYS)  # the keys documented before the energy audit was added
 
@@ -34,19 +32,7 @@ def rollout(env, actions, seed=0, options=None):
 ENV_IDS = [m.env_id for m in models() if m.env_id is not None]
 
 
-@pytest.mark.parametrize("env_id", ENV_IDS)
-def test_gymnasium_checker_passes_without_warnings(env_id):
-    with warnings_as_errors():
-        env = gym.make(env_id, render_mode="rgb_array")
-        gym_check_env(env.unwrapped)
-        env.close()
-
-
-@pytest.mark.parametrize("env_id", ENV_IDS)
-def test_sb3_checker_passes_without_warnings(env_id):
-    sb3_checker = pytest.importorskip("stable_baselines3.common.env_checker")
-    with warnings_as_errors():
-        sb3_checker.check_env(gym.make(env_id), warn=True)
+# Gymnasium's and SB3's checkers, with the other clients: tests/test_clients.py
 
 
 def test_env_ids_come_from_the_model_registry():
@@ -193,7 +179,9 @@ def test_model_parameters_as_kwargs_or_params():
     assert gym.make("SizeChangingSwimmer-v0", params=custom).unwrapped.params is custom
     with pytest.raises(ValueError, match=r"SwimmerParams\.exit_area"):
         gym.make("SizeChangingSwimmer-v0", exit_area=1.0)
-    with pytest.raises(TypeError, match="unknown SizeChangingSwimmer argument"):
+    with pytest.raises(
+        TypeError, match=r"SizeChangingSwimmerEnv.__init__\(\) got an unexpected keyword argument 'nozzle'"
+    ):
         gym.make("SizeChangingSwimmer-v0", nozzle=0.05)
     with pytest.raises(ValueError, match="not both"):
         gym.make("SizeChangingSwimmer-v0", params=custom, b0=0.3)
