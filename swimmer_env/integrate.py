@@ -176,7 +176,7 @@ def params_row(params: SwimmerParams) -> np.ndarray:
     return row
 
 
-@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+@njit(cache=True, error_model="numpy", forceinline=True, _nrt=False)
 def _psi(t, e):
     return excitation(t, e[E_OFFSET], e[E_AMPLITUDE], e[E_FREQUENCY], e[E_PHASE])
 
@@ -208,7 +208,8 @@ def _energy_channels(u, bdot, mdot, direction, f_drag, kappa, friction_factor, i
     return drag, friction, 0.0, 0.5 * kappa * kappa * mdot * u * u, 0.5 * mdot * moving * moving
 
 
-def _rhs_values_source(u, b, bdot, psi, direction, on_hull, q):
+@njit(cache=True, error_model="numpy", forceinline=True, _nrt=False)
+def _rhs_values(u, b, bdot, psi, direction, on_hull, q):
     """dy/dt on one smooth piece (fixed direction and contact state) as a tuple of scalars: the state's
     derivatives, then the integrands (all of them; a level stores its first N_Y). Scalars in and out, so
     that the scalar path and the lane path (:func:`_rk4_lanes`) run the same arithmetic.
@@ -244,16 +245,7 @@ def _rhs_values_source(u, b, bdot, psi, direction, on_hull, q):
     )  # fmt: skip
 
 
-# one source, two compilations: a call from the scalar path (inlining it into every RK4 stage of every event
-# location quadruples the compile time for no speed), inlined into the lane loop (which the compiler can
-# vectorize only without calls)
-_rhs_values = njit(cache=True, error_model="numpy", _nrt=False)(_rhs_values_source)
-_rhs_values_inline = njit(cache=True, error_model="numpy", inline="always", _nrt=False)(
-    types.FunctionType(_rhs_values_source.__code__, globals(), "_rhs_values_inline")
-)
-
-
-@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+@njit(cache=True, error_model="numpy", forceinline=True, _nrt=False)
 def _rhs_parameters(p, lane, stride):
     """The parameters the right-hand side reads, from a row (lane 0, stride 1) or from the lane arrays."""
     return (
@@ -269,11 +261,11 @@ def _rhs_parameters(p, lane, stride):
     )
 
 
-@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+@njit(cache=True, error_model="numpy", forceinline=True, _nrt=False)
 def _rhs(t, y, out, direction, on_hull, p, e):
     """dy/dt on one smooth piece into ``out`` (its first N_Y components)."""
     q = _rhs_parameters(p, 0, 1)
-    values = _rhs_values_inline(y[U], y[B], 0.0 if on_hull else y[BDOT], _psi(t, e), direction, on_hull, q)
+    values = _rhs_values(y[U], y[B], 0.0 if on_hull else y[BDOT], _psi(t, e), direction, on_hull, q)
     for i in range(N_Y):
         out[i] = values[i]
 
@@ -290,7 +282,7 @@ def mechanical_energy(y, p):
     )
 
 
-@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+@njit(cache=True, error_model="numpy", forceinline=True, _nrt=False)
 def _net_push_of(psi, u, b, suction, stiffness, b0):
     """The outward force on a wall at rest (bdot = 0): psi, the suction if on, minus the spring.
     On the hull (b = b0) the membrane lifts off when it turns positive."""
@@ -320,7 +312,7 @@ def _land(y, p):
 N_WORK_ROWS = 9
 
 
-@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+@njit(cache=True, error_model="numpy", forceinline=True, _nrt=False)
 def _rk4(t, y, h, direction, on_hull, p, e, out, k1, k2, k3, k4, tmp):
     """One classical RK4 step of size h from (t, y) into out. The integrands never read the
     integrals, so the stages need only the state (the first 4 components); the integrals are
@@ -406,7 +398,7 @@ def _locate(kind, t, y0, h, g0, g1, direction, on_hull, p, e, out, k1, k2, k3, k
     return theta
 
 
-@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+@njit(cache=True, error_model="numpy", forceinline=True, _nrt=False)
 def _status_of(x, u, b, bdot, min_minor_axis, max_minor_axis, max_deformation_rate, max_speed):
     """The status of a state against the valid range (scalars: per-lane code calls no function with arrays,
     each of which costs two atomic reference counts)."""
@@ -423,7 +415,7 @@ def _status_of(x, u, b, bdot, min_minor_axis, max_minor_axis, max_deformation_ra
     return STATUS_VALID
 
 
-@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+@njit(cache=True, error_model="numpy", forceinline=True, _nrt=False)
 def _check_valid(y, p):
     limits = p[P_MIN_MINOR_AXIS], p[P_MAX_MINOR_AXIS], p[P_MAX_DEFORMATION_RATE], p[P_MAX_SPEED]
     return _status_of(y[X], y[U], y[B], y[BDOT], limits[0], limits[1], limits[2], limits[3])
@@ -448,23 +440,22 @@ def _take_event(t, y, remaining, direction, on_hull, p, e, out, full, candidate,
     hit the hull). Called only when one is ahead."""
     if on_hull:
         g0, g1 = _net_push(t, y, p, e), _net_push(t + remaining, full, p, e)
-        theta = _locate(
-            EVENT_LIFT_OFF, t, y, remaining, g0, g1, direction, on_hull, p, e, out, k1, k2, k3, k4, tmp, deriv
-        )
-        kind = EVENT_LIFT_OFF
+        kind = np.int64(EVENT_LIFT_OFF)  # an int64, not a literal: one compilation of _locate for every kind
+        theta = _locate(kind, t, y, remaining, g0, g1, direction, on_hull, p, e, out, k1, k2, k3, k4, tmp, deriv)
     else:
-        kind, theta = EVENT_NONE, 1.0
+        kind, theta = np.int64(EVENT_NONE), 1.0
         if direction * full[BDOT] < 0.0:
-            kind = EVENT_SWITCH
+            kind = np.int64(EVENT_SWITCH)
             g0, g1 = y[BDOT], full[BDOT]
             theta = _locate(kind, t, y, remaining, g0, g1, direction, on_hull, p, e, out, k1, k2, k3, k4, tmp, deriv)
         if p[P_HULL] != 0.0 and full[B] < p[P_B0]:
             g0, g1 = y[B] - p[P_B0], full[B] - p[P_B0]
             theta_hull = _locate(
-                EVENT_HULL, t, y, remaining, g0, g1, direction, on_hull, p, e, candidate, k1, k2, k3, k4, tmp, deriv
-            )
+                np.int64(EVENT_HULL), t, y, remaining, g0, g1, direction, on_hull, p, e, candidate, k1, k2, k3, k4,
+                tmp, deriv,
+            )  # fmt: skip
             if kind == EVENT_NONE or theta_hull < theta:
-                kind, theta = EVENT_HULL, theta_hull
+                kind, theta = np.int64(EVENT_HULL), theta_hull
                 for i in range(N_Y):
                     out[i] = candidate[i]
     for i in range(N_Y):
@@ -479,7 +470,7 @@ def _take_event(t, y, remaining, direction, on_hull, p, e, out, full, candidate,
     return False, t, True, False  # lift-off
 
 
-@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+@njit(cache=True, error_model="numpy", forceinline=True, _nrt=False)
 def _substep(y, on_hull, t, t_end, h, hull_contact, p, e, w, full_ready):
     """One sub-step of one swimmer from t to t_end = t + h, events located and applied; returns
     (on_hull, hull_contact). y (state + integrals) is advanced in place; the caller checks validity.
@@ -515,7 +506,7 @@ def _substep(y, on_hull, t, t_end, h, hull_contact, p, e, w, full_ready):
     return on_hull, hull_contact
 
 
-@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+@njit(cache=True, error_model="numpy", forceinline=True, _nrt=False)
 def _lane_offsets():
     """Offsets in the lane buffer, rows of LANES: the state and integrals (N_Y rows), the full step (N_Y),
     psi at the three stage times (3), the direction (1), on the hull (1), the sub-step length (1), the
@@ -531,7 +522,7 @@ def _lane_offsets():
 LANE_BUFFER_ROWS = 2 * (4 + N_INTEGRALS) + 3 + 1 + 1 + 1 + N_PARAMS  # at the largest N_Y
 
 
-@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+@njit(cache=True, error_model="numpy", forceinline=True, _nrt=False)
 def _rk4_lanes(buf, n):
     """The event-free RK4 sub-step of n swimmers side by side (structure of arrays: buf[Y + component * LANES +
     lane]): a loop over lanes of scalar code with no calls and no branches the compiler cannot turn into
@@ -550,13 +541,13 @@ def _rk4_lanes(buf, n):
         q = _rhs_parameters(buf, P + lane, LANES)
         u, b = buf[Y + U * LANES + lane], buf[Y + B * LANES + lane]
         bdot = 0.0 if on_hull else buf[Y + BDOT * LANES + lane]
-        k1 = _rhs_values_inline(u, b, bdot, buf[PSI + lane], d, on_hull, q)
+        k1 = _rhs_values(u, b, bdot, buf[PSI + lane], d, on_hull, q)
         u2, b2, bdot2 = u + half * k1[U], b + half * k1[B], bdot + half * k1[BDOT]
-        k2 = _rhs_values_inline(u2, b2, 0.0 if on_hull else bdot2, buf[PSI + LANES + lane], d, on_hull, q)
+        k2 = _rhs_values(u2, b2, 0.0 if on_hull else bdot2, buf[PSI + LANES + lane], d, on_hull, q)
         u3, b3, bdot3 = u + half * k2[U], b + half * k2[B], bdot + half * k2[BDOT]
-        k3 = _rhs_values_inline(u3, b3, 0.0 if on_hull else bdot3, buf[PSI + LANES + lane], d, on_hull, q)
+        k3 = _rhs_values(u3, b3, 0.0 if on_hull else bdot3, buf[PSI + LANES + lane], d, on_hull, q)
         u4, b4, bdot4 = u + h * k3[U], b + h * k3[B], bdot + h * k3[BDOT]
-        k4 = _rhs_values_inline(u4, b4, 0.0 if on_hull else bdot4, buf[PSI + 2 * LANES + lane], d, on_hull, q)
+        k4 = _rhs_values(u4, b4, 0.0 if on_hull else bdot4, buf[PSI + 2 * LANES + lane], d, on_hull, q)
         # component by component: a loop here would make the lane loop an outer loop, which the compiler
         # does not vectorize (the level's constants drop the rows it does not integrate)
         buf[F + lane] = buf[Y + lane] + sixth * (k1[0] + 2.0 * k2[0] + 2.0 * k3[0] + k4[0])
@@ -641,12 +632,12 @@ def _stiff_substeps(y, p, e, duration, substeps, stiffness_limit):
     return int(np.ceil(needed))
 
 
-@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+@njit(cache=True, error_model="numpy", forceinline=True, _nrt=False)
 def _lane_psi(t, ex, lane):
     return excitation(t, ex[lane], ex[LANES + lane], ex[2 * LANES + lane], ex[3 * LANES + lane])
 
 
-@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+@njit(cache=True, error_model="numpy", forceinline=True, _nrt=False)
 def _classify_lanes(y, psi, direction, hull_lanes, step_length, p, ex, lanes, flags, n, step, continuous):
     """Which lanes can take the lane path in sub-step ``step``, with their direction, contact state and psi
     at the RK4 stage times: those off the hull with bdot != 0 that are not about to land, and those resting
@@ -680,7 +671,7 @@ def _classify_lanes(y, psi, direction, hull_lanes, step_length, p, ex, lanes, fl
     return any_alive
 
 
-@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+@njit(cache=True, error_model="numpy", forceinline=True, _nrt=False)
 def _finish_substeps(
     y, full, direction, hull_lanes, step_length, p, psi, lanes, flags, params, excitation_table, k0, n, step, w, y1
 ):
@@ -735,7 +726,17 @@ def _finish_substeps(
         lanes[L_TIME * LANES + lane] = t_end
 
 
-@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+@njit(cache=True, error_model="numpy", forceinline=True, _nrt=False)
+def _any_continuous(ex, n):
+    """Whether any of the n lanes has a time-varying psi (a bool, where a flag set in a loop would reach
+    _classify_lanes first as a literal and compile it twice)."""
+    for lane in range(n):
+        if ex[E_AMPLITUDE * LANES + lane] != 0.0:
+            return True
+    return False
+
+
+@njit(cache=True, error_model="numpy", forceinline=True, _nrt=False)
 def _advance_lanes(
     buf, y, full, psi, direction, hull_lanes, step_length, p, ex, lanes, flags, params, excitation_table, k0, n,
     most_substeps, w, y1,
@@ -743,9 +744,7 @@ def _advance_lanes(
     """Advance the n (<= LANES) swimmers loaded into the lane arrays by the call's duration, each in its own
     number of sub-steps (F_SUBSTEPS, at most ``most_substeps``): per sub-step the lane path for all of them
     at once, then the scalar path for those with an event."""
-    continuous = False  # any lane with a time-varying psi
-    for lane in range(n):
-        continuous = continuous or ex[E_AMPLITUDE * LANES + lane] != 0.0
+    continuous = _any_continuous(ex, n)
     for step in range(most_substeps):
         if not _classify_lanes(y, psi, direction, hull_lanes, step_length, p, ex, lanes, flags, n, step, continuous):
             break
@@ -756,7 +755,7 @@ def _advance_lanes(
         )  # fmt: skip
 
 
-@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+@njit(cache=True, error_model="numpy", forceinline=True, _nrt=False)
 def _load_lanes(
     state, on_hull, time, params, excitation_table, status, active, y, p, ex, lanes, flags, step_length, k0, n, y1,
     duration, substeps, stiffness_limit,
@@ -791,7 +790,7 @@ def _load_lanes(
     return most
 
 
-@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+@njit(cache=True, error_model="numpy", forceinline=True, _nrt=False)
 def _store_lanes(state, on_hull, time, params, means, hull_contact, status, active, y, lanes, flags, k0, n, y1):
     for lane in range(n):
         k = k0 + lane
@@ -839,7 +838,7 @@ def work_arrays(num_swimmers: int) -> tuple[np.ndarray, np.ndarray]:
     return np.empty((n_chunks, WORK_FLOATS)), np.empty((n_chunks, WORK_INTS), dtype=np.int64)
 
 
-@njit(cache=True, error_model="numpy", inline="always", _nrt=False)
+@njit(cache=True, error_model="numpy", forceinline=True, _nrt=False)
 def _slice(w, offset, size):
     return w[offset : offset + size], offset + size
 
@@ -893,9 +892,23 @@ def _advance_impl(
     chunk = (per_chunk + LANES - 1) // LANES * LANES
     for c in prange(n_chunks):
         _advance_chunk(
-            state, on_hull, time, params, excitation_table, duration, substeps, stiffness_limit, means, hull_contact,
-            status, active, c, chunk, work, iwork,
-        )  # fmt: skip
+            state,
+            on_hull,
+            time,
+            params,
+            excitation_table,
+            duration,
+            substeps,
+            stiffness_limit,
+            means,
+            hull_contact,
+            status,
+            active,
+            np.int64(c),
+            chunk,
+            work,
+            iwork,
+        )  # fmt: skip (c an int64 in both kernels, prange's own being unsigned: one compilation of _advance_chunk)
 
 
 def _named_copy(function, name: str, namespace: dict | None = None):
@@ -948,7 +961,7 @@ def level_kernels(level: int) -> tuple:
         suffix = INFO_LEVELS[level]
         for name in _LEVEL_DEPENDENT:
             dispatcher = globals()[name]
-            options = {k: v for k, v in dispatcher.targetoptions.items() if k in ("error_model", "inline", "_nrt")}
+            options = {k: v for k, v in dispatcher.targetoptions.items() if k in ("error_model", "forceinline", "_nrt")}
             copy = _named_copy(dispatcher.py_func, f"{name}_{suffix}", namespace)
             namespace[name] = njit(cache=True, **options)(copy)
         serial = njit(cache=True, error_model="numpy", _nrt=False)(

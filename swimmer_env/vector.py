@@ -93,16 +93,15 @@ class VectorCore(SwimmerCore):
 
 
 # --------------------------------------------------------------------------------------------------
-# Stable-Baselines3
-try:
-    from stable_baselines3.common.vec_env.base_vec_env import VecEnv as _SB3VecEnv
-except ImportError:  # the environment works without SB3; only SwimmerVecEnv needs it
-    _SB3VecEnv = None
+# Stable-Baselines3: defined on first use (``swimmer_env.vector.SwimmerVecEnv``), so that the Gymnasium
+# vector env does not import SB3 and torch (2 s)
+def _sb3_vec_env_class() -> type:
+    try:
+        from stable_baselines3.common.vec_env.base_vec_env import VecEnv
+    except ImportError:  # the environment works without SB3; only SwimmerVecEnv needs it
+        raise ImportError("SwimmerVecEnv needs stable-baselines3: pip install 'swimmer-env[train]'") from None
 
-
-if _SB3VecEnv is not None:
-
-    class SwimmerVecEnv(_SB3VecEnv):
+    class SwimmerVecEnv(VecEnv):
         """SB3 VecEnv of ``num_envs`` swimmers (keywords as ``SizeChangingSwimmer-v0``, plus
         ``max_episode_steps``; ``params`` may be a list with one SwimmerParams per environment).
 
@@ -236,11 +235,15 @@ if _SB3VecEnv is not None:
         def get_images(self):
             return [None for _ in range(self.num_envs)]
 
-else:  # pragma: no cover
+    SwimmerVecEnv.__qualname__ = "SwimmerVecEnv"  # pickled by reference, through this module's __getattr__
+    return SwimmerVecEnv
 
-    class SwimmerVecEnv:  # type: ignore[no-redef]
-        def __init__(self, *args: Any, **kwargs: Any) -> None:
-            raise ImportError("SwimmerVecEnv needs stable-baselines3: pip install 'swimmer-env[train]'")
+
+def __getattr__(name: str) -> Any:
+    if name == "SwimmerVecEnv":
+        cls = globals()["SwimmerVecEnv"] = _sb3_vec_env_class()
+        return cls
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 # --------------------------------------------------------------------------------------------------
