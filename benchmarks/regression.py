@@ -18,10 +18,10 @@ import os
 import statistics
 import subprocess
 import sys
-import tempfile
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+from trees import ROOT, base_worktree, commit_label
+
 MEASURE = ROOT / "benchmarks" / "measure.py"
 
 
@@ -59,13 +59,6 @@ def _table(base: list[dict], current: list[dict], labels: tuple[str, str]) -> tu
     return "\n".join(lines), summary
 
 
-def _commit(tree: Path) -> str:
-    """The tree's commit, with "+changes" when its tracked files differ from it (taken when the run starts)."""
-    head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=tree, capture_output=True, text=True).stdout
-    dirty = subprocess.run(["git", "diff", "--quiet", "HEAD", "--"], cwd=tree).returncode != 0
-    return head.strip() + ("+changes" if dirty else "")
-
-
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     where = parser.add_mutually_exclusive_group(required=True)
@@ -76,29 +69,15 @@ def main() -> int:
     parser.add_argument("--quick", action="store_true")
     parser.add_argument("--json", type=Path)
     args = parser.parse_args()
-    measured = _commit(ROOT)  # what is measured: the tree as it is now (an edit during the run is not)
-    with tempfile.TemporaryDirectory() as scratch:
-        if args.base:
-            base_tree = Path(scratch) / "base"
-            subprocess.run(
-                ["git", "worktree", "add", "--detach", str(base_tree), args.base],
-                cwd=ROOT,
-                check=True,
-                capture_output=True,
-            )
-        else:
-            base_tree = args.base_tree.resolve()
-        try:
-            trees = {"base": base_tree, "current": ROOT}
-            for tree in trees.values():  # warm-up: numba compiles (or loads) each tree's kernels
-                _run(tree, 0.2, args.quick)
-            results: dict[str, list[dict]] = {"base": [], "current": []}
-            for _ in range(args.rounds):
-                for name, tree in trees.items():
-                    results[name].append(_run(tree, args.seconds, args.quick))
-        finally:
-            if args.base:
-                subprocess.run(["git", "worktree", "remove", "--force", str(base_tree)], cwd=ROOT, check=False)
+    measured = commit_label(ROOT)  # what is measured: the tree as it is now (an edit during the run is not)
+    with base_worktree(args.base, args.base_tree) as base_tree:
+        trees = {"base": base_tree, "current": ROOT}
+        for tree in trees.values():  # warm-up: numba compiles (or loads) each tree's kernels
+            _run(tree, 0.2, args.quick)
+        results: dict[str, list[dict]] = {"base": [], "current": []}
+        for _ in range(args.rounds):
+            for name, tree in trees.items():
+                results[name].append(_run(tree, args.seconds, args.quick))
     labels = (args.base or str(args.base_tree), "current tree")
     table, summary = _table(results["base"], results["current"], labels)
     print(f"{args.rounds} rounds, medians; base {labels[0]} against the current tree, alternating")
