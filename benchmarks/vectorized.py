@@ -35,8 +35,7 @@ def packed_double_instructions(level: int) -> dict[str, int]:
     kernel.advance(
         state, np.zeros(n, bool), np.zeros(n), table, np.zeros((n, 4)), 0.39, 8, means, touched, status, level=level
     )
-    serial, _ = kernel.level_kernels(level)
-    chunk = serial.py_func.__globals__["_advance_chunk"]  # the level's own compilation of the chunk function
+    chunk, _ = kernel.level_kernels(level)  # the level's own compilation of the chunk function
     asm = "".join(chunk.inspect_asm().values())
     return {width: len(re.findall(rf"\bv\w+pd\s+[^\n]*%{width}", asm)) for width in ("ymm", "zmm")}
 

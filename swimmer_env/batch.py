@@ -113,9 +113,7 @@ class SwimmerBatch:
         self._means = np.zeros((n, kernel.N_MEANS))
         self._hull_contact = np.zeros(n, dtype=bool)
         self._active = np.ones(n, dtype=bool)
-        self._work = kernel.work_arrays(n)
-        serial, parallel = kernel.level_kernels(self.level)  # chosen once: N and the level do not change
-        self._kernel = parallel if n >= kernel.PARALLEL_THRESHOLD else serial
+        self._kernel, self._work = kernel.kernel_call(self.level, n)  # chosen once: N and the level do not change
         self.observation_low, self.observation_high = observation_bounds(self.params_table)
 
     def set_params(

@@ -829,13 +829,25 @@ WORK_INTS = 6 * LANES
 
 
 def work_arrays(num_swimmers: int) -> tuple[np.ndarray, np.ndarray]:
-    """The (float, int) work arrays of a kernel call over ``num_swimmers`` swimmers (reusable across calls):
-    one row per parallel task. Each task takes CHUNK swimmers, or fewer where that leaves a thread idle
-    (N = 256 on 2 threads: 2 tasks of 128); the kernel splits the swimmers evenly over the rows it is given."""
+    """The (float, int) work arrays of a parallel kernel call over ``num_swimmers`` swimmers (reusable across
+    calls): one row per parallel task. Each task takes CHUNK swimmers, or fewer where that leaves a thread
+    idle (N = 256 on 2 threads: 2 tasks of 128); the kernel splits the swimmers evenly over the rows."""
     per_thread = -(-num_swimmers // max(1, numba.get_num_threads()))
     chunk = min(CHUNK, max(LANES, -(-per_thread // LANES) * LANES))
     n_chunks = max(1, -(-num_swimmers // chunk))
     return np.empty((n_chunks, WORK_FLOATS)), np.empty((n_chunks, WORK_INTS), dtype=np.int64)
+
+
+def kernel_call(level: int, num_swimmers: int) -> tuple:
+    """(kernel, trailing arguments) for calls over ``num_swimmers`` swimmers at an info level: the call is
+    ``kernel(state, on_hull, ..., active, *trailing)`` (reusable across calls). From PARALLEL_THRESHOLD
+    swimmers on, the parallel kernel over the rows of :func:`work_arrays`; below, the chunk function itself
+    on one chunk of every swimmer (so no serial loop around it needs compiling)."""
+    chunk_function, parallel = level_kernels(level)
+    if num_swimmers >= PARALLEL_THRESHOLD:
+        return parallel, work_arrays(num_swimmers)
+    work, iwork = np.empty((1, WORK_FLOATS)), np.empty((1, WORK_INTS), dtype=np.int64)
+    return chunk_function, (0, -(-max(1, num_swimmers) // LANES) * LANES, work, iwork)
 
 
 @njit(cache=True, error_model="numpy", forceinline=True, _nrt=False)
@@ -848,8 +860,9 @@ def _advance_chunk(
     state, on_hull, time, params, excitation_table, duration, substeps, stiffness_limit, means, hull_contact, status,
     active, c, chunk, work, iwork,
 ):  # fmt: skip
-    """Advance the swimmers of chunk c (``chunk`` of them), LANES at a time, in work row c. One compiled
-    function that both kernels call (inlined into the serial kernel's loop it runs 2.4 times slower)."""
+    """Advance the swimmers of chunk c (``chunk`` of them), LANES at a time, in work row c. Below
+    PARALLEL_THRESHOLD swimmers it is the kernel itself (one chunk of every swimmer, :func:`kernel_call`); the
+    parallel kernel calls it once per task (inlined into that loop it runs 2.4 times slower)."""
     n = state.shape[0]
     w = work[c]
     out, o = _slice(w, 0, N_Y)
@@ -890,25 +903,11 @@ def _advance_impl(
     n_chunks = work.shape[0]  # one per row of the work space, LANES-aligned, covering every swimmer
     per_chunk = (state.shape[0] + n_chunks - 1) // n_chunks
     chunk = (per_chunk + LANES - 1) // LANES * LANES
-    for c in prange(n_chunks):
+    for c in prange(n_chunks):  # c as an int64 (prange's own is unsigned): one compilation of _advance_chunk
         _advance_chunk(
-            state,
-            on_hull,
-            time,
-            params,
-            excitation_table,
-            duration,
-            substeps,
-            stiffness_limit,
-            means,
-            hull_contact,
-            status,
-            active,
-            np.int64(c),
-            chunk,
-            work,
-            iwork,
-        )  # fmt: skip (c an int64 in both kernels, prange's own being unsigned: one compilation of _advance_chunk)
+            state, on_hull, time, params, excitation_table, duration, substeps, stiffness_limit, means, hull_contact,
+            status, active, np.int64(c), chunk, work, iwork,
+        )  # fmt: skip
 
 
 def _named_copy(function, name: str, namespace: dict | None = None):
@@ -926,7 +925,6 @@ def _named_copy(function, name: str, namespace: dict | None = None):
     return copy
 
 
-_advance_serial = njit(cache=True, error_model="numpy", _nrt=False)(_named_copy(_advance_impl, "_advance_serial"))
 _advance_parallel = njit(cache=True, parallel=True, error_model="numpy", _nrt=False)(
     _named_copy(_advance_impl, "_advance_parallel")
 )
@@ -950,11 +948,11 @@ _LEVEL_DEPENDENT = (
     "_store_lanes",
     "_advance_chunk",
 )
-_KERNELS: dict[int, tuple] = {LEVEL_AUDIT: (_advance_serial, _advance_parallel)}
+_KERNELS: dict[int, tuple] = {LEVEL_AUDIT: (_advance_chunk, _advance_parallel)}
 
 
 def level_kernels(level: int) -> tuple:
-    """(serial, parallel) kernels of one info level, compiled from the same source on first use."""
+    """(chunk function, parallel kernel) of one info level, compiled from the same source on first use."""
     if level not in _KERNELS:
         namespace = dict(globals())
         namespace.update(N_Y=4 + LEVEL_INTEGRALS[level], FORCES=level >= LEVEL_FORCES, AUDIT=level >= LEVEL_AUDIT)
@@ -964,13 +962,10 @@ def level_kernels(level: int) -> tuple:
             options = {k: v for k, v in dispatcher.targetoptions.items() if k in ("error_model", "forceinline", "_nrt")}
             copy = _named_copy(dispatcher.py_func, f"{name}_{suffix}", namespace)
             namespace[name] = njit(cache=True, **options)(copy)
-        serial = njit(cache=True, error_model="numpy", _nrt=False)(
-            _named_copy(_advance_impl, f"_advance_serial_{suffix}", namespace)
-        )
         parallel = njit(cache=True, parallel=True, error_model="numpy", _nrt=False)(
             _named_copy(_advance_impl, f"_advance_parallel_{suffix}", namespace)
         )
-        _KERNELS[level] = (serial, parallel)
+        _KERNELS[level] = (namespace["_advance_chunk"], parallel)
     return _KERNELS[level]
 
 
@@ -1000,8 +995,7 @@ def advance(
     0: exactly ``substeps``."""
     if active is None:
         active = status == STATUS_VALID
-    serial, parallel = level_kernels(level)
-    kernel = parallel if state.shape[0] >= PARALLEL_THRESHOLD else serial
+    kernel, trailing = kernel_call(level, state.shape[0])
     kernel(
         state,
         on_hull,
@@ -1015,5 +1009,5 @@ def advance(
         hull_contact,
         status,
         active,
-        *work_arrays(state.shape[0]),
+        *trailing,
     )
