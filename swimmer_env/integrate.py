@@ -50,6 +50,7 @@ import numba
 import numpy as np
 from numba import njit, prange
 
+from .compile_notice import NOTICE
 from .dynamics import (
     PI,
     added_mass_force,
@@ -948,7 +949,18 @@ _LEVEL_DEPENDENT = (
     "_store_lanes",
     "_advance_chunk",
 )
-_KERNELS: dict[int, tuple] = {LEVEL_AUDIT: (_advance_chunk, _advance_parallel)}
+_KERNELS: dict[int, tuple] = {}
+PARALLEL_THRESHOLD = 256
+
+
+def _register_kernels(level: int, chunk_function, parallel) -> None:
+    """A level's kernels, and their labels in the line that says they are compiling."""
+    _KERNELS[level] = (chunk_function, parallel)
+    NOTICE.kernels[chunk_function] = f"info level {INFO_LEVELS[level]!r}, up to {PARALLEL_THRESHOLD - 1} swimmers"
+    NOTICE.kernels[parallel] = f"info level {INFO_LEVELS[level]!r}, {PARALLEL_THRESHOLD} swimmers or more, parallel"
+
+
+_register_kernels(LEVEL_AUDIT, _advance_chunk, _advance_parallel)
 
 
 def level_kernels(level: int) -> tuple:
@@ -965,11 +977,9 @@ def level_kernels(level: int) -> tuple:
         parallel = njit(cache=True, parallel=True, error_model="numpy", _nrt=False)(
             _named_copy(_advance_impl, f"_advance_parallel_{suffix}", namespace)
         )
-        _KERNELS[level] = (namespace["_advance_chunk"], parallel)
+        _register_kernels(level, namespace["_advance_chunk"], parallel)
     return _KERNELS[level]
 
-
-PARALLEL_THRESHOLD = 256
 
 
 def advance(
