@@ -114,8 +114,23 @@ class TrainedRun:
             features = np.stack([design.observation(p) for p in swimmers.params])
             observations = np.concatenate([observations, features], axis=1)
         observations = self.sensing.select(observations)  # a policy trained without some sensors
-        actions, _ = self.predict(observations, deterministic=True)
+        actions = self.deterministic_actions(self.normalize_obs(observations))
         return np.asarray(actions, dtype=np.float64).reshape(-1)
+
+    def deterministic_actions(self, observations: np.ndarray) -> np.ndarray:
+        """SB3's ``predict(observations, deterministic=True)`` on a batch of normalized observations without
+        its per-call checks (152 -> 92 us a call): the policy's own ``_predict`` under no_grad, then the clip
+        (or, for a squashed policy, the unscaling) that ``predict`` applies. The same numbers (a test checks)."""
+        import torch  # only where a trained policy acts
+
+        policy = self.model.policy
+        policy.set_training_mode(False)
+        with torch.no_grad():
+            actions = policy._predict(torch.as_tensor(observations), deterministic=True).numpy()
+        actions = actions.reshape((-1, *self.model.action_space.shape))
+        if policy.squash_output:
+            return policy.unscale_action(actions)
+        return np.clip(actions, self.model.action_space.low, self.model.action_space.high)
 
     @property
     def episode_periods(self) -> int:

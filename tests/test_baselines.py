@@ -1,4 +1,5 @@
 import math
+from pathlib import Path
 
 import gymnasium as gym
 import numpy as np
@@ -137,3 +138,16 @@ def test_piecewise_gait_holds_its_levels_over_the_period():
     np.testing.assert_array_equal(PiecewiseGait([1.0, 1.0, -0.5]).actions(view), [1.0, 1.0, 1.0, -0.5, -0.5, 1.0])
     with pytest.raises(ValueError, match="K \\+ 1"):
         PiecewiseGait([1.0, 0.5])
+
+
+@pytest.mark.parametrize("run_dir", ["trained/ppo_speed/seed0", "trained/sac_speed/seed0"])
+def test_a_trained_runs_batched_actions_are_sb3_predict(run_dir):
+    """``TrainedRun.actions`` skips SB3's per-call checks, not its arithmetic: the same actions as
+    ``predict(..., deterministic=True)`` bit for bit, PPO (clipped) and SAC (squashed, unscaled)."""
+    from agents.runs import load_run
+
+    run = load_run(Path(__file__).resolve().parent.parent / run_dir)
+    observations = np.random.default_rng(0).normal(0.0, [1.0, 0.1, 0.5], size=(64, 3)).astype(np.float32)
+    view = Swimmers.from_observations(observations, np.zeros(64), 0.2, 1.0)
+    expected, _ = run.predict(observations, deterministic=True)
+    np.testing.assert_array_equal(run.actions(view), np.asarray(expected, dtype=np.float64).reshape(-1))

@@ -5,8 +5,8 @@ where it fails. The versions the suite runs are the extra's pins (docs/env.md li
 
 from __future__ import annotations
 
-import importlib
 import importlib.metadata
+import importlib.util
 import os
 import subprocess
 import sys
@@ -28,12 +28,11 @@ CASES = [(env_id, {}) for env_id in ENV_IDS] + [("SizeChangingSwimmer-v1", {"tas
 CASE_IDS = ["v0", "v1", "v1-track"]
 
 
-def client(module: str):
-    """Import a client, or skip (fail where ``SWIMMER_REQUIRE_CLIENTS=1``) saying how to install it."""
-    try:
-        return importlib.import_module(module)
-    except ImportError as error:
-        message = f"{module} is not installed ({error}); pip install -e '.[clients]' (scripts/setup.sh does)"
+def client(module: str) -> None:
+    """Skip (fail where ``SWIMMER_REQUIRE_CLIENTS=1``) saying how to install a client that is not installed.
+    Found, not imported: importing rl_zoo3 patches Gymnasium's TimeLimit for the whole process."""
+    if importlib.util.find_spec(module) is None:
+        message = f"{module} is not installed; pip install -e '.[clients]' (scripts/setup.sh does)"
         if os.environ.get("SWIMMER_REQUIRE_CLIENTS") == "1":
             pytest.fail(message)
         pytest.skip(message)
@@ -131,7 +130,8 @@ def test_the_zoo_hyperparameter_file_is_current():
 
 @pytest.mark.slow
 def test_rl_zoo3_trains_by_id(tmp_path):
-    """``python -m rl_zoo3.train`` by env id, with the shipped hyperparameter file."""
+    """``python -m rl_zoo3.train`` by env id, with the shipped hyperparameter file (in its own process:
+    rl_zoo3 patches Gymnasium's TimeLimit when imported)."""
     client("rl_zoo3")
     command = [
         sys.executable, "-m", "rl_zoo3.train", "--algo", "ppo", "--env", "SizeChangingSwimmer-v1",
