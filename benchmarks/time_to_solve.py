@@ -54,6 +54,13 @@ def warm_numba(cache_dir: str | None = None) -> float:
 IMPORTS = "import torch, torch._dynamo, stable_baselines3, swimmer_env.vector"
 
 
+def torch_import() -> float:
+    """Seconds for a process that only imports torch (the issue's yardstick for a whole training process)."""
+    start = time.perf_counter()
+    subprocess.run([sys.executable, "-c", "import torch"], cwd=ROOT, check=True)
+    return time.perf_counter() - start
+
+
 def import_floor() -> float:
     """Seconds for a process that only imports what every training process imports (torch imports
     torch._dynamo at the first optimizer step): a floor under any train.py run."""
@@ -224,10 +231,13 @@ def main(argv: list[str] | None = None) -> int:
     print(f"first-run numba compile: {compile_s:.1f} s (fresh cache minus warm cache, same script)")
     floor = min(import_floor() for _ in range(3))
     print(f"a process that only imports torch, torch._dynamo, SB3 and the env: {floor:.1f} s")
+    torch_s = min(torch_import() for _ in range(3))
+    print(f"a process that only imports torch: {torch_s:.2f} s")
     report: dict[str, Any] = {
         "stop_at": args.stop_at,
         "numba_compile_s": compile_s,
         "import_floor_s": floor,
+        "torch_import_s": torch_s,
         "configs": [],
     }
     with tempfile.TemporaryDirectory() as scratch:

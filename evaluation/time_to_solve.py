@@ -22,6 +22,8 @@ RATIO_TARGETS = (
     ("configs/sac_speed_fast.yaml", "configs/sac_speed.yaml", 3.0),
 )
 EVERY_SEED_WITHIN_S = {"configs/ppo_speed_fast.yaml": 60.0}
+# the whole process's median time, at most this multiple of a process that only imports torch (same run)
+TORCH_IMPORT_MULTIPLES = {"configs/ppo_speed_fast.yaml": 2.0}
 
 
 def compare_claims(compare: dict[str, Any], optimum: float, fraction: float) -> list[Claim]:
@@ -103,6 +105,18 @@ def time_to_solve_claims(report: dict[str, Any]) -> list[Claim]:
                     worst,
                     limit + 1e-12,
                     "s",
+                )
+            )
+    for name, most in TORCH_IMPORT_MULTIPLES.items():
+        if name in configs and report.get("torch_import_s"):
+            claims.append(
+                below(
+                    f"{Path(name).stem}_torch_multiple",
+                    f"median time of {name} to the target / a process that only imports torch (whole processes)",
+                    f"<= {most:g}",
+                    configs[name]["median_s"] / report["torch_import_s"],
+                    most + 1e-12,
+                    note=f"import torch: {report['torch_import_s']:.2f} s (fastest of 3)",
                 )
             )
     return claims
