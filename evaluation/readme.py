@@ -14,7 +14,7 @@ from pathlib import Path
 from agents.gaits import GAITS
 from evaluation.findings import Finding, summary_lines
 from evaluation.pages import TARGET_WORDS
-from evaluation.performance import performance_claims
+from evaluation.performance import cold_start_claims, performance_claims
 from swimmer_env.models import models
 from swimmer_env.parameters import markdown_rows
 from swimmer_env.quantities import info_keys_markdown
@@ -55,15 +55,16 @@ def tasks_table() -> str:
 
 
 def performance_summary() -> str:
-    """The performance targets' verdicts from docs/regression.json and docs/scaling.json."""
+    """The performance targets' verdicts from docs/regression.json, docs/scaling.json and docs/cold_start.json."""
     docs = README.parent / "docs"
     regression = json.loads((docs / "regression.json").read_text())
     scaling = json.loads((docs / "scaling.json").read_text())
+    cold = json.loads((docs / "cold_start.json").read_text())
     rows = [
-        "| target (multiples of Pendulum-v1 measured in the same process) | judged by | measured | verdict |",
+        "| target (x: a multiple of Pendulum-v1 measured in the same process) | judged by | measured | verdict |",
         "|---|---|---|---|",
     ]
-    for c in performance_claims(regression, scaling):
+    for c in performance_claims(regression, scaling) + cold_start_claims(cold):
         rows.append(f"| {c.statement} | {c.comparison} | {c.value} | {TARGET_WORDS.get(c.verdict, c.verdict)} |")
     return "\n".join(rows)
 
