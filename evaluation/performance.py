@@ -89,6 +89,13 @@ KERNEL_LOG = (
         "two alternating pairs); held schedules 0.95-0.99; the held-action rates of regression.py 0.94-1.17 and "
         "the kernel 0.80-0.99 (ns) in that run",
     ),
+    (
+        "65f888f, 473658b",
+        "the helpers inlined by LLVM (numba's forceinline) instead of numba's own IR inlining, no helper compiled "
+        "twice for a literal argument, below 256 swimmers the chunk function is the kernel (performance_log/fast-compile.md)",
+        "the first step with an empty compile cache 44.8 -> 9.6 s (v0 single env, benchmarks/cold_start.py); "
+        "regression.py against 44191be, 4 rounds: rates 0.99-1.08, kernel 0.94-0.98 (ns)",
+    ),
 )
 
 
