@@ -27,6 +27,8 @@ from pathlib import Path
 
 from trees import ROOT, base_worktree, commit_label
 
+from evaluation.performance import cold_start_rows
+
 # the phases a case times, as Python run in a fresh process; MAKE is the case's construction
 TEMPLATE = """
 import json, time
@@ -105,26 +107,6 @@ def measure(trees: dict[str, Path], models: list[str], cases: list[str], rounds:
     }
 
 
-def table(results: dict) -> str:
-    names = list(results)
-    header = "| case | cache | " + " | ".join(f"{n}: first step s (import / make / reset / step)" for n in names)
-    header += " | current / base |" if len(names) == 2 else " |"
-    lines = [header, "|---" * (len(names) + 2 + (len(names) == 2)) + "|"]
-    for key in results[names[-1]]:
-        for cache in ("cold", "warm"):
-            cells = []
-            for name in names:
-                r = results[name][key][cache]
-                parts = " / ".join(f"{r[p]:.2f}" for p in ("import_s", "make_s", "reset_s", "step_s"))
-                cells.append(f"{r['first_step_s']:.2f} ({parts})")
-            ratio = ""
-            if len(names) == 2:
-                now, before = (results[n][key][cache]["first_step_s"] for n in ("current", "base"))
-                ratio = f" {now / before:.2f} |"
-            lines.append(f"| {key} | {cache} | " + " | ".join(cells) + " |" + ratio)
-    return "\n".join(lines)
-
-
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     where = parser.add_mutually_exclusive_group()
@@ -146,9 +128,9 @@ def main() -> int:
         trees = {"current": ROOT} if base_tree is None else {"base": base_tree, "current": ROOT}
         results = measure(trees, models, cases, args.rounds)
     print(f"cold start, {args.rounds} round(s), medians; current = {measured}, {os.cpu_count()} CPUs")
-    print(table(results))
+    labels = {"current": measured, "base": args.base or str(args.base_tree)}
+    print("\n".join(cold_start_rows(results, labels)))
     if args.json:
-        labels = {"current": measured, "base": args.base or (str(args.base_tree) if args.base_tree else None)}
         record = {"trees": {name: labels[name] for name in results}, "rounds": args.rounds, "results": results}
         args.json.write_text(json.dumps(record, indent=2) + "\n")
     return 0

@@ -262,21 +262,13 @@ def cold_start_claims(cold: dict[str, Any]) -> list[Claim]:
     return claims
 
 
-def _cold_start_section(cold: dict[str, Any]) -> list[str]:
-    """What a new user waits for, cold and warm, in this tree (and the base tree when the run had one)."""
-    trees = cold["results"]
+def cold_start_rows(trees: dict[str, dict], labels: dict[str, str]) -> list[str]:
+    """The table of benchmarks/cold_start.py: each case's first step per tree (and current / base with two)."""
+    both = set(trees) == {"base", "current"}
+    header = " | ".join(f"{labels[t]}: first step [s] (import / make / reset / step)" for t in trees)
     lines = [
-        "## The first step: cold and warm compile cache",
-        "",
-        f"From `python benchmarks/cold_start.py{' --base ' + cold['trees']['base'] if 'base' in trees else ''} "
-        "--json docs/cold_start.json`: each case in a fresh process, with an empty numba cache (`NUMBA_CACHE_DIR` a "
-        "new folder, as a fresh install, clone or worktree has) and then warm; seconds of import / make / reset / "
-        "first step, and their sum. Pendulum-v1 (nothing to compile) is the reference measured in the same run.",
-        "",
-        "| case | cache | "
-        + " | ".join(f"{cold['trees'][t]}: first step [s] (import / make / reset / step)" for t in trees)
-        + " |",
-        "|---|---|" + "---|" * len(trees),
+        f"| case | cache | {header} |" + (" current / base |" if both else ""),
+        "|---|---|" + "---|" * (len(trees) + both),
     ]
     for key in trees["current"]:
         for cache in ("cold", "warm"):
@@ -285,8 +277,26 @@ def _cold_start_section(cold: dict[str, Any]) -> list[str]:
                 r = trees[tree][key][cache]
                 parts = " / ".join(f"{r[p]:.2f}" for p in ("import_s", "make_s", "reset_s", "step_s"))
                 cells.append(f"{r['first_step_s']:.2f} ({parts})")
+            if both:
+                now, before = (trees[t][key][cache]["first_step_s"] for t in ("current", "base"))
+                cells.append(f"{now / before:.2f}")
             lines.append(f"| {key} | {cache} | " + " | ".join(cells) + " |")
     return lines
+
+
+def _cold_start_section(cold: dict[str, Any]) -> list[str]:
+    """What a new user waits for, cold and warm, in this tree (and the base tree when the run had one)."""
+    trees = cold["results"]
+    return [
+        "## The first step: cold and warm compile cache",
+        "",
+        f"From `python benchmarks/cold_start.py{' --base ' + cold['trees']['base'] if 'base' in trees else ''} "
+        "--json docs/cold_start.json`: each case in a fresh process, with an empty numba cache (`NUMBA_CACHE_DIR` a "
+        "new folder, as a fresh install, clone or worktree has) and then warm; seconds of import / make / reset / "
+        "first step, and their sum. Pendulum-v1 (nothing to compile) is the reference measured in the same run.",
+        "",
+        *cold_start_rows(trees, cold["trees"]),
+    ]
 
 
 def _results_table(regression: dict[str, Any]) -> list[str]:

@@ -94,146 +94,151 @@ class VectorCore(SwimmerCore):
 
 # --------------------------------------------------------------------------------------------------
 # Stable-Baselines3: defined on first use (``swimmer_env.vector.SwimmerVecEnv``), so that the Gymnasium
-# vector env does not import SB3 and torch (2 s)
+# vector env does not import SB3 and torch (2 s): its methods here, the class over SB3's VecEnv made by
+# _sb3_vec_env_class
+class _SB3VecEnvMethods:
+    """SB3 VecEnv of ``num_envs`` swimmers (keywords as ``SizeChangingSwimmer-v0``, plus
+    ``max_episode_steps``; ``params`` may be a list with one SwimmerParams per environment).
+
+    ``info_mode="full"`` (default) gives each environment the single env's info dict;
+    ``"minimal"`` gives only what SB3 needs (``terminal_observation``, ``TimeLimit.truncated``,
+    ``termination_reason``): faster for thousands of environments, with the per-step physics in
+    ``self.step_quantities`` (arrays) instead.
+
+    ``sensing``: a config's ``wrappers:`` list (``swimmer_env.sensing``), applied as the Gymnasium
+    wrappers of the same names would be to each single env, drawing from each environment's own
+    generator in the same order: equal to ``DummyVecEnv`` over wrapped single envs step for step.
+    """
+
+    def __init__(
+        self,
+        num_envs: int,
+        info_mode: str = "full",
+        sensing: Sequence = (),
+        info_level: str | None = None,
+        **kwargs: Any,
+    ) -> None:
+        """``info_level`` (``quantities.INFO_LEVELS``): by default ``"minimal"`` with
+        ``info_mode="minimal"`` (the kernel integrates only what training reads), else ``"forces"``."""
+        check_keywords(type(self).__name__, kwargs, type(self).__init__, VectorCore.__init__, SwimmerCore.__init__)
+        if info_mode not in ("full", "minimal"):
+            raise ValueError(f"info_mode must be 'full' or 'minimal', got {info_mode!r}")
+        if info_level is None:
+            info_level = "minimal" if info_mode == "minimal" else DEFAULT_INFO_LEVEL
+        self.core = VectorCore(num_envs, info_level=info_level, **kwargs)
+        self.info_mode = info_mode
+        self.render_mode = None
+        self.sensing = Sensing(sensing)
+        raw = self.core.single_observation_space
+        self._low, self._high = raw.low.astype(np.float64), raw.high.astype(np.float64)
+        columns = self.sensing.observation_columns(raw.shape[0])
+        observation_space = spaces.Box(raw.low[columns], raw.high[columns], dtype=np.float32)
+        super().__init__(self.core.num_envs, observation_space, self.core.single_action_space)
+        self.metadata = SizeChangingSwimmerEnv.metadata
+        self._actions: np.ndarray | None = None
+        self._needs_reset = True
+
+    @property
+    def dt(self) -> float:
+        return self.core.dt
+
+    @property
+    def step_quantities(self):
+        """The kernel's outputs of the last step (``batch.StepQuantities``: arrays of shape (N,))."""
+        return None if self.core.last is None else self.core.last.quantities
+
+    def reset(self):
+        self.core.seed_envs(self._seeds)
+        options = [o or None for o in self._options]
+        if all(o == options[0] for o in options):
+            self.core.reset_envs(np.arange(self.num_envs), options[0])
+        else:  # per-environment options (set_options with a list)
+            for i, o in enumerate(options):
+                self.core.reset_envs(np.array([i]), o)
+        self._reset_seeds()
+        self._reset_options()
+        self.reset_infos = [self.core.reset_info(i) for i in range(self.num_envs)]
+        self._needs_reset = False
+        self.sensing.start(np.zeros((self.num_envs, 1), np.float32))
+        return self._sensed(np.arange(self.num_envs))
+
+    def _sensed(self, indices: np.ndarray) -> np.ndarray:
+        """The observations of those environments through the sensing chain (all of them when none)."""
+        observations = self.core.observations()[indices]
+        if not self.sensing:
+            return observations
+        params = [self.core.params[i] for i in indices]
+        rngs = [self.core.rngs[i] for i in indices]
+        return self.sensing.observe(observations, params, rngs, self._low, self._high)
+
+    def step_async(self, actions: np.ndarray) -> None:
+        self._actions = actions
+
+    def step_wait(self):
+        if self._needs_reset:
+            raise RuntimeError("call reset() before step()")
+        actions = self._actions
+        if self.sensing:
+            actions = self.sensing.act(np.asarray(actions, dtype=np.float32).reshape(self.num_envs, 1))
+        out, truncated = self.core.step_envs(actions)
+        obs = self._sensed(np.arange(self.num_envs)) if self.sensing else self.core.observations()
+        terminated = out.terminated
+        dones = terminated | truncated
+        infos = self._infos(out)
+        done_idx = np.flatnonzero(dones)
+        for i in done_idx:
+            infos[i]["TimeLimit.truncated"] = bool(truncated[i] and not terminated[i])
+            infos[i]["terminal_observation"] = obs[i].copy()
+        if done_idx.size:
+            self.core.reset_envs(done_idx)
+            for i in done_idx:
+                self.reset_infos[i] = self.core.reset_info(i)
+            obs[done_idx] = self._sensed(done_idx)
+            self.sensing.reset(done_idx)
+        return obs, out.reward.astype(np.float32), dones, infos
+
+    def _infos(self, out: StepOutput) -> list[dict[str, Any]]:
+        if self.info_mode == "full":
+            infos = out.infos()
+            for info in infos:
+                info["TimeLimit.truncated"] = False
+            return infos
+        infos: list[dict[str, Any]] = [{} for _ in range(self.num_envs)]
+        for i in np.flatnonzero(out.terminated):
+            infos[i]["termination_reason"] = out.termination_reason(i)
+        return infos
+
+    def close(self) -> None:
+        pass
+
+    def get_attr(self, attr_name: str, indices=None) -> list[Any]:
+        indices = self._get_indices(indices)
+        if attr_name == "params":
+            return [self.core.params[i] for i in indices]
+        value = getattr(self.core, attr_name) if hasattr(self.core, attr_name) else getattr(self, attr_name)
+        return [value for _ in indices]
+
+    def set_attr(self, attr_name: str, value: Any, indices=None) -> None:
+        raise AttributeError(f"SwimmerVecEnv does not support setting {attr_name!r} per environment")
+
+    def env_method(self, method_name: str, *method_args, indices=None, **method_kwargs) -> list[Any]:
+        raise AttributeError(f"SwimmerVecEnv has no per-environment method {method_name!r}")
+
+    def env_is_wrapped(self, wrapper_class, indices=None) -> list[bool]:
+        return [False for _ in self._get_indices(indices)]
+
+    def get_images(self):
+        return [None for _ in range(self.num_envs)]
+
+
 def _sb3_vec_env_class() -> type:
     try:
         from stable_baselines3.common.vec_env.base_vec_env import VecEnv
     except ImportError:  # the environment works without SB3; only SwimmerVecEnv needs it
         raise ImportError("SwimmerVecEnv needs stable-baselines3: pip install 'swimmer-env[train]'") from None
 
-    class SwimmerVecEnv(VecEnv):
-        """SB3 VecEnv of ``num_envs`` swimmers (keywords as ``SizeChangingSwimmer-v0``, plus
-        ``max_episode_steps``; ``params`` may be a list with one SwimmerParams per environment).
-
-        ``info_mode="full"`` (default) gives each environment the single env's info dict;
-        ``"minimal"`` gives only what SB3 needs (``terminal_observation``, ``TimeLimit.truncated``,
-        ``termination_reason``): faster for thousands of environments, with the per-step physics in
-        ``self.step_quantities`` (arrays) instead.
-
-        ``sensing``: a config's ``wrappers:`` list (``swimmer_env.sensing``), applied as the Gymnasium
-        wrappers of the same names would be to each single env, drawing from each environment's own
-        generator in the same order: equal to ``DummyVecEnv`` over wrapped single envs step for step.
-        """
-
-        def __init__(
-            self,
-            num_envs: int,
-            info_mode: str = "full",
-            sensing: Sequence = (),
-            info_level: str | None = None,
-            **kwargs: Any,
-        ) -> None:
-            """``info_level`` (``quantities.INFO_LEVELS``): by default ``"minimal"`` with
-            ``info_mode="minimal"`` (the kernel integrates only what training reads), else ``"forces"``."""
-            check_keywords(type(self).__name__, kwargs, type(self).__init__, VectorCore.__init__, SwimmerCore.__init__)
-            if info_mode not in ("full", "minimal"):
-                raise ValueError(f"info_mode must be 'full' or 'minimal', got {info_mode!r}")
-            if info_level is None:
-                info_level = "minimal" if info_mode == "minimal" else DEFAULT_INFO_LEVEL
-            self.core = VectorCore(num_envs, info_level=info_level, **kwargs)
-            self.info_mode = info_mode
-            self.render_mode = None
-            self.sensing = Sensing(sensing)
-            raw = self.core.single_observation_space
-            self._low, self._high = raw.low.astype(np.float64), raw.high.astype(np.float64)
-            columns = self.sensing.observation_columns(raw.shape[0])
-            observation_space = spaces.Box(raw.low[columns], raw.high[columns], dtype=np.float32)
-            super().__init__(self.core.num_envs, observation_space, self.core.single_action_space)
-            self.metadata = SizeChangingSwimmerEnv.metadata
-            self._actions: np.ndarray | None = None
-            self._needs_reset = True
-
-        @property
-        def dt(self) -> float:
-            return self.core.dt
-
-        @property
-        def step_quantities(self):
-            """The kernel's outputs of the last step (``batch.StepQuantities``: arrays of shape (N,))."""
-            return None if self.core.last is None else self.core.last.quantities
-
-        def reset(self):
-            self.core.seed_envs(self._seeds)
-            options = [o or None for o in self._options]
-            if all(o == options[0] for o in options):
-                self.core.reset_envs(np.arange(self.num_envs), options[0])
-            else:  # per-environment options (set_options with a list)
-                for i, o in enumerate(options):
-                    self.core.reset_envs(np.array([i]), o)
-            self._reset_seeds()
-            self._reset_options()
-            self.reset_infos = [self.core.reset_info(i) for i in range(self.num_envs)]
-            self._needs_reset = False
-            self.sensing.start(np.zeros((self.num_envs, 1), np.float32))
-            return self._sensed(np.arange(self.num_envs))
-
-        def _sensed(self, indices: np.ndarray) -> np.ndarray:
-            """The observations of those environments through the sensing chain (all of them when none)."""
-            observations = self.core.observations()[indices]
-            if not self.sensing:
-                return observations
-            params = [self.core.params[i] for i in indices]
-            rngs = [self.core.rngs[i] for i in indices]
-            return self.sensing.observe(observations, params, rngs, self._low, self._high)
-
-        def step_async(self, actions: np.ndarray) -> None:
-            self._actions = actions
-
-        def step_wait(self):
-            if self._needs_reset:
-                raise RuntimeError("call reset() before step()")
-            actions = self._actions
-            if self.sensing:
-                actions = self.sensing.act(np.asarray(actions, dtype=np.float32).reshape(self.num_envs, 1))
-            out, truncated = self.core.step_envs(actions)
-            obs = self._sensed(np.arange(self.num_envs)) if self.sensing else self.core.observations()
-            terminated = out.terminated
-            dones = terminated | truncated
-            infos = self._infos(out)
-            done_idx = np.flatnonzero(dones)
-            for i in done_idx:
-                infos[i]["TimeLimit.truncated"] = bool(truncated[i] and not terminated[i])
-                infos[i]["terminal_observation"] = obs[i].copy()
-            if done_idx.size:
-                self.core.reset_envs(done_idx)
-                for i in done_idx:
-                    self.reset_infos[i] = self.core.reset_info(i)
-                obs[done_idx] = self._sensed(done_idx)
-                self.sensing.reset(done_idx)
-            return obs, out.reward.astype(np.float32), dones, infos
-
-        def _infos(self, out: StepOutput) -> list[dict[str, Any]]:
-            if self.info_mode == "full":
-                infos = out.infos()
-                for info in infos:
-                    info["TimeLimit.truncated"] = False
-                return infos
-            infos: list[dict[str, Any]] = [{} for _ in range(self.num_envs)]
-            for i in np.flatnonzero(out.terminated):
-                infos[i]["termination_reason"] = out.termination_reason(i)
-            return infos
-
-        def close(self) -> None:
-            pass
-
-        def get_attr(self, attr_name: str, indices=None) -> list[Any]:
-            indices = self._get_indices(indices)
-            if attr_name == "params":
-                return [self.core.params[i] for i in indices]
-            value = getattr(self.core, attr_name) if hasattr(self.core, attr_name) else getattr(self, attr_name)
-            return [value for _ in indices]
-
-        def set_attr(self, attr_name: str, value: Any, indices=None) -> None:
-            raise AttributeError(f"SwimmerVecEnv does not support setting {attr_name!r} per environment")
-
-        def env_method(self, method_name: str, *method_args, indices=None, **method_kwargs) -> list[Any]:
-            raise AttributeError(f"SwimmerVecEnv has no per-environment method {method_name!r}")
-
-        def env_is_wrapped(self, wrapper_class, indices=None) -> list[bool]:
-            return [False for _ in self._get_indices(indices)]
-
-        def get_images(self):
-            return [None for _ in range(self.num_envs)]
+    class SwimmerVecEnv(_SB3VecEnvMethods, VecEnv):
+        __doc__ = _SB3VecEnvMethods.__doc__
 
     SwimmerVecEnv.__qualname__ = "SwimmerVecEnv"  # pickled by reference, through this module's __getattr__
     return SwimmerVecEnv
