@@ -981,7 +981,6 @@ def level_kernels(level: int) -> tuple:
     return _KERNELS[level]
 
 
-
 def advance(
     state: np.ndarray,
     on_hull: np.ndarray,
