@@ -64,7 +64,8 @@ def performance_summary() -> str:
         "| target (x: a multiple of Pendulum-v1 measured in the same process) | judged by | measured | verdict |",
         "|---|---|---|---|",
     ]
-    for c in performance_claims(regression, scaling) + cold_start_claims(cold):
+    printed_cold = [c for c in cold_start_claims(cold) if c.id.endswith("_printed")]  # both: docs/performance.md
+    for c in performance_claims(regression, scaling) + printed_cold:
         rows.append(f"| {c.statement} | {c.comparison} | {c.value} | {TARGET_WORDS.get(c.verdict, c.verdict)} |")
     return "\n".join(rows)
 

@@ -150,11 +150,16 @@ def test_the_design_and_robustness_pages_are_made_from_the_committed_results(tmp
 
 
 def test_the_performance_page_is_made_from_the_committed_benchmark_records(tmp_path):
-    from evaluation.performance import performance_claims, write_page
+    from evaluation.performance import COLD_STARTS, performance_claims, write_page
 
     claims = write_page(ROOT / "docs", tmp_path / "performance.md")
     assert (tmp_path / "performance.md").read_text() == (ROOT / "docs" / "performance.md").read_text()
-    assert {c.id for c in claims} == {"single", "batched", "moonshot", "audit", "consistent", "flat"}
+    cold = {
+        f"{kind}_{model}"
+        for kind in ("cold_single", "cold_single_moonshot", "cold_vector", "warm_single")
+        for model in COLD_STARTS
+    }
+    assert {c.id for c in claims} == {"single", "batched", "moonshot", "audit", "consistent", "flat"} | cold
     regression = {"results": {}}
     scaling = {"rows": [{"n": 256, "ns_per_swimmer_step": 1.0}, {"n": 4096, "ns_per_swimmer_step": 2.0}]}
     missing = performance_claims(regression, scaling)  # nothing measured: every target missed, none met

@@ -107,6 +107,7 @@ def _committed_run(tmp_path: Path) -> Path:
     return run
 
 
+@pytest.mark.slow  # two train.py processes: end to end, the full suite's tier
 def test_a_truncated_model_and_a_finished_run_are_one_line_answers(tmp_path):
     run = _committed_run(tmp_path)
     finished = subprocess.run(
