@@ -163,6 +163,9 @@ def test_ctrl_c_saves_the_model_and_exits_cleanly(tmp_path):
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
+        # a suite started in the background by a non-interactive shell has SIGINT ignored, which the child
+        # would inherit (and Python then keeps it ignored): give the child the default disposition
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
     )
     deadline = time.time() + 240
     # wait until training is under way (the first monitor rows are written)
