@@ -63,9 +63,9 @@ def measure(count: int, seed: int) -> dict:
     return {
         name: {
             "states": len(rows),
-            "over_tolerance": sum(u > 1e-5 or wall > 1e-6 for u, wall in rows),
-            "worst_u_relative": max(u for u, _ in rows),
-            "worst_b_bdot": max(wall for _, wall in rows),
+            "over_tolerance": int(sum(u > 1e-5 or wall > 1e-6 for u, wall in rows)),
+            "worst_u_relative": float(max(u for u, _ in rows)),
+            "worst_b_bdot": float(max(wall for _, wall in rows)),
         }
         for name, rows in errors.items()
     }
