@@ -21,6 +21,7 @@ Shape (one file per experiment; hyperparameters as Stable-Baselines3 takes them,
 from __future__ import annotations
 
 import copy
+import functools
 import typing
 from dataclasses import MISSING, asdict, dataclass, field, fields, is_dataclass, replace
 from pathlib import Path
@@ -157,9 +158,14 @@ def parse_schedule(value: Any) -> Any:
 
 
 # --- schemas, each read from the code the section feeds ---------------------------------------------
+@functools.cache
+def _type_hints(cls: type) -> dict[str, Any]:
+    return typing.get_type_hints(cls)
+
+
 def _dataclass_schema(cls: type) -> dict[str, Field]:
     """One Field per dataclass field; a nested dataclass is a mapping checked by its own schema."""
-    hints = typing.get_type_hints(cls)
+    hints = _type_hints(cls)
     return {f.name: Field(dict if is_dataclass(hints[f.name]) else hints[f.name], f.name) for f in fields(cls)}
 
 

@@ -9,6 +9,7 @@ int -> float, YAML list -> tuple) or raises ``SchemaError(key, problem, allowed)
 from __future__ import annotations
 
 import collections.abc
+import functools
 import inspect
 import math
 import types
@@ -63,7 +64,13 @@ class Field:
 
 
 def field_schema(function: Any, skip: set[str] = frozenset()) -> dict[str, Field]:
-    """name -> Field for the keyword parameters of a callable (its annotations resolved)."""
+    """name -> Field for the keyword parameters of a callable (its annotations resolved), a new dict each
+    call; each callable's is worked out once (resolving SB3's annotations costs ~10 ms a config)."""
+    return dict(_field_schema(function, frozenset(skip)))
+
+
+@functools.cache
+def _field_schema(function: Any, skip: frozenset[str]) -> dict[str, Field]:
     try:
         hints = typing.get_type_hints(function)
     except (NameError, TypeError):  # a forward reference that cannot be resolved: use the raw objects
