@@ -62,14 +62,13 @@ def check_keywords(owner: str, keywords: dict[str, Any], *constructors: Callable
     """A keyword that is neither an argument of ``constructors`` nor a model parameter raises Python's own
     ``TypeError`` wording (clients such as TorchRL match it to drop an argument they pass every env, like
     ``frameskip``), followed by what ``owner`` takes."""
-    arguments = constructor_arguments(*constructors) if constructors else ()
+    arguments = constructor_arguments(*constructors)
     unknown = [name for name in keywords if name not in PARAM_NAMES and name not in arguments]
     if unknown:
         also = f" (and {unknown[1:]})" if len(unknown) > 1 else ""
-        takes = f"the arguments {list(arguments)} and " if arguments else ""
         raise TypeError(
             f"{owner}.__init__() got an unexpected keyword argument {unknown[0]!r}{also}; "
-            f"it takes {takes}the model parameters {list(PARAM_NAMES)}"
+            f"it takes the arguments {list(arguments)} and the model parameters {list(PARAM_NAMES)}"
         )
 
 
