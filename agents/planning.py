@@ -20,7 +20,6 @@ import numpy as np
 from gymnasium.utils import seeding
 
 from agents.task_policies import SequenceGait
-from swimmer_env import integrate as kernel
 from swimmer_env.core import SwimmerCore
 from swimmer_env.params import SwimmerParams
 from swimmer_env.runner import run_gait
@@ -70,9 +69,7 @@ def _planner_core(params: SwimmerParams, task: str, n: int, reward: str) -> Swim
 def _load_plans(plant: SwimmerCore, planner: SwimmerCore, episodes: int, samples: int) -> None:
     src = np.repeat(np.arange(episodes), samples)
     dst = np.arange(episodes * samples)
-    batch, source = planner.batch, plant.batch
-    batch.state[dst], batch.on_hull[dst] = source.state[src], source.on_hull[src]
-    batch.time[dst], batch.status[dst] = source.time[src], source.status[src]
+    planner.batch.copy_swimmers(plant.batch, src, dst)
     planner.task.copy_from(plant.task, src, dst)
 
 
@@ -97,7 +94,7 @@ def run_mppi(
     planner = _planner_core(params, task, episodes * samples, reward)
     rng = np.random.default_rng(seed)
     plan = np.zeros((episodes, horizon))
-    names = ("x", "u", "psi", "reward", "reward_task", *plant.task.info(plant.batch.state[:, kernel.X]))
+    names = ("x", "u", "psi", "reward", "reward_task", *plant.task.info(plant.batch.x))
     records = {name: np.zeros((steps, episodes)) for name in names}
     started = time.perf_counter()
     for k in range(steps):
@@ -109,7 +106,7 @@ def run_mppi(
         for j in range(horizon):
             within = ~planner.task_truncated()  # past the task's own horizon nothing counts
             out = planner.step_clipped(flat[:, j])
-            valid = planner.batch.status == kernel.STATUS_VALID
+            valid = planner.batch.valid
             returns += within * np.where(valid, out.reward, -1e3)
         returns = returns.reshape(episodes, samples)
         spread = np.maximum(returns.std(axis=1, keepdims=True), 1e-12)
@@ -117,8 +114,7 @@ def run_mppi(
         weights /= weights.sum(axis=1, keepdims=True)
         plan = np.einsum("es,esh->eh", weights, perturbed)
         out = plant.step_clipped(np.clip(plan[:, 0], -1, 1))
-        values = {"x": plant.batch.state[:, kernel.X], "u": plant.batch.state[:, kernel.U], "reward": out.reward,
-                  "psi": out.psi}  # fmt: skip
+        values = {"x": plant.batch.x, "u": plant.batch.u, "reward": out.reward, "psi": out.psi}
         values.update(out.task_info)
         for name in names:
             records[name][k] = values[name]

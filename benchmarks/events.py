@@ -72,11 +72,11 @@ def events_per_step(schedule, n: int = 2048, steps: int = 200) -> float:
     events = 0
     for step in range(steps):
         for _ in range(BASE_SUBSTEPS):
-            bdot, on_hull = batch.state[:, kernel.BDOT].copy(), batch.on_hull.copy()
+            bdot, on_hull = batch.bdot.copy(), batch.on_hull.copy()
             touched = batch.step_excitation(tables[step % TABLES]).hull_contact
-            switched = (np.sign(bdot) != np.sign(batch.state[:, kernel.BDOT])) & ~on_hull & ~batch.on_hull
+            switched = (np.sign(bdot) != np.sign(batch.bdot)) & ~on_hull & ~batch.on_hull
             events += int(np.count_nonzero(switched | (on_hull != batch.on_hull) | (touched & ~on_hull)))
-        ended = batch.status != kernel.STATUS_VALID
+        ended = ~batch.valid
         if ended.any():
             batch.reset(np.flatnonzero(ended), rng)
     return events / (n * steps)
@@ -94,8 +94,8 @@ def kernel_ns(schedule, seconds: float, n: int = 200) -> float:
     while time.perf_counter() - start < seconds:
         batch.step_excitation(tables[count % TABLES])
         count += 1
-        if count % 64 == 0 and (batch.status != kernel.STATUS_VALID).any():
-            batch.reset(np.flatnonzero(batch.status != kernel.STATUS_VALID), rng)
+        if count % 64 == 0 and not batch.valid.all():
+            batch.reset(np.flatnonzero(~batch.valid), rng)
     return (time.perf_counter() - start) / (count * n) * 1e9
 
 

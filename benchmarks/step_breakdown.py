@@ -37,7 +37,7 @@ def breakdown(n: int, number: int) -> dict[str, float]:
     out = core.step(actions)
     parts = {
         "whole step (SwimmerVectorEnv.step)": lambda: venv.step(actions),
-        "kernel (SwimmerBatch._advance)": lambda: batch._advance(None),
+        "kernel (SwimmerBatch.advance)": lambda: batch.advance(),
         "check_actions": lambda: check_actions(actions, (n, 1)),
         "StepOutput()": lambda: StepOutput(
             batch, out.quantities, clipped * batch.psi_max, core.reward, core.energy_cost_weight, core.info_layout
@@ -60,7 +60,7 @@ def main() -> int:
     print("|---|---|")
     for name, us in times.items():
         print(f"| {name} | {us:.1f} |")
-    whole, kernel = times["whole step (SwimmerVectorEnv.step)"], times["kernel (SwimmerBatch._advance)"]
+    whole, kernel = times["whole step (SwimmerVectorEnv.step)"], times["kernel (SwimmerBatch.advance)"]
     print(f"| the step without the kernel | {whole - kernel:.1f} |")
     return 0
 

@@ -6,7 +6,7 @@ RK4 sub-steps a control step takes over those episodes (the kernel's cost is abo
     python benchmarks/substeps.py [--steps 1024] [--seeds 3] [--json docs/substeps.json]
 
 The schemes: fixed counts, and the default, 8 sub-steps with more where the wall is stiff
-(``swimmer_env.models.STIFFNESS_LIMIT``; ``integrate._stiff_substeps``). The accuracy bar is the issue's:
+(``swimmer_env.models.STIFFNESS_LIMIT``; ``integrate.stiff_substeps``). The accuracy bar is the issue's:
 1e-6 in b and bdot, 1e-5 relative in u (relative to max(|u|, 1e-3)).
 """
 
@@ -68,7 +68,7 @@ def substeps_taken(params, y0, psi: float, substeps: int, limit: float, dt: floa
     if limit == 0.0:
         return substeps
     row, excitation = kernel.params_row(params), np.array([psi, 0.0, 0.0, 0.0])
-    return int(kernel._stiff_substeps(y0, row, excitation, dt, substeps, limit))
+    return int(kernel.stiff_substeps(y0, row, excitation, dt, substeps, limit))
 
 
 def measure(steps: int, seeds: int) -> dict:

@@ -1,6 +1,6 @@
 """Whether the compiler vectorized the lane kernel: the packed-double instructions (``v...pd`` on 256-bit
 ``ymm`` or 512-bit ``zmm`` registers) in the machine code of each info level's chunk function, where the
-event-free RK4 step of 32 swimmers side by side (``integrate._rk4_lanes``) is inlined. A kernel whose lane
+event-free RK4 step of 32 swimmers side by side (the kernel's ``_rk4_lanes``) is inlined. A kernel whose lane
 loop is not vectorized has next to none.
 
     python benchmarks/vectorized.py

@@ -8,6 +8,7 @@ line of physics, reward and reset logic.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -17,6 +18,32 @@ from .quantities import MEAN_COLUMN
 
 START_STATES = ("rest", "inflated")
 DEFAULT_RESET_NOISE = 1e-3
+STATE_FIELDS = ("x", "u", "b", "bdot")  # a swimmer's state, in this order wherever it is one array
+_STATE_COLUMN = {"x": kernel.X, "u": kernel.U, "b": kernel.B, "bdot": kernel.BDOT}
+
+
+def is_valid(status: np.ndarray) -> np.ndarray:
+    """(N,) bool: the swimmers whose kernel status is valid (not stopped at the edge of validity)."""
+    return np.asarray(status) == kernel.STATUS_VALID
+
+
+def status_name(status: int) -> str:
+    """The ``termination_reason`` of a kernel status: "valid", "below_min_minor_axis", ..."""
+    return kernel.STATUS_NAMES[int(status)]
+
+
+@dataclass(frozen=True)
+class BatchSnapshot:
+    """A copy of a batch's swimmers (their state, hull contact, clock and status), to restore or copy from."""
+
+    state: np.ndarray  # (N, 4): STATE_FIELDS
+    on_hull: np.ndarray
+    time: np.ndarray
+    status: np.ndarray
+
+    def field(self, name: str) -> np.ndarray:
+        """(N,) one of STATE_FIELDS at the snapshot."""
+        return self.state[:, _STATE_COLUMN[name]]
 
 
 class StepQuantities:
@@ -30,6 +57,10 @@ class StepQuantities:
         self.means = means
         self.hull_contact = hull_contact
         self.status = status
+
+    @property
+    def valid(self) -> np.ndarray:
+        return is_valid(self.status)
 
     def __getattr__(self, name: str) -> np.ndarray:
         try:
@@ -48,6 +79,11 @@ def _as_param_list(params: SwimmerParams | Sequence[SwimmerParams], n: int) -> l
         if not isinstance(p, SwimmerParams):
             raise TypeError(f"params must be SwimmerParams, got {type(p).__name__}")
     return params
+
+
+def params_table(params: Sequence[SwimmerParams]) -> np.ndarray:
+    """(N, N_PARAMS) the kernel's parameter rows of these vehicles."""
+    return np.stack([kernel.params_row(p) for p in params])
 
 
 def observation_bounds(params_table: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -100,7 +136,7 @@ class SwimmerBatch:
         self.substeps = int(substeps)
         self.stiffness_limit = float(stiffness_limit)
         self.level = int(level)
-        self.params_table = np.stack([kernel.params_row(p) for p in self.params])
+        self.params_table = params_table(self.params)
         self.psi_max = np.array([p.psi_max for p in self.params])
         self.b0 = self.params_table[:, kernel.P_B0].copy()
         self.hull = self.params_table[:, kernel.P_HULL] != 0.0
@@ -126,7 +162,7 @@ class SwimmerBatch:
         [u, b, bdot]) their range of validity is intersected with it, so that their observations stay in
         an observation space that covers every design."""
         indices = np.asarray(indices)
-        rows = np.stack([kernel.params_row(p) for p in params])
+        rows = params_table(params)
         if box is not None:
             low, high = box
             rows[:, kernel.P_MAX_SPEED] = np.minimum(rows[:, kernel.P_MAX_SPEED], np.minimum(high[0], -low[0]))
@@ -179,16 +215,22 @@ class SwimmerBatch:
         ``skip`` (bool, N) leaves those swimmers as they are this step (their means are 0).
 
         The returned arrays are overwritten by the next step; copy what you keep."""
-        self.excitation[:, kernel.E_OFFSET] = actions * self.psi_max
-        return self._advance(skip)
+        return self.step_psi(actions * self.psi_max, skip)
+
+    def step_psi(self, psi: np.ndarray | float, skip: np.ndarray | None = None) -> StepQuantities:
+        """Hold psi (psi units, (N,) or one value for all) over one control step."""
+        self.excitation[:, kernel.E_OFFSET] = psi
+        return self.advance(skip)
 
     def step_excitation(self, excitation: np.ndarray, skip: np.ndarray | None = None) -> StepQuantities:
         """One control step under psi(t) = offset + amplitude cos(frequency t + phase), the (N, 4)
         ``excitation`` rows in psi units, evaluated continuously by the kernel (no hold)."""
         self.excitation[:] = excitation
-        return self._advance(skip)
+        return self.advance(skip)
 
-    def _advance(self, skip: np.ndarray | None) -> StepQuantities:
+    def advance(self, skip: np.ndarray | None = None) -> StepQuantities:
+        """One control step under the excitation rows already set (``step``, ``step_psi`` and
+        ``step_excitation`` set them first)."""
         active = np.equal(self.status, kernel.STATUS_VALID, out=self._active)
         if skip is not None:
             active &= ~skip
@@ -212,4 +254,51 @@ class SwimmerBatch:
     def observations(self) -> np.ndarray:
         """(N, 3) float32 [u, b, bdot]. The integrator never returns a state outside the valid range,
         which is the observation box, so no clipping is needed (a test checks it)."""
-        return self.state[:, 1:4].astype(np.float32)
+        return self.state[:, kernel.U : kernel.BDOT + 1].astype(np.float32)
+
+    # --- the swimmers by name -----------------------------------------------------------------
+    @property
+    def x(self) -> np.ndarray:
+        """(N,) position (a view: it changes with the next step)."""
+        return self.state[:, kernel.X]
+
+    @property
+    def u(self) -> np.ndarray:
+        """(N,) speed (a view)."""
+        return self.state[:, kernel.U]
+
+    @property
+    def b(self) -> np.ndarray:
+        """(N,) minor axis (a view)."""
+        return self.state[:, kernel.B]
+
+    @property
+    def bdot(self) -> np.ndarray:
+        """(N,) deformation rate (a view)."""
+        return self.state[:, kernel.BDOT]
+
+    @property
+    def valid(self) -> np.ndarray:
+        """(N,) bool: the swimmers still inside their range of validity."""
+        return is_valid(self.status)
+
+    def termination_reason(self, i: int) -> str:
+        return status_name(self.status[i])
+
+    def set_state(self, states: np.ndarray) -> None:
+        """Every swimmer's state from an (N, 4) array of STATE_FIELDS, exactly (no noise, no checks)."""
+        self.state[:] = np.asarray(states, dtype=float).reshape(self.num_swimmers, len(STATE_FIELDS))
+
+    def snapshot(self) -> BatchSnapshot:
+        return BatchSnapshot(self.state.copy(), self.on_hull.copy(), self.time.copy(), self.status.copy())
+
+    def restore(self, snapshot: BatchSnapshot) -> None:
+        self.copy_swimmers(snapshot, slice(None), slice(None))
+
+    def copy_swimmers(
+        self, source: SwimmerBatch | BatchSnapshot, src: np.ndarray | slice, dst: np.ndarray | slice
+    ) -> None:
+        """Swimmers ``dst`` of this batch take the state, contact, clock and status of ``source``'s ``src``
+        (the parameters stay: a planner copies a plant into samples of the same vehicle)."""
+        self.state[dst], self.on_hull[dst] = source.state[src], source.on_hull[src]
+        self.time[dst], self.status[dst] = source.time[src], source.status[src]

@@ -11,8 +11,16 @@ from typing import Any
 
 import numpy as np
 
-from . import integrate as kernel
-from .batch import DEFAULT_RESET_NOISE, START_STATES, StepQuantities, SwimmerBatch, observation_bounds
+from .batch import (
+    DEFAULT_RESET_NOISE,
+    START_STATES,
+    StepQuantities,
+    SwimmerBatch,
+    is_valid,
+    observation_bounds,
+    params_table,
+    status_name,
+)
 from .design import DesignSpace
 from .models import BASE_SUBSTEPS, DEFAULT_STEPS_PER_PERIOD, PRINTED, STIFFNESS_LIMIT, get_model
 from .params import PARAM_NAMES, SwimmerParams
@@ -219,7 +227,7 @@ class StepOutput:
         self.reward_energy = weight * positive
         efficient = reward_kind == "efficiency"
         self.reward = efficiency_reward(self.reward_forward, positive, weight) if efficient else self.reward_forward
-        self.terminated = quantities.status != kernel.STATUS_VALID
+        self.terminated = ~quantities.valid
         # every quantity of the table that is not a kernel column, by its source
         self._others = {q.name: self._source(q) for q in layout.others}
         self.task_info: dict[str, np.ndarray] = {}  # the task's own info keys (``swimmer_env.tasks``)
@@ -233,7 +241,7 @@ class StepOutput:
 
     def _source(self, q: StepQuantity) -> np.ndarray:
         if q.source == "end":
-            return self.batch.time if q.name == "t" else self.batch.state[:, kernel.X]
+            return self.batch.time if q.name == "t" else self.batch.x
         if q.source == "applied":
             return self.psi
         if q.source == "flag":
@@ -247,7 +255,7 @@ class StepOutput:
         return self._others[q.name]
 
     def termination_reason(self, i: int) -> str:
-        return kernel.STATUS_NAMES[int(self.quantities.status[i])]
+        return status_name(self.quantities.status[i])
 
     def info(self, i: int) -> dict[str, Any]:
         """The documented ``info`` of swimmer i (Python scalars; the single env's hot path)."""
@@ -369,7 +377,7 @@ class SwimmerCore:
         self.observe_design = observe
         self.design_box = None
         if self.design.fields:  # the observation space covers every design of the ranges
-            low, high = observation_bounds(np.stack([kernel.params_row(p) for p in self.design.grid()]))
+            low, high = observation_bounds(params_table(self.design.grid()))
             self.design_box = (low.min(axis=0), high.max(axis=0))
             self.batch.set_params(np.arange(self.num_swimmers), [param_list[0]] * self.num_swimmers, self.design_box)
         self.design_observations = np.zeros((self.num_swimmers, len(self.design.fields)), dtype=np.float32)
@@ -431,7 +439,7 @@ class SwimmerCore:
 
     def _task_step(self, out: StepOutput, skip: np.ndarray | None) -> StepOutput:
         """The task's reward and info for the step just taken, then its clock moves on."""
-        x = self.batch.state[:, kernel.X]
+        x = self.batch.x
         if not self._cruise:
             out.apply_task(self.task.task_reward(out.reward_forward, x), self._efficient, {})
         self.task.advance(skip)
@@ -463,15 +471,14 @@ class SwimmerCore:
         batch = self.batch
         self.task.steps[0] += 1
         psi = action * float(batch.psi_max[0])
-        batch.excitation[0, kernel.E_OFFSET] = psi
-        quantities = batch._advance(None)
+        quantities = batch.step_psi(psi)
         row = quantities.means[0].tolist()
         forward, positive = row[M_SPEED], row[M_POWER_IN_POSITIVE]
         energy = self.energy_cost_weight * positive
         reward = efficiency_reward(forward, positive, self.energy_cost_weight) if self._efficient else forward
         scalars = {
             "t": float(batch.time[0]),
-            "x": float(batch.state[0, kernel.X]),
+            "x": float(batch.x[0]),
             "psi": psi,
             "hull_contact": bool(quantities.hull_contact[0]),
             "reward_forward": forward,
@@ -481,9 +488,10 @@ class SwimmerCore:
         for name in self.info_layout.other_names:
             info[name] = scalars[name]
         status = int(quantities.status[0])
-        if status != kernel.STATUS_VALID:
-            info["termination_reason"] = kernel.STATUS_NAMES[status]
-        return reward, status != kernel.STATUS_VALID, info
+        terminated = not is_valid(status)
+        if terminated:
+            info["termination_reason"] = status_name(status)
+        return reward, terminated, info
 
     def observation(self, i: int) -> np.ndarray:
         """Swimmer i's observation (float32 [u, b, bdot], then its observed design, then the task's)."""
@@ -496,5 +504,5 @@ class SwimmerCore:
         if self.observe_design:
             parts.append(self.design_observations)
         if not self._cruise:
-            parts.append(self.task.observe(self.batch.state[:, kernel.X]))
+            parts.append(self.task.observe(self.batch.x))
         return np.concatenate(parts, axis=1) if len(parts) > 1 else parts[0]

@@ -2,7 +2,7 @@
 
 One call of :func:`advance` moves N swimmers (N = 1 for the environment) by the same duration, each in
 equal RK4 sub-steps: ``substeps`` of them, or, with a ``stiffness_limit``, more for a swimmer whose wall
-is stiff at the start of the call (the jet back-pressure on an inflated body; :func:`_stiff_substeps`).
+is stiff at the start of the call (the jet back-pressure on an inflated body; :func:`stiff_substeps`).
 Inside a sub-step three events are located to round-off on the RK4 flow (safeguarded Newton on the step
 fraction), and the sub-step is split there:
 
@@ -610,7 +610,7 @@ MAX_SUBSTEPS = 1024  # the most sub-steps the stiffness rule gives one swimmer i
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
-def _stiff_substeps(y, p, e, duration, substeps, stiffness_limit):
+def stiff_substeps(y, p, e, duration, substeps, stiffness_limit):
     """Sub-steps for one swimmer's call: ``substeps``, or more where the wall's damping is stiff, so that
     h lambda <= ``stiffness_limit``. The wall's damping force is D bdot^2 with D = (1/2) C_F + (1/2)
     (8/3 pi)^3 b^3 / a_e^2 with the jet back-pressure ((1/2) u_j^2 dV/db, u_j = dV/dt / a_e), so its rate is
@@ -779,7 +779,7 @@ def _load_lanes(
         flags[F_STATUS * LANES + lane] = status[k]
         count = substeps
         if active[k] and stiffness_limit > 0.0:
-            count = _stiff_substeps(state[k], params[k], excitation_table[k], duration, substeps, stiffness_limit)
+            count = stiff_substeps(state[k], params[k], excitation_table[k], duration, substeps, stiffness_limit)
         flags[F_SUBSTEPS * LANES + lane] = count
         step_length[lane] = duration / count
         if active[k]:
@@ -1000,7 +1000,7 @@ def advance(
     ``active`` (bool, N) selects the swimmers to advance; by default those whose status is valid.
     ``level`` (an index of ``quantities.INFO_LEVELS``) is what the kernel integrates: the means of the
     quantities above it stay 0. ``stiffness_limit`` > 0: each swimmer takes at least ``substeps`` sub-steps,
-    more where its wall's damping rate lambda needs them for h lambda <= stiffness_limit (:func:`_stiff_substeps`);
+    more where its wall's damping rate lambda needs them for h lambda <= stiffness_limit (:func:`stiff_substeps`);
     0: exactly ``substeps``."""
     if active is None:
         active = status == STATUS_VALID

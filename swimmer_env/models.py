@@ -8,7 +8,7 @@ from this table; a model is only ever named by its key.
 
 A new model that reuses the existing terms is one ``PhysicsModel`` passed to ``register_model``; a new
 physical term is one ``EnergyTerm`` here plus its lines in the kernel (``swimmer_env.integrate``; in
-``_stiff_substeps`` too if it damps the wall) and the reference (``swimmer_env.reference``).
+``stiff_substeps`` too if it damps the wall) and the reference (``swimmer_env.reference``).
 """
 
 from __future__ import annotations
@@ -21,7 +21,7 @@ from dataclasses import dataclass
 DEFAULT_STEPS_PER_PERIOD = 16  # control steps per natural period
 # The default sub-steps of every model: BASE_SUBSTEPS RK4 sub-steps per control step, more for a swimmer whose
 # wall is stiff at the step's start, so that h lambda <= STIFFNESS_LIMIT (lambda: the rate of the wall's
-# damping, swimmer_env.integrate._stiff_substeps). With the jet back-pressure on an inflated body (the
+# damping, swimmer_env.integrate.stiff_substeps). With the jet back-pressure on an inflated body (the
 # consistent model's start) the outflow relaxes to its Bernoulli rate at lambda ~ 16 per time unit, and 13
 # sub-steps keep that control step within 1e-6 of solve_ivp where 8 give 3.6e-6; elsewhere 8 do.
 BASE_SUBSTEPS = 8

@@ -22,8 +22,7 @@ from typing import Any
 import numpy as np
 from gymnasium.utils import seeding
 
-from . import integrate as kernel
-from .batch import DEFAULT_RESET_NOISE
+from .batch import DEFAULT_RESET_NOISE, BatchSnapshot, is_valid, status_name
 from .core import DEFAULT_STEPS_PER_PERIOD, StepOutput, SwimmerCore
 from .params import SwimmerParams
 from .quantities import DEFAULT_INFO_LEVEL, INFO_KEYS, INFO_QUANTITIES, info_quantities
@@ -91,7 +90,7 @@ class Run:
     period_steps: int
     dt: float
     params: list[SwimmerParams]
-    start_state: np.ndarray  # (N, 4) x, u, b, bdot at the start
+    start: BatchSnapshot  # the swimmers at the start
     status: np.ndarray  # (N,) final integrate.STATUS_*
     stopped_at: np.ndarray  # (N,) time at which the swimmer left the valid range (inf if it did not)
 
@@ -106,12 +105,14 @@ class Run:
 
     @property
     def valid(self) -> np.ndarray:
-        return self.status == kernel.STATUS_VALID
+        return is_valid(self.status)
+
+    def termination_reason(self, swimmer: int = 0) -> str:
+        return status_name(self.status[swimmer])
 
     def with_start(self, name: str, swimmer: int = 0) -> np.ndarray:
         """One swimmer's record of t, x, u or b with its start value first (time 0); a whole run only."""
-        start = {"t": 0.0, "x": kernel.X, "u": kernel.U, "b": kernel.B}[name]
-        first = start if name == "t" else self.start_state[swimmer, start]
+        first = 0.0 if name == "t" else self.start.field(name)[swimmer]
         return np.concatenate([[first], self.records[name][:, swimmer]])
 
     @property
@@ -123,11 +124,10 @@ class Run:
 
 def _swimmers(core: SwimmerCore, natural_frequency: np.ndarray, b0: np.ndarray) -> Swimmers:
     batch = core.batch
-    state = batch.state
     return Swimmers(
         core.observations(),  # [u, b, bdot], then the task's components (swimmer_env.tasks)
-        state[:, kernel.B],
-        state[:, kernel.BDOT],
+        batch.b,
+        batch.bdot,
         batch.time,
         b0,
         natural_frequency,
@@ -144,13 +144,8 @@ def _step(core: SwimmerCore, gait: Any, swimmers: Swimmers) -> StepOutput:
 
 
 def _record(records: dict[str, np.ndarray], row: int, core: SwimmerCore, out: StepOutput) -> None:
-    state, kernel_means = core.batch.state, out.quantities
-    sources = {
-        "u": state[:, kernel.U],
-        "b": state[:, kernel.B],
-        "bdot": state[:, kernel.BDOT],
-        "on_hull": core.batch.on_hull,
-    }
+    batch = core.batch
+    sources = {"u": batch.u, "b": batch.b, "bdot": batch.bdot, "on_hull": batch.on_hull}
     for name, values in records.items():
         if name in sources:
             values[row] = sources[name]
@@ -159,7 +154,7 @@ def _record(records: dict[str, np.ndarray], row: int, core: SwimmerCore, out: St
         elif name in TASK_RECORDS:
             values[row] = out.reward if name == "reward" else out.task_info[name]
         else:  # the kernel's bookkeeping columns (mean_speed, elapsed)
-            values[row] = getattr(kernel_means, name)
+            values[row] = getattr(out.quantities, name)
 
 
 def _seed_list(params, seeds, num_swimmers: int | None) -> list[int]:
@@ -194,7 +189,7 @@ def _empty_records(core: SwimmerCore, record: str, info_level: str, task: str, r
     """The arrays a run fills: the window's fields, or every field of the level (and a task's records)."""
     names = recorded_fields(info_level) if record == "all" else WINDOW_FIELDS
     if record == "all" and task != "cruise":
-        names = (*names, "reward", "reward_task", *core.task.info(core.batch.state[:, kernel.X]))
+        names = (*names, "reward", "reward_task", *core.task.info(core.batch.x))
     n = core.num_swimmers
     return {name: np.zeros((rows, n), dtype=bool if name in BOOLEAN else float) for name in names}
 
@@ -236,20 +231,20 @@ def run_gait(
     )
     n = core.num_swimmers
     if initial_state is not None:
-        core.batch.state[:] = np.asarray(initial_state, dtype=float).reshape(n, 4)
+        core.batch.set_state(initial_state)
     period_steps = period_steps or steps_per_period
     first = 0 if record == "all" else steady_window(steps, period_steps).start
     records = _empty_records(core, record, info_level, task, steps - first)
-    start_state = core.batch.state.copy()
+    start = core.batch.snapshot()
     stopped_at = np.full(n, math.inf)
     natural_frequency = np.array([p.natural_frequency for p in core.params])
     b0 = core.batch.b0
     for k in range(steps):
-        was_valid = core.batch.status == kernel.STATUS_VALID
+        was_valid = core.batch.valid
         out = _step(core, gait, _swimmers(core, natural_frequency, b0))
         newly = was_valid & out.terminated
         stopped_at[newly] = core.batch.time[newly]
         if k >= first:
             _record(records, k - first, core, out)
     status = core.batch.status.copy()
-    return Run(records, first, steps, period_steps, core.dt, list(core.params), start_state, status, stopped_at)
+    return Run(records, first, steps, period_steps, core.dt, list(core.params), start, status, stopped_at)

@@ -192,19 +192,19 @@ def test_consistent_env_passes_both_checkers_and_reports_the_audit():
         assert key in info and math.isfinite(info[key])
 
 
-def _stiff_substeps(params: SwimmerParams, y, psi: float) -> int:
+def stiff_substeps(params: SwimmerParams, y, psi: float) -> int:
     row, excitation = kernel.params_row(params), np.array([psi, 0.0, 0.0, 0.0])
-    return int(kernel._stiff_substeps(np.asarray(y, float), row, excitation, DT, BASE_SUBSTEPS, STIFFNESS_LIMIT))
+    return int(kernel.stiff_substeps(np.asarray(y, float), row, excitation, DT, BASE_SUBSTEPS, STIFFNESS_LIMIT))
 
 
 def test_the_stiffness_rule_adds_substeps_only_where_the_wall_is_stiff():
     inflated = [0.0, 0.0, CONSISTENT.inflated_minor_axis, 0.0]
-    assert _stiff_substeps(CONSISTENT, inflated, 0.0) == 13  # the back-pressure on an inflated body
-    assert _stiff_substeps(CONSISTENT, [0.0, 1.0, CONSISTENT.b0, 0.0], PSI) == BASE_SUBSTEPS
+    assert stiff_substeps(CONSISTENT, inflated, 0.0) == 13  # the back-pressure on an inflated body
+    assert stiff_substeps(CONSISTENT, [0.0, 1.0, CONSISTENT.b0, 0.0], PSI) == BASE_SUBSTEPS
     # the printed model's wall (friction only) never needs more, even at the edge of the valid range
     printed = SwimmerParams()
     edge = [0.0, printed.max_speed, 0.999 * printed.max_minor_axis, -printed.max_deformation_rate]
-    assert _stiff_substeps(printed, edge, -printed.psi_max) == BASE_SUBSTEPS
+    assert stiff_substeps(printed, edge, -printed.psi_max) == BASE_SUBSTEPS
     # and 8 fixed sub-steps miss 1e-6 of solve_ivp at the inflated start, which is why the rule exists
     ref, _ = reference_solve(CONSISTENT, np.array(inflated), (0.0, DT))
     fixed = kernel_run(CONSISTENT, inflated, DT, BASE_SUBSTEPS)[0]

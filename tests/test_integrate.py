@@ -208,7 +208,7 @@ def test_the_parallel_kernel_equals_each_swimmer_alone_bit_for_bit(model):
     state[on_hull, kernel.B], state[on_hull, kernel.BDOT] = P.b0, 0.0
     excitation = np.column_stack([rng.uniform(-1, 1, n) * PSI, np.zeros((n, 3))])
     row = kernel.params_row(params)
-    counts = {int(kernel._stiff_substeps(state[i], row, excitation[i], DT, 8, 0.5)) for i in range(n)}
+    counts = {int(kernel.stiff_substeps(state[i], row, excitation[i], DT, 8, 0.5)) for i in range(n)}
     assert counts == {8} if model == "printed" else len(counts) > 2
     together, together_hull = state.copy(), on_hull.copy()
     outputs = _advance_all(params, together, together_hull, excitation, kernel.LEVEL_AUDIT)

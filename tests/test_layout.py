@@ -116,3 +116,28 @@ def test_the_generated_sections_are_current():
         found |= sections_in(text)
     assert found == set(SECTIONS)
     assert len((ROOT / "README.md").read_text().splitlines()) <= 250, "the README is the front door: 250 lines at most"
+
+
+KERNEL_OWNERS = {"swimmer_env/batch.py", "swimmer_env/integrate.py"}
+# a kernel column (state X, U, B, BDOT; parameter, mean, excitation, lane rows), a status code, or a
+# private kernel or batch function, named through the kernel module or imported from it
+KERNEL_INTERNAL = re.compile(
+    r"\b(?:kernel|integrate)\.(?:X|U|B|BDOT|[PMEFL]_[A-Z_]+|STATUS_[A-Z_]+|_[a-z]\w*)\b"
+    r"|from\s+(?:swimmer_env)?\.?integrate\s+import[^\n]*\b(?:X|U|B|BDOT|[PMEFL]_[A-Z_]+|STATUS_[A-Z_]+)\b"
+    r"|\bbatch\._advance\b"
+)
+
+
+def test_no_kernel_column_is_named_outside_the_batch_and_the_kernel():
+    """Planners, analyses and benchmarks read swimmers through SwimmerBatch's named methods (x, u, b, bdot,
+    valid, snapshot, copy_swimmers, ...), never through the kernel's column indices or private functions.
+    The kernel's own tests (tests/) inspect its layout and are the exception."""
+    files = [*ROOT.glob("*.py"), *(p for d in (*PACKAGES, "benchmarks") for p in (ROOT / d).rglob("*.py"))]
+    leaks = [
+        f"{path.relative_to(ROOT)}:{text[: m.start()].count(chr(10)) + 1}: {m.group(0)}"
+        for path in files
+        if path.relative_to(ROOT).as_posix() not in KERNEL_OWNERS
+        for text in [path.read_text()]
+        for m in KERNEL_INTERNAL.finditer(text)
+    ]
+    assert not leaks, "kernel internals named outside swimmer_env/batch.py and integrate.py:\n" + "\n".join(leaks)

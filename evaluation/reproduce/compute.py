@@ -15,7 +15,7 @@ import numpy as np
 from agents.baselines import CosinePolicy, ZeroPolicy
 from evaluation.reproduce.page import markdown, plot_escape, plot_pulsed
 from evaluation.reproduce.records import paper_claims
-from swimmer_env import integrate as kernel
+from swimmer_env.batch import STATE_FIELDS
 from swimmer_env.metrics import steady_metrics
 from swimmer_env.models import ENERGY_TERMS, PRINTED, models
 from swimmer_env.params import SwimmerParams
@@ -32,8 +32,10 @@ PULSED_PERIODS = 40  # natural periods simulated; the mean is over whole excitat
 SAMPLES_PER_CYCLE = 64
 
 
-def _inflated_state(params: SwimmerParams) -> np.ndarray:
-    return np.array([[0.0, 0.0, params.inflated_minor_axis, 0.0]])
+def _start_state(params: SwimmerParams, start: str = "inflated") -> np.ndarray:
+    """(1, 4) the exact start (STATE_FIELDS): at rest, at b0 or inflated."""
+    b = params.inflated_minor_axis if start == "inflated" else params.b0
+    return np.array([[{"b": b}.get(name, 0.0) for name in STATE_FIELDS]])
 
 
 def _escape_duration(params: SwimmerParams) -> float:
@@ -50,7 +52,7 @@ def _escape_run(params: SwimmerParams) -> Run:
         steps,
         control_interval=ESCAPE_SAMPLE,
         substeps=2,
-        initial_state=_inflated_state(params),
+        initial_state=_start_state(params),
         record="all",
     )
 
@@ -83,7 +85,7 @@ def escape(params: SwimmerParams) -> tuple[dict[str, Any], Run]:
         "first_hull_contact": float(t[contacts[0] + 1]) if contacts.size else None,
         "left_valid_range_at": float(run.stopped_at[0]) if left else None,
         "left_valid_range_at_s": params.time_to_seconds(float(run.stopped_at[0])) if left else None,
-        "termination_reason": kernel.STATUS_NAMES[int(run.status[0])] if left else None,
+        "termination_reason": run.termination_reason(0) if left else None,
         "min_b": float(b[:n_valid].min()),
         "peak_kinetic_energy_fraction": _peak_kinetic_fraction(params, u[:n_valid], b[:n_valid]),
         "natural_frequency_rad_s": params.natural_frequency_rad_s,
@@ -112,9 +114,7 @@ def pulsed_run(params: SwimmerParams, ratio: float, periods: int, start: str) ->
     natural periods, 64 samples a cycle; the steady window is whole cycles of the second half."""
     cycle = 2 * math.pi / (ratio * params.natural_frequency)
     n_cycles = math.ceil(periods * ratio)
-    initial = _inflated_state(params)
-    if start == "rest":
-        initial[:, kernel.B] = params.b0
+    initial = _start_state(params, start)
     return run_gait(
         CosinePolicy(ratio, continuous=True),
         params,
@@ -140,7 +140,7 @@ def _pulsed_row(params: SwimmerParams, ratio: float, run: Run) -> dict[str, Any]
         "frequency_ratio": float(ratio),
         "valid": valid,
         "steady": bool(m["steady"]),
-        "termination_reason": None if valid else kernel.STATUS_NAMES[int(run.status[0])],
+        "termination_reason": None if valid else run.termination_reason(0),
         "left_valid_range_at_s": None if valid else params.time_to_seconds(float(run.stopped_at[0])),
         "steady_cycles": int(m["steady_periods"]),
         "mean_speed": clean(m["mean_speed"]),
