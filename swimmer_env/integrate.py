@@ -45,6 +45,8 @@ Arrays (N = number of swimmers):
 from __future__ import annotations
 
 import types
+from collections import namedtuple
+from collections.abc import Callable
 
 import numba
 import numpy as np
@@ -67,24 +69,54 @@ from .quantities import INFO_LEVELS, KERNEL_MEANS, MEAN_COLUMN
 
 # state columns
 X, U, B, BDOT = 0, 1, 2, 3
-# params columns
-(
-    P_B0,
-    P_INVERSE_EXIT_AREA,
-    P_DRAG_COEFFICIENT,
-    P_FRICTION_FACTOR,
-    P_STIFFNESS,
-    P_DEFORMATION_INERTIA,
-    P_HULL,
-    P_MIN_MINOR_AXIS,
-    P_MAX_MINOR_AXIS,
-    P_MAX_DEFORMATION_RATE,
-    P_MAX_SPEED,
-    P_JET_BACK_PRESSURE,  # 1: the jet's pressure pushes the wall outward while deflating
-    P_ADDED_MASS_SUCTION,  # 1: (1/2) dm_a/db u^2 on the wall
-    P_REFILL_MOMENTUM,  # kappa: the fraction of refill water brought to the body's speed
-) = range(14)
-N_PARAMS = 14
+# params columns: one per entry of the kernel's parameter table, packed by name from a SwimmerParams
+KERNEL_PARAMETERS: tuple[tuple[str, Callable[[SwimmerParams], float]], ...] = (
+    ("b0", lambda p: p.b0),
+    ("inverse_exit_area", lambda p: 1.0 / p.exit_area),
+    ("drag_coefficient", lambda p: p.drag_coefficient),
+    ("friction_factor", lambda p: p.friction_factor),
+    ("stiffness", lambda p: p.stiffness),
+    ("deformation_inertia", lambda p: p.deformation_inertia),
+    ("hull", lambda p: float(p.hull)),
+    ("min_minor_axis", lambda p: p.min_minor_axis),
+    ("max_minor_axis", lambda p: p.max_minor_axis),
+    ("max_deformation_rate", lambda p: p.max_deformation_rate),
+    ("max_speed", lambda p: p.max_speed),
+    ("jet_back_pressure", lambda p: float(p.jet_back_pressure)),  # 1: the jet's pressure pushes the wall out
+    ("added_mass_suction", lambda p: float(p.added_mass_suction)),  # 1: (1/2) dm_a/db u^2 on the wall
+    ("refill_momentum", lambda p: p.refill_momentum),  # kappa: the fraction of refill water brought to speed
+)
+PARAM_COLUMN = {name: column for column, (name, _) in enumerate(KERNEL_PARAMETERS)}
+N_PARAMS = len(KERNEL_PARAMETERS)
+P_B0 = PARAM_COLUMN["b0"]
+P_INVERSE_EXIT_AREA = PARAM_COLUMN["inverse_exit_area"]
+P_DRAG_COEFFICIENT = PARAM_COLUMN["drag_coefficient"]
+P_FRICTION_FACTOR = PARAM_COLUMN["friction_factor"]
+P_STIFFNESS = PARAM_COLUMN["stiffness"]
+P_DEFORMATION_INERTIA = PARAM_COLUMN["deformation_inertia"]
+P_HULL = PARAM_COLUMN["hull"]
+P_MIN_MINOR_AXIS = PARAM_COLUMN["min_minor_axis"]
+P_MAX_MINOR_AXIS = PARAM_COLUMN["max_minor_axis"]
+P_MAX_DEFORMATION_RATE = PARAM_COLUMN["max_deformation_rate"]
+P_MAX_SPEED = PARAM_COLUMN["max_speed"]
+P_JET_BACK_PRESSURE = PARAM_COLUMN["jet_back_pressure"]
+P_ADDED_MASS_SUCTION = PARAM_COLUMN["added_mass_suction"]
+P_REFILL_MOMENTUM = PARAM_COLUMN["refill_momentum"]
+# the parameters the right-hand side reads, by name (a named tuple compiles to the same scalars as a tuple)
+RhsParameters = namedtuple(
+    "RhsParameters",
+    (
+        "b0",
+        "inverse_exit_area",
+        "drag_coefficient",
+        "friction_factor",
+        "stiffness",
+        "deformation_inertia",
+        "added_mass_suction",
+        "jet_back_pressure",
+        "refill_momentum",
+    ),
+)
 # excitation columns
 E_OFFSET, E_AMPLITUDE, E_FREQUENCY, E_PHASE = range(4)
 # means columns come from the table of step quantities: the mean speed (from x), the time integrals the
@@ -158,23 +190,8 @@ MAX_EVENTS_PER_SUBSTEP = 8
 
 
 def params_row(params: SwimmerParams) -> np.ndarray:
-    """The P_* column vector of one parameter set."""
-    row = np.empty(N_PARAMS)
-    row[P_B0] = params.b0
-    row[P_INVERSE_EXIT_AREA] = 1.0 / params.exit_area
-    row[P_DRAG_COEFFICIENT] = params.drag_coefficient
-    row[P_FRICTION_FACTOR] = params.friction_factor
-    row[P_STIFFNESS] = params.stiffness
-    row[P_DEFORMATION_INERTIA] = params.deformation_inertia
-    row[P_HULL] = 1.0 if params.hull else 0.0
-    row[P_MIN_MINOR_AXIS] = params.min_minor_axis
-    row[P_MAX_MINOR_AXIS] = params.max_minor_axis
-    row[P_MAX_DEFORMATION_RATE] = params.max_deformation_rate
-    row[P_MAX_SPEED] = params.max_speed
-    row[P_JET_BACK_PRESSURE] = 1.0 if params.jet_back_pressure else 0.0
-    row[P_ADDED_MASS_SUCTION] = 1.0 if params.added_mass_suction else 0.0
-    row[P_REFILL_MOMENTUM] = params.refill_momentum
-    return row
+    """The P_* column vector of one parameter set (KERNEL_PARAMETERS, in its order)."""
+    return np.array([read(params) for _, read in KERNEL_PARAMETERS], dtype=float)
 
 
 @njit(cache=True, error_model="numpy", forceinline=True, _nrt=False)
@@ -214,9 +231,15 @@ def _rhs_values(u, b, bdot, psi, direction, on_hull, q):
     """dy/dt on one smooth piece (fixed direction and contact state) as a tuple of scalars: the state's
     derivatives, then the integrands (all of them; a level stores its first N_Y). Scalars in and out, so
     that the scalar path and the lane path (:func:`_rk4_lanes`) run the same arithmetic.
-    q: the parameters it reads, (b0, 1 / a_e, C_D, C_F, k_s, m_b, suction, back-pressure, kappa)."""
-    b0, inverse_exit_area, drag_coefficient, friction_factor, stiffness, deformation_inertia = q[:6]
-    suction, back_pressure, kappa = q[6], q[7], q[8]
+    q: the parameters it reads (RhsParameters)."""
+    b0, inverse_exit_area, drag_coefficient, friction_factor = (
+        q.b0,
+        q.inverse_exit_area,
+        q.drag_coefficient,
+        q.friction_factor,
+    )
+    stiffness, deformation_inertia, kappa = q.stiffness, q.deformation_inertia, q.refill_momentum
+    suction, back_pressure = q.added_mass_suction, q.jet_back_pressure
     mdot = volume_rate(b, bdot)
     jet = jet_thrust(b, bdot, inverse_exit_area, direction < 0.0)
     f_added_mass = added_mass_force(b, bdot, u)
@@ -249,16 +272,16 @@ def _rhs_values(u, b, bdot, psi, direction, on_hull, q):
 @njit(cache=True, error_model="numpy", forceinline=True, _nrt=False)
 def _rhs_parameters(p, lane, stride):
     """The parameters the right-hand side reads, from a row (lane 0, stride 1) or from the lane arrays."""
-    return (
-        p[P_B0 * stride + lane],
-        p[P_INVERSE_EXIT_AREA * stride + lane],
-        p[P_DRAG_COEFFICIENT * stride + lane],
-        p[P_FRICTION_FACTOR * stride + lane],
-        p[P_STIFFNESS * stride + lane],
-        p[P_DEFORMATION_INERTIA * stride + lane],
-        p[P_ADDED_MASS_SUCTION * stride + lane],
-        p[P_JET_BACK_PRESSURE * stride + lane],
-        p[P_REFILL_MOMENTUM * stride + lane],
+    return RhsParameters(
+        b0=p[P_B0 * stride + lane],
+        inverse_exit_area=p[P_INVERSE_EXIT_AREA * stride + lane],
+        drag_coefficient=p[P_DRAG_COEFFICIENT * stride + lane],
+        friction_factor=p[P_FRICTION_FACTOR * stride + lane],
+        stiffness=p[P_STIFFNESS * stride + lane],
+        deformation_inertia=p[P_DEFORMATION_INERTIA * stride + lane],
+        added_mass_suction=p[P_ADDED_MASS_SUCTION * stride + lane],
+        jet_back_pressure=p[P_JET_BACK_PRESSURE * stride + lane],
+        refill_momentum=p[P_REFILL_MOMENTUM * stride + lane],
     )
 
 
@@ -930,25 +953,35 @@ _advance_parallel = njit(cache=True, parallel=True, error_model="numpy", _nrt=Fa
     _named_copy(_advance_impl, "_advance_parallel")
 )
 
-# the functions whose machine code depends on the level (they size, fill or read the integrals)
-_LEVEL_DEPENDENT = (
-    "_rhs",
-    "_land",
-    "_rk4",
-    "_event_slope",
-    "_locate",
-    "_settle_on_hull",
-    "_take_event",
-    "_substep",
-    "_rk4_lanes",
-    "_lane_offsets",
-    "_classify_lanes",
-    "_finish_substeps",
-    "_advance_lanes",
-    "_load_lanes",
-    "_store_lanes",
-    "_advance_chunk",
-)
+LEVEL_CONSTANTS = ("N_Y", "FORCES", "AUDIT")  # the globals a level changes
+
+
+def _global_names(code: types.CodeType) -> set[str]:
+    """The global names a function's code reads (its nested code objects' too)."""
+    names = set(code.co_names)
+    for constant in code.co_consts:
+        if isinstance(constant, types.CodeType):
+            names |= _global_names(constant)
+    return names
+
+
+def level_dependent_functions() -> tuple[str, ...]:
+    """The compiled functions of this module whose machine code depends on the level: those that read a
+    LEVEL_CONSTANTS global, and those that call one of them (a fixed point over the call graph the code's
+    global names give), so that none is kept by hand (a test walks each level's calls to check it)."""
+    compiled = {
+        name: _global_names(value.py_func.__code__)
+        for name, value in globals().items()
+        if isinstance(value, numba.core.registry.CPUDispatcher) and value.py_func.__module__ == __name__
+    }
+    dependent = {name for name, reads in compiled.items() if reads & set(LEVEL_CONSTANTS)}
+    while True:
+        callers = {name for name, reads in compiled.items() if reads & dependent} - dependent
+        if not callers:  # the parallel kernel is compiled per level on its own (level_kernels)
+            return tuple(sorted(dependent - {"_advance_parallel"}))
+        dependent |= callers
+
+
 _KERNELS: dict[int, tuple] = {}
 PARALLEL_THRESHOLD = 256
 
@@ -969,7 +1002,7 @@ def level_kernels(level: int) -> tuple:
         namespace = dict(globals())
         namespace.update(N_Y=4 + LEVEL_INTEGRALS[level], FORCES=level >= LEVEL_FORCES, AUDIT=level >= LEVEL_AUDIT)
         suffix = INFO_LEVELS[level]
-        for name in _LEVEL_DEPENDENT:
+        for name in level_dependent_functions():
             dispatcher = globals()[name]
             options = {k: v for k, v in dispatcher.targetoptions.items() if k in ("error_model", "forceinline", "_nrt")}
             copy = _named_copy(dispatcher.py_func, f"{name}_{suffix}", namespace)

@@ -2,6 +2,7 @@
 
 import math
 
+import numba
 import numpy as np
 import pytest
 
@@ -238,3 +239,41 @@ def test_the_kernels_cosine_is_libms_to_a_unit_in_the_last_place():
     worst = max(abs(cosine(x) - math.cos(x)) for x in arguments)
     assert worst <= 2.3e-16, worst
     assert cosine(0.0) == 1.0
+
+
+@pytest.mark.parametrize("level", range(len(kernel.LEVEL_INTEGRALS)))
+def test_every_function_a_level_compiles_sees_that_levels_constants(level):
+    """Walk the calls from a level's chunk function through the globals each compiled function is bound to:
+    every one that reads a level constant (N_Y, FORCES, AUDIT) reads that level's value, so no function
+    whose code depends on the level was left out of its per-level copies."""
+    expected = {
+        "N_Y": 4 + kernel.LEVEL_INTEGRALS[level],
+        "FORCES": level >= kernel.LEVEL_FORCES,
+        "AUDIT": level >= kernel.LEVEL_AUDIT,
+    }
+    chunk, parallel = kernel.level_kernels(level)
+    seen, stack, checked = set(), [chunk.py_func, parallel.py_func], 0
+    while stack:
+        function = stack.pop()
+        if function in seen:
+            continue
+        seen.add(function)
+        names, namespace = kernel._global_names(function.__code__), function.__globals__
+        for name in names & set(expected):
+            assert namespace[name] == expected[name], f"{function.__name__} reads {name} = {namespace[name]}"
+            checked += 1
+        stack += [
+            namespace[n].py_func for n in names if isinstance(namespace.get(n), numba.core.registry.CPUDispatcher)
+        ]
+    assert checked >= 10  # the walk reached the functions that read them
+
+
+def test_the_parameter_rows_are_packed_by_name():
+    """Each P_* column holds its named entry of the kernel's parameter table, and the right-hand side's
+    parameters are columns of it."""
+    params = SwimmerParams(model="consistent", exit_area=0.04)
+    row = kernel.params_row(params)
+    assert row.shape == (kernel.N_PARAMS,) == (len(kernel.PARAM_COLUMN),)
+    assert row[kernel.P_INVERSE_EXIT_AREA] == 1.0 / params.exit_area and row[kernel.P_B0] == params.b0
+    assert row[kernel.P_JET_BACK_PRESSURE] == 1.0 and row[kernel.P_REFILL_MOMENTUM] == params.refill_momentum
+    assert set(kernel.RhsParameters._fields) <= set(kernel.PARAM_COLUMN)
