@@ -62,6 +62,11 @@ class StepQuantities:
     def valid(self) -> np.ndarray:
         return is_valid(self.status)
 
+    def termination_reason(self, i: int) -> str | None:
+        """Swimmer i's ``termination_reason``, or None while it is valid (Python scalars: the single env's path)."""
+        status = int(self.status[i])
+        return None if status == kernel.STATUS_VALID else kernel.STATUS_NAMES[status]
+
     def __getattr__(self, name: str) -> np.ndarray:
         try:
             return self.means[:, MEAN_COLUMN[name]]
@@ -140,8 +145,10 @@ class SwimmerBatch:
         self.psi_max = np.array([p.psi_max for p in self.params])
         self.b0 = self.params_table[:, kernel.P_B0].copy()
         self.hull = self.params_table[:, kernel.P_HULL] != 0.0
-        self.state = np.zeros((n, 4))
+        self.state = np.zeros((n, 4))  # STATE_FIELDS; changed in place only, so the views below stay its columns
         self.state[:, kernel.B] = self.b0
+        # the swimmers by name, (N,) views of the state: position, speed, minor axis, deformation rate
+        self.x, self.u, self.b, self.bdot = (self.state[:, _STATE_COLUMN[name]] for name in STATE_FIELDS)
         self.on_hull = np.zeros(n, dtype=bool)
         self.time = np.zeros(n)
         self.status = np.zeros(n, dtype=np.int64)
@@ -222,6 +229,11 @@ class SwimmerBatch:
         self.excitation[:, kernel.E_OFFSET] = psi
         return self.advance(skip)
 
+    def step_single(self, psi: float) -> StepQuantities:
+        """N = 1: hold psi (psi units) over one control step (the single env's lean path)."""
+        self.excitation[0, kernel.E_OFFSET] = psi
+        return self.advance(None)
+
     def step_excitation(self, excitation: np.ndarray, skip: np.ndarray | None = None) -> StepQuantities:
         """One control step under psi(t) = offset + amplitude cos(frequency t + phase), the (N, 4)
         ``excitation`` rows in psi units, evaluated continuously by the kernel (no hold)."""
@@ -257,26 +269,6 @@ class SwimmerBatch:
         return self.state[:, kernel.U : kernel.BDOT + 1].astype(np.float32)
 
     # --- the swimmers by name -----------------------------------------------------------------
-    @property
-    def x(self) -> np.ndarray:
-        """(N,) position (a view: it changes with the next step)."""
-        return self.state[:, kernel.X]
-
-    @property
-    def u(self) -> np.ndarray:
-        """(N,) speed (a view)."""
-        return self.state[:, kernel.U]
-
-    @property
-    def b(self) -> np.ndarray:
-        """(N,) minor axis (a view)."""
-        return self.state[:, kernel.B]
-
-    @property
-    def bdot(self) -> np.ndarray:
-        """(N,) deformation rate (a view)."""
-        return self.state[:, kernel.BDOT]
-
     @property
     def valid(self) -> np.ndarray:
         """(N,) bool: the swimmers still inside their range of validity."""

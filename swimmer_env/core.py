@@ -16,7 +16,6 @@ from .batch import (
     START_STATES,
     StepQuantities,
     SwimmerBatch,
-    is_valid,
     observation_bounds,
     params_table,
     status_name,
@@ -471,7 +470,7 @@ class SwimmerCore:
         batch = self.batch
         self.task.steps[0] += 1
         psi = action * float(batch.psi_max[0])
-        quantities = batch.step_psi(psi)
+        quantities = batch.step_single(psi)
         row = quantities.means[0].tolist()
         forward, positive = row[M_SPEED], row[M_POWER_IN_POSITIVE]
         energy = self.energy_cost_weight * positive
@@ -487,11 +486,10 @@ class SwimmerCore:
         info: dict[str, Any] = {name: row[column] for name, column in self.info_layout.means}
         for name in self.info_layout.other_names:
             info[name] = scalars[name]
-        status = int(quantities.status[0])
-        terminated = not is_valid(status)
-        if terminated:
-            info["termination_reason"] = status_name(status)
-        return reward, terminated, info
+        reason = quantities.termination_reason(0)
+        if reason is not None:
+            info["termination_reason"] = reason
+        return reward, reason is not None, info
 
     def observation(self, i: int) -> np.ndarray:
         """Swimmer i's observation (float32 [u, b, bdot], then its observed design, then the task's)."""

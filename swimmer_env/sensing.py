@@ -1,18 +1,19 @@
-"""What a vehicle senses and how late it acts: one implementation, batched over N swimmers, used by the
-Gymnasium wrappers (``swimmer_env.wrappers``, N = 1), the SB3 VecEnv (``SwimmerVecEnv(sensing=...)``, a
-config's ``wrappers:`` list) and the batched runner (``SensedGait``).
+"""What a vehicle senses and how late it acts: stages with one interface (:class:`SensingStage`), batched over
+N swimmers and composed by :class:`Sensing`, which the Gymnasium wrappers (``swimmer_env.wrappers``, N = 1,
+one wrapper generated per stage), the SB3 VecEnv (``SwimmerVecEnv(sensing=...)``, a config's ``wrappers:``
+list) and the batched runner (:class:`SensedGait`) all use.
 
 * ``ObservationNoise``: Gaussian noise on u, b, bdot, ``std`` absolute or relative (the default) to each
   component's ``typical_range``; drawn from each swimmer's own generator (the env's ``np_random``), or,
   with one generator for the batch, component by component over the swimmers.
 * ``ActionDelay``: ``steps`` control steps of latency (zero-order hold); psi = 0 before the first command.
 * ``PartialObservation``: keep only ``observed`` of u, b, bdot (the observed design columns are kept).
-* ``SizeSensor`` (the batched runner only): b alone; bdot is its backward difference over the last control
-  step (0 at the first) and u is unknown, replaced by ``unknown_speed`` (a trained run's normalisation
-  mean, so that its normalised input carries no information).
+* ``SizeSensor``: b alone; bdot is its backward difference over the last control step (0 at an episode's
+  first) and u is unknown, replaced by ``unknown_speed`` (for a trained run, its normalisation mean, so that
+  its normalised input carries no information).
 
-``SENSORS`` is the registry: a config's ``wrappers:`` names index it and the Gymnasium wrappers of the same
-names are built on its stages.
+``SENSORS`` is the registry, filled by defining a stage: a config's ``wrappers:`` names index it and the
+Gymnasium wrappers of the same names are generated from it, so a new stage is one class.
 """
 
 from __future__ import annotations
@@ -45,7 +46,51 @@ def standard_normal(rngs: np.random.Generator | Sequence[np.random.Generator], n
     return np.stack([rng.standard_normal(3) for rng in rngs]) if n else np.zeros((0, 3))
 
 
-class ObservationNoise:
+@dataclass(frozen=True)
+class SensingContext:
+    """What a stage may read besides the observations: the rows' swimmers (``indices`` of the batch), their
+    vehicles, their random generators (one per swimmer, or one for all), their clocks, and the bounds of the
+    observations as they reach the stage (noise is clipped to them)."""
+
+    indices: np.ndarray
+    params: Sequence[SwimmerParams]
+    rngs: Any
+    time: np.ndarray
+    low: np.ndarray
+    high: np.ndarray
+
+
+SENSORS: dict[str, type[SensingStage]] = {}
+
+
+class SensingStage:
+    """One stage of sensing or actuation over N swimmers. Each method passes its input through unchanged
+    unless the stage overrides it; defining a subclass registers it in SENSORS under its class name."""
+
+    def __init_subclass__(cls, **kwargs: Any) -> None:
+        super().__init_subclass__(**kwargs)
+        SENSORS[cls.__name__] = cls
+
+    def columns(self, size: int) -> np.ndarray:
+        """Which of the ``size`` observation columns that reach the stage it passes on, in order."""
+        return np.arange(size)
+
+    def observe(self, observations: np.ndarray, context: SensingContext) -> np.ndarray:
+        """(rows, size) float64 observations -> (rows, len(columns(size))) float64."""
+        return observations
+
+    def act(self, actions: np.ndarray) -> np.ndarray:
+        """(N, ...) the commands given -> the commands applied."""
+        return actions
+
+    def start(self, like: np.ndarray) -> None:
+        """A new run of N = len(like) swimmers; ``like``: zero commands of their shape and dtype."""
+
+    def reset(self, indices: np.ndarray) -> None:
+        """Those swimmers start a new episode."""
+
+
+class ObservationNoise(SensingStage):
     """Additive Gaussian noise on u, b, bdot: ``std`` (one number or one per component) is a fraction of
     each component's typical range (``relative=True``, the default: 0.02 is 2 %), or absolute."""
 
@@ -69,14 +114,14 @@ class ObservationNoise:
         """``values`` (N, 3) of u, b, bdot plus noise (float64)."""
         return np.asarray(values, np.float64) + self.scale(params) * standard_normal(rngs, len(values))
 
-    def observe(self, observations: np.ndarray, params, rngs, low: np.ndarray, high: np.ndarray) -> np.ndarray:
-        """(N, k) observations with noise on u, b, bdot, clipped to [low, high] (float32)."""
-        noisy = observations.astype(np.float64)
-        noisy[:, :3] = self.apply(noisy[:, :3], params, rngs)
-        return np.clip(noisy, low, high).astype(np.float32)
+    def observe(self, observations: np.ndarray, context: SensingContext) -> np.ndarray:
+        """Noise on u, b, bdot, clipped to the context's bounds."""
+        noisy = observations.copy()
+        noisy[:, :3] = self.apply(noisy[:, :3], context.params, context.rngs)
+        return np.clip(noisy, context.low, context.high)
 
 
-class ActionDelay:
+class ActionDelay(SensingStage):
     """``steps`` control steps of latency: the command pushed at step k comes out at step k + steps."""
 
     def __init__(self, steps: int = 1) -> None:
@@ -94,7 +139,7 @@ class ActionDelay:
         for pending in self._pending:
             pending[indices] = 0
 
-    def push(self, commands: np.ndarray) -> np.ndarray:
+    def act(self, commands: np.ndarray) -> np.ndarray:
         if self.steps == 0:
             return commands
         if not self._pending:
@@ -103,7 +148,7 @@ class ActionDelay:
         return self._pending.pop(0)
 
 
-class PartialObservation:
+class PartialObservation(SensingStage):
     """Observe only ``observed`` of (u, b, bdot) (default: b and bdot, no speed sensor); the design columns
     that ``observe_design`` appends are kept."""
 
@@ -117,28 +162,57 @@ class PartialObservation:
         """The observation columns kept: the observed of u, b, bdot in that order, then every design column."""
         return np.array([i for i, n in enumerate(COMPONENTS) if n in self.observed] + list(range(3, size)))
 
-    def apply(self, observations: np.ndarray) -> np.ndarray:
+    def observe(self, observations: np.ndarray, context: SensingContext) -> np.ndarray:
         return observations[:, self.columns(observations.shape[1])]
 
 
-SENSORS: dict[str, type] = {cls.__name__: cls for cls in (ObservationNoise, ActionDelay, PartialObservation)}
+class SizeSensor(SensingStage):
+    """b alone: bdot is b's backward difference over the last control step (0 at an episode's first step)
+    and u, unknown, reads ``unknown_speed``."""
+
+    def __init__(self, unknown_speed: float = 0.0) -> None:
+        if not (isinstance(unknown_speed, (int, float)) and np.isfinite(unknown_speed)):
+            raise ValueError(f"SizeSensor unknown_speed must be a finite number, got {unknown_speed!r}")
+        self.unknown_speed = float(unknown_speed)
+        self._time, self._b = np.zeros(0), np.zeros(0)
+
+    def start(self, like: np.ndarray) -> None:
+        self._time, self._b = np.full(len(like), np.nan), np.zeros(len(like))
+
+    def reset(self, indices: np.ndarray) -> None:
+        self._time[indices] = np.nan  # no step to difference over: bdot reads 0
+
+    def observe(self, observations: np.ndarray, context: SensingContext) -> np.ndarray:
+        rows, b = context.indices, observations[:, 1].copy()
+        step = context.time - self._time[rows]
+        bdot = np.where(step > 0, (b - self._b[rows]) / np.where(step > 0, step, 1.0), 0.0)
+        self._time[rows], self._b[rows] = context.time, b
+        sensed = observations.copy()
+        sensed[:, 0], sensed[:, 2] = self.unknown_speed, bdot
+        return sensed
 
 
-def build_sensors(items: Sequence[str | dict[str, dict]]) -> list[Any]:
-    """The stages of a config's ``wrappers:`` list (names or {name: keywords}), in order."""
+def build_sensors(items: Sequence[str | dict[str, dict] | SensingStage]) -> list[SensingStage]:
+    """The stages of a config's ``wrappers:`` list (names or {name: keywords}, or stages), in order."""
     stages = []
     for item in items:
+        if isinstance(item, SensingStage):
+            stages.append(item)
+            continue
         name, kwargs = (item, {}) if isinstance(item, str) else next(iter(item.items()))
         stages.append(SENSORS[name](**kwargs))
     return stages
 
 
 class Sensing:
-    """A chain of stages over N swimmers, applied as nested wrappers would be: observation stages in list
-    order (innermost first), action delays on the way in."""
+    """A chain of stages over N swimmers, applied as nested wrappers would be: observations through the
+    stages in list order (innermost first), commands through them in the same order."""
 
-    def __init__(self, items: Sequence[str | dict[str, dict]] = ()) -> None:
+    def __init__(self, items: Sequence[str | dict[str, dict] | SensingStage] = (), dtype: type = np.float32) -> None:
+        """``dtype``: what each stage's output is rounded to before the next stage reads it (float32, the
+        observation's dtype, as a chain of wrappers hands it on; float64 for the batched runner)."""
         self.stages = build_sensors(items)
+        self.dtype = dtype
 
     def __bool__(self) -> bool:
         return bool(self.stages)
@@ -147,19 +221,17 @@ class Sensing:
         """Which raw observation columns the chain's output holds, in order."""
         columns = np.arange(size)
         for stage in self.stages:
-            if isinstance(stage, PartialObservation):
-                columns = columns[stage.columns(len(columns))]
+            columns = columns[stage.columns(len(columns))]
         return columns
 
-    def observe(self, observations: np.ndarray, params: Sequence[SwimmerParams], rngs, low, high) -> np.ndarray:
-        """The sensed observations of N swimmers (noise clipped to the raw box [low, high])."""
-        out = np.asarray(observations)
+    def observe(self, observations: np.ndarray, context: SensingContext) -> np.ndarray:
+        """The sensed observations (float64) of the context's swimmers, each stage given the bounds of
+        what reaches it."""
+        out = np.asarray(observations, dtype=np.float64)
         for stage in self.stages:
-            if isinstance(stage, ObservationNoise):
-                out = stage.observe(out, params, rngs, low, high)
-            elif isinstance(stage, PartialObservation):
-                columns = stage.columns(out.shape[1])
-                out, low, high = out[:, columns], low[columns], high[columns]
+            columns = stage.columns(out.shape[1])
+            out = stage.observe(out, context).astype(self.dtype).astype(np.float64)
+            context = replace(context, low=context.low[columns], high=context.high[columns])
         return out
 
     def select(self, observations: np.ndarray) -> np.ndarray:
@@ -168,26 +240,23 @@ class Sensing:
 
     def act(self, actions: np.ndarray) -> np.ndarray:
         for stage in self.stages:
-            if isinstance(stage, ActionDelay):
-                actions = stage.push(actions)
+            actions = stage.act(actions)
         return actions
 
     def start(self, like: np.ndarray) -> None:
         for stage in self.stages:
-            if isinstance(stage, ActionDelay):
-                stage.start(like)
+            stage.start(like)
 
     def reset(self, indices: np.ndarray) -> None:
         for stage in self.stages:
-            if isinstance(stage, ActionDelay):
-                stage.reset(indices)
+            stage.reset(indices)
 
 
 @dataclass
 class SensedGait:
-    """``gait`` of the batched runner driven through imperfect sensing: relative sensor ``noise`` (one
-    generator for the batch, ``seed``), ``delay`` control steps of latency, and only the ``observed``
-    components measured (all, or ``("b",)``: the size sensor)."""
+    """``gait`` of the batched runner driven through imperfect sensing, as a chain of the same stages:
+    relative sensor ``noise`` (one generator for the batch, ``seed``), only the ``observed`` components
+    measured (all, or ``("b",)``: the :class:`SizeSensor`), and ``delay`` control steps of latency."""
 
     gait: Any
     noise: float = 0.0
@@ -204,26 +273,26 @@ class SensedGait:
         if self.observed not in (COMPONENTS, ("b",)):
             raise ValueError(f"observed must be {COMPONENTS} or ('b',), got {self.observed!r}")
         self.continuous = False
-        self._noise = ObservationNoise(self.noise)
-        self._delay = ActionDelay(self.delay)
+        stages: list[SensingStage] = [ObservationNoise(self.noise)] if self.noise > 0 else []
+        if self.observed == ("b",):
+            stages.append(SizeSensor(self.unknown_speed))
+        self.sensing = Sensing([*stages, ActionDelay(self.delay)], dtype=np.float64)
         self._rng = np.random.default_rng(self.seed)
-        self._previous: tuple[np.ndarray, np.ndarray] | None = None
+        self._started = False
 
     def _measure(self, swimmers) -> Any:
-        values = np.stack([swimmers.observations[:, 0].astype(np.float64), swimmers.b, swimmers.bdot], axis=1)
-        if self.noise > 0:
-            values = self._noise.apply(values, swimmers.params, self._rng)
-        u, b, bdot = values[:, 0], values[:, 1].copy(), values[:, 2].copy()
-        if self.observed == ("b",):  # the size sensor: bdot by differences, u unknown
-            u = np.full(len(b), self.unknown_speed)
-            previous_time, previous_b = self._previous or (swimmers.time, b)
-            step = swimmers.time - previous_time
-            bdot = np.where(step > 0, (b - previous_b) / np.where(step > 0, step, 1.0), 0.0)
-            self._previous = (swimmers.time.copy(), b.copy())
-        observations = swimmers.observations.copy()
-        observations[:, :3] = np.stack([u, b, bdot], axis=1)
-        return replace(swimmers, observations=observations.astype(np.float32), b=b, bdot=bdot)
+        n = len(swimmers.b)
+        if not self._started:
+            self.sensing.start(np.zeros(n))
+            self._started = True
+        observations = swimmers.observations.astype(np.float64)
+        observations[:, 1], observations[:, 2] = swimmers.b, swimmers.bdot
+        unbounded = np.full(observations.shape[1], np.inf)
+        context = SensingContext(np.arange(n), swimmers.params, self._rng, swimmers.time, -unbounded, unbounded)
+        sensed = self.sensing.observe(observations, context)
+        b, bdot = sensed[:, 1].copy(), sensed[:, 2].copy()
+        return replace(swimmers, observations=sensed.astype(np.float32), b=b, bdot=bdot)
 
     def actions(self, swimmers) -> np.ndarray:
         command = np.asarray(self.gait.actions(self._measure(swimmers)), dtype=np.float64).reshape(-1)
-        return self._delay.push(command)
+        return self.sensing.act(command)

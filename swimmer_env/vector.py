@@ -33,7 +33,7 @@ from .core import (
 from .env import SizeChangingSwimmerEnv
 from .params import SwimmerParams
 from .quantities import DEFAULT_INFO_LEVEL
-from .sensing import Sensing
+from .sensing import Sensing, SensingContext
 
 
 class VectorCore(SwimmerCore):
@@ -169,7 +169,9 @@ class _SB3VecEnvMethods:
             return observations
         params = [self.core.params[i] for i in indices]
         rngs = [self.core.rngs[i] for i in indices]
-        return self.sensing.observe(observations, params, rngs, self._low, self._high)
+        time = self.core.batch.time[indices]
+        context = SensingContext(indices, params, rngs, time, self._low, self._high)
+        return self.sensing.observe(observations, context).astype(np.float32)
 
     def step_async(self, actions: np.ndarray) -> None:
         self._actions = actions
@@ -193,8 +195,8 @@ class _SB3VecEnvMethods:
             self.core.reset_envs(done_idx)
             for i in done_idx:
                 self.reset_infos[i] = self.core.reset_info(i)
+            self.sensing.reset(done_idx)  # before their first observation: a stage may difference it
             obs[done_idx] = self._sensed(done_idx)
-            self.sensing.reset(done_idx)
         return obs, out.reward.astype(np.float32), dones, infos
 
     def _infos(self, out: StepOutput) -> list[dict[str, Any]]:

@@ -118,6 +118,7 @@ SENSING_CHAINS = {
     "noise and delay": [{"ObservationNoise": {"std": 0.05}}, {"ActionDelay": {"steps": 2}}],
     "delay then partial": [{"ActionDelay": {"steps": 1}}, {"PartialObservation": {"observed": ["b", "bdot"]}}],
     "noise then partial": [{"ObservationNoise": {"std": [0.1, 0.0, 0.02]}}, "PartialObservation"],
+    "noise then size sensor": [{"ObservationNoise": {"std": 0.05}}, {"SizeSensor": {"unknown_speed": 1.5}}],
 }
 
 

@@ -6,10 +6,12 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import swimmer_env  # noqa: F401
+from swimmer_env import sensing
 from swimmer_env.params import SwimmerParams
-from swimmer_env.wrappers import ActionDelay, ObservationNoise, PartialObservation, typical_range
+from swimmer_env.wrappers import WRAPPERS as REGISTRY
+from swimmer_env.wrappers import ActionDelay, ObservationNoise, PartialObservation, SizeSensor, typical_range
 
-WRAPPERS = [ObservationNoise, ActionDelay, PartialObservation]
+WRAPPERS = list(REGISTRY.values())  # every stage of the sensing registry has its wrapper
 
 
 def _episode(env, seed, steps=40):
@@ -28,6 +30,37 @@ def test_defaults_alone_pass_the_checker_and_are_seeded(wrapper):
     a, b = _episode(env, 3), _episode(env, 3)
     np.testing.assert_array_equal(a, b)
     assert all(env.observation_space.contains(o) for o in a)
+
+
+def test_a_stage_is_one_class_and_gets_its_wrapper():
+    """Defining a SensingStage registers it; its Gymnasium wrapper takes its keywords after env."""
+
+    class Blindfold(sensing.SensingStage):  # a stage only this test defines
+        def __init__(self, value: float = 0.0) -> None:
+            self.value = value
+
+        def observe(self, observations, context):
+            return np.full_like(observations, self.value)
+
+    try:
+        from swimmer_env.wrappers import _wrapper_of
+
+        assert sensing.SENSORS["Blindfold"] is Blindfold
+        env = _wrapper_of(Blindfold)(gym.make("SizeChangingSwimmer-v0"), value=0.5)
+        obs, _ = env.reset(seed=0)
+        assert env.value == 0.5 and np.all(obs == 0.5) and np.all(env.step(np.zeros(1, np.float32))[0] == 0.5)
+        vector = sensing.Sensing(["Blindfold"])
+        assert isinstance(vector.stages[0], Blindfold)
+    finally:
+        del sensing.SENSORS["Blindfold"]
+
+
+def test_the_size_sensor_differences_b_and_hides_u():
+    plain = _episode(gym.make("SizeChangingSwimmer-v0"), 4, 30)
+    sensed = _episode(SizeSensor(gym.make("SizeChangingSwimmer-v0"), unknown_speed=1.5), 4, 30)
+    assert np.all(sensed[:, 0] == 1.5) and sensed[0, 2] == 0 and np.array_equal(sensed[:, 1], plain[:, 1])
+    dt = gym.make("SizeChangingSwimmer-v0").unwrapped.dt
+    np.testing.assert_allclose(sensed[1:, 2], np.diff(plain[:, 1].astype(np.float64)) / dt, rtol=1e-4, atol=1e-6)
 
 
 def test_observation_noise_scales_with_each_components_typical_range():
