@@ -2,7 +2,7 @@
 from one data file, ``docs/direct_optima.json``.
 
 ``python evaluate.py optima`` writes that file from the committed ``docs/**/optimize.json`` results (each
-family's best speed, the best kept per vehicle; ``evaluation.direct_optima``) and a test fails when it is
+family's best speed, the best kept per vehicle; ``evaluation.optima.compute``) and a test fails when it is
 stale. ``train.py --stop-at`` and ``benchmarks/time_to_solve.py`` measure learned gaits against it.
 """
 

@@ -74,7 +74,7 @@ def ppo_steps_per_second(vec_env: str, timesteps: int) -> float:
 
 
 def sweep_points_per_second(points: int, periods: int = DEFAULT_EPISODE_PERIODS) -> tuple[float, float]:
-    from evaluation.sweep import run_sweep
+    from evaluation.sweep.compute import run_sweep
 
     side = round(points**0.5)
     grids = [("exit_area", np.linspace(0.02, 0.10, side)), ("frequency_ratio", np.linspace(0.5, 2.0, points // side))]

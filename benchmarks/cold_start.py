@@ -27,7 +27,7 @@ from pathlib import Path
 
 from trees import ROOT, base_worktree, commit_label
 
-from evaluation.performance import cold_start_rows
+from evaluation.performance.page import cold_start_rows
 
 # the phases a case times, as Python run in a fresh process; MAKE is the case's construction
 TEMPLATE = """

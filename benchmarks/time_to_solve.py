@@ -203,8 +203,8 @@ def _write(report: dict[str, Any], path: Path | None) -> None:
 
 
 def _print_claims(report: dict[str, Any]) -> None:
-    from evaluation.pages import TARGET_WORDS
-    from evaluation.time_to_solve import time_to_solve_claims
+    from evaluation.claims import TARGET_WORDS
+    from evaluation.time_to_solve.records import time_to_solve_claims
 
     for claim in time_to_solve_claims(report):
         print(f"{TARGET_WORDS.get(claim.verdict)}: {claim.statement}: {claim.value} (target {claim.comparison})")
@@ -263,7 +263,7 @@ def main(argv: list[str] | None = None) -> int:
     _print_claims(report)
     _write(report, args.json)
     if args.markdown:
-        from evaluation.time_to_solve import write_markdown
+        from evaluation.time_to_solve.page import write_markdown
 
         write_markdown(report, args.markdown)
     return 0

@@ -2,7 +2,7 @@
 its resting outline and the hull, the jet plume while deflating (its length follows the jet speed), inflow
 arrows while refilling, distance markers moving past so that speed is visible, and a strip chart of psi
 and b over the last natural period. ``draw_lane`` draws one swimmer in a band of an image, so videos can
-stack several swimmers on one distance axis (``evaluation.video``).
+stack several swimmers on one distance axis (``evaluation.video.compute``).
 """
 
 from __future__ import annotations

@@ -40,7 +40,7 @@ def client(module: str) -> None:
 
 def test_the_installed_clients_are_the_pinned_versions():
     """docs/env.md names the pins of the ``clients`` extra as the versions the suite ran: it must be so."""
-    from evaluation.readme import client_pins
+    from evaluation.readme.page import client_pins
 
     for distribution, version in client_pins().items():
         try:

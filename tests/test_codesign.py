@@ -9,8 +9,7 @@ import numpy as np
 import pytest
 
 from agents.baselines import BangBangPolicy, CosinePolicy, FourierGait
-from evaluation.designs.compute import grid_designs, other_designs
-from evaluation.designs.direct_optimum import bang_bang_grid, fourier_optimum, speeds
+from evaluation.designs.compute import bang_bang_grid, fourier_optimum, grid_designs, other_designs, speeds
 from swimmer_env.design import DesignSpace
 from swimmer_env.params import SwimmerParams
 
@@ -140,8 +139,8 @@ def test_the_committed_design_claims_follow_from_the_committed_data():
 
 
 def test_the_design_and_robustness_pages_are_made_from_the_committed_results(tmp_path):
-    from evaluation.design_page import write_design_page
-    from evaluation.robustness import write_page
+    from evaluation.design.page import write_design_page
+    from evaluation.robustness.page import write_page
 
     write_design_page(ROOT / "docs" / "design", tmp_path / "design.md")
     assert (tmp_path / "design.md").read_text() == (ROOT / "docs" / "design.md").read_text()
@@ -150,7 +149,8 @@ def test_the_design_and_robustness_pages_are_made_from_the_committed_results(tmp
 
 
 def test_the_performance_page_is_made_from_the_committed_benchmark_records(tmp_path):
-    from evaluation.performance import COLD_STARTS, performance_claims, write_page
+    from evaluation.performance.page import write_page
+    from evaluation.performance.records import COLD_STARTS, performance_claims
 
     claims = write_page(ROOT / "docs", tmp_path / "performance.md")
     assert (tmp_path / "performance.md").read_text() == (ROOT / "docs" / "performance.md").read_text()

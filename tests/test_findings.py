@@ -5,7 +5,8 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from evaluation.findings import MET, MISSED, findings, page, summary_lines
+from evaluation.findings.page import page, summary_lines
+from evaluation.findings.records import MET, MISSED, findings
 
 ROOT = Path(__file__).resolve().parents[1]
 

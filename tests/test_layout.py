@@ -59,6 +59,10 @@ def test_the_readme_layout_lists_every_module_once():
     text = (ROOT / "README.md").read_text()
     block = text.split("## Repository layout", 1)[1].split("```", 2)[1]
     listed = re.findall(r"^(\S+)", block, flags=re.M)
+    if "evaluation/<name>/" in listed:  # one line for every analysis package of the registry
+        from evaluation.registry import ANALYSIS_NAMES
+
+        listed = [e for e in listed if e != "evaluation/<name>/"] + [f"evaluation/{n}/" for n in ANALYSIS_NAMES]
     for entry in listed:
         for item in entry.split():
             assert (ROOT / item).exists(), f"README layout lists {item}, which does not exist"
@@ -107,7 +111,7 @@ def test_library_modules_import_at_the_top_and_never_read_argv():
 def test_the_generated_sections_are_current():
     """The env ids, vehicle parameters, gaits, info keys, findings and performance tables of the README and
     docs/env.md are what `python evaluate.py readme` makes of the registries and records."""
-    from evaluation.readme import GENERATED_FILES, SECTIONS, regenerated, sections_in
+    from evaluation.readme.page import GENERATED_FILES, SECTIONS, regenerated, sections_in
 
     found = set()
     for path in GENERATED_FILES:
@@ -141,3 +145,28 @@ def test_no_kernel_column_is_named_outside_the_batch_and_the_kernel():
         for m in KERNEL_INTERNAL.finditer(text)
     ]
     assert not leaks, "kernel internals named outside swimmer_env/batch.py and integrate.py:\n" + "\n".join(leaks)
+
+
+SHARED_EVALUATION_MODULES = {"__init__", "arguments", "claims", "plots", "registry"}
+ANALYSIS_STEPS = {"compute", "records", "page"}  # what an analysis has beside its command, by step
+
+
+def test_every_analysis_is_one_registered_package_of_the_same_shape():
+    """evaluation/ holds the shared modules and one package per analysis; each package is one registry entry
+    and has a command module exposing add_arguments(parser) and run(args), plus only the protocol's steps."""
+    import importlib
+    import inspect
+
+    from evaluation.registry import ANALYSIS_NAMES
+
+    root = ROOT / "evaluation"
+    flat = {p.stem for p in root.glob("*.py")}
+    assert flat == SHARED_EVALUATION_MODULES, f"modules outside an analysis package: {flat - SHARED_EVALUATION_MODULES}"
+    packages = {p.parent.name for p in root.glob("*/__init__.py")}
+    assert packages == set(ANALYSIS_NAMES), f"unregistered: {packages - set(ANALYSIS_NAMES)}"
+    for name in ANALYSIS_NAMES:
+        modules = {p.stem for p in (root / name).glob("*.py")} - {"__init__"}
+        assert "command" in modules and modules - {"command"} <= ANALYSIS_STEPS, f"evaluation/{name}: {modules}"
+        command = importlib.import_module(f"evaluation.{name}.command")
+        assert list(inspect.signature(command.add_arguments).parameters) == ["parser"], name
+        assert list(inspect.signature(command.run).parameters) == ["args"], name

@@ -15,7 +15,7 @@ from agents.gaits import BASELINES, DIRECT_FAMILIES, GAITS, get_gait
 from evaluation.compare.compute import baselines
 from evaluation.energy.compute import run_energy
 from evaluation.reproduce.compute import COARSE_RATIOS, run_reproduction, terms_alone_variants
-from evaluation.sweep import run_sweep
+from evaluation.sweep.compute import run_sweep
 from swimmer_env.design import RANDOMISABLE
 from swimmer_env.models import PhysicsModel, get_model, model_names, models, temporary_model
 from swimmer_env.parameters import PARAMETERS, markdown_rows

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from evaluation import pages as c
+from evaluation import claims as c
 from evaluation.reproduce.compute import run_reproduction
 
 COMMITTED = Path(__file__).parents[1] / "docs" / "reproduction" / "reproduction.json"

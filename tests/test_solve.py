@@ -16,7 +16,7 @@ from agents.config import load_config
 from agents.optima import OPTIMA_FILE, best_direct_speed
 from agents.runs import TrainedRun
 from agents.solve import StopRecord, StopTarget, policy_speed, stop_target, time_to_solve_score
-from evaluation.direct_optima import DOCS, optima_document, recorded_vehicle
+from evaluation.optima.compute import DOCS, optima_document, recorded_vehicle
 from swimmer_env.params import SwimmerParams
 from swimmer_env.vehicle import Vehicle
 
@@ -177,7 +177,8 @@ def _bench_runs(config, times, reached=True):
 
 
 def test_the_time_to_solve_report_computes_its_verdicts(tmp_path):
-    from evaluation.time_to_solve import time_to_solve_claims, write_markdown
+    from evaluation.time_to_solve.page import write_markdown
+    from evaluation.time_to_solve.records import time_to_solve_claims
 
     report = {
         "stop_at": 0.98,
@@ -232,7 +233,7 @@ def test_a_time_to_solve_sweep_minimizes_and_reports(tmp_path):
 
 
 def test_the_efficiency_section_says_whether_each_group_swims():
-    from evaluation.time_to_solve import efficiency_lines
+    from evaluation.time_to_solve.page import efficiency_lines
 
     compare = {
         "policies": [

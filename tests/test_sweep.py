@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from agents.baselines import CosinePolicy
-from evaluation.sweep import parse_grid, run_sweep
+from evaluation.sweep.compute import parse_grid, run_sweep
 
 ROOT = Path(__file__).parents[1]
 

@@ -3,13 +3,14 @@ vehicle with its own best gait) and the report."""
 
 from __future__ import annotations
 
+import argparse
 import json
-import sys
 from pathlib import Path
 from typing import Any
 
 from agents.baselines import CosinePolicy
 from agents.optima import best_direct_speed
+from evaluation.arguments import model_argument, periods_argument
 from evaluation.codesign.compute import DESIGN_BOUNDS, Problem, best_result, open_study, run_rounds
 from swimmer_env.core import DEFAULT_STEPS_PER_PERIOD
 from swimmer_env.metrics import measure
@@ -85,10 +86,27 @@ def _warnings(report: dict[str, Any]) -> list[str]:
     return lines
 
 
-def run_codesign_command(args) -> int:
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--objective", choices=["speed", "cot"], default="speed", help="maximise speed, or minimise COT"
+    )
+    parser.add_argument("--speed-floor", type=float, help="cot: the least mean u (default: the paper vehicle's cosine)")
+    parser.add_argument("--trials", type=int, default=480, help="trials per search (co-design; the paper's vehicle)")
+    parser.add_argument("--popsize", type=int, default=16, help="CMA-ES population, run as one batch")
+    parser.add_argument("--harmonics", type=int, default=2, help="Fourier harmonics of the gait")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument(
+        "--storage", help="SQLAlchemy URL (default: sqlite:///<out>/codesign.db); PostgreSQL for many machines"
+    )
+    parser.add_argument("--study", help="study name (default: codesign-<model>-<objective>)")
+    parser.add_argument("--out", type=Path, default=Path("runs/codesign"))
+    model_argument(parser)
+    periods_argument(parser)
+
+
+def run(args) -> int:
     if args.trials < 1 or args.popsize < 2 or args.harmonics < 1:
-        print("error: --trials >= 1, --popsize >= 2 and --harmonics >= 1 are required", file=sys.stderr)
-        return 2
+        raise ValueError("--trials >= 1, --popsize >= 2 and --harmonics >= 1 are required")
     from agents.study import make_storage  # Optuna and its storage drivers (the train extra)
 
     floor = args.speed_floor if args.speed_floor is not None else _floor(args.model, args.periods)

@@ -7,8 +7,8 @@ import math
 from pathlib import Path
 from typing import Any
 
+from evaluation.claims import Claim, markdown_table
 from evaluation.consistent.records import consistent_claims
-from evaluation.pages import Claim, markdown_table
 
 COMMANDS = """```bash
 python scripts/train_benchmark.py --configs consistent_ppo_speed consistent_ppo_efficiency consistent_sac_speed consistent_sac_efficiency

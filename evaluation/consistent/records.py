@@ -1,7 +1,7 @@
 """``evaluate.py consistent``: docs/consistent.md, the learned and resonant gaits under the energy-
 consistent model, assembled from what ``compare``, ``optimize`` and ``pareto`` wrote (under
 ``docs/consistent/``) beside the printed model's results. Every target is a claim record with a
-computed verdict (``evaluation.pages``)."""
+computed verdict (``evaluation.claims``)."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ import math
 from pathlib import Path
 from typing import Any
 
-from evaluation.pages import Claim, above, below, largest_at
+from evaluation.claims import Claim, above, below, largest_at
 from evaluation.pareto.compute import family_label
 
 MIN_SPEED_FRACTION = 0.5  # efficiency agents must keep at least half the cosine's speed

@@ -2,13 +2,15 @@
 
 from __future__ import annotations
 
-import sys
+import argparse
+from pathlib import Path
 from typing import Any
 
 from agents.optima import best_direct_speed
+from evaluation.arguments import periods_argument
+from evaluation.claims import TARGET_WORDS
 from evaluation.designs.compute import _space, grid_designs, group_runs, measure_designs, other_designs
 from evaluation.designs.page import write_report
-from evaluation.pages import TARGET_WORDS
 from swimmer_env.params import SwimmerParams
 from swimmer_env.vehicle import Vehicle
 
@@ -37,18 +39,28 @@ def _optimizer_check(designs, facts: dict[str, Any]) -> None:
     }
 
 
-def run_designs_command(args) -> int:
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("runs", nargs="+", type=Path, help="run directories (one design-randomised run at least)")
+    parser.add_argument("--points", type=int, default=5, help="grid points per randomised field (two fields)")
+    parser.add_argument("--off-grid", type=int, default=5, help="vehicles drawn inside the ranges, off the grid")
+    parser.add_argument("--episodes", type=int, default=3, help="evaluation seeds per run and design")
+    parser.add_argument("--seed", type=int, default=1000, help="first evaluation seed")
+    parser.add_argument("--harmonics", type=int, default=3, help="Fourier harmonics of the direct optimum")
+    parser.add_argument("--size", type=int, default=24, help="differential-evolution population per design")
+    parser.add_argument("--generations", type=int, default=40)
+    parser.add_argument("--generalist", help="the group judged against the targets (default: the first observing one)")
+    parser.add_argument("--model-file", default="model.zip", help="the SB3 model file inside each run directory")
+    parser.add_argument("--out", type=Path, default=Path("runs/designs"))
+    periods_argument(parser)
+
+
+def run(args) -> int:
     for name in ("points", "size", "generations", "harmonics"):
         if getattr(args, name) < 1 or (name == "points" and args.points < 2):
-            print(f"error: --{name} must be >= {2 if name == 'points' else 1}", file=sys.stderr)
-            return 2
-    try:
-        groups = group_runs(args.runs, args.model_file)
-        space = _space([r for runs in groups.values() for r in runs])
-        generalist = _generalist(groups, args.generalist)
-    except (ValueError, FileNotFoundError) as error:
-        print(f"error: {error}", file=sys.stderr)
-        return 2
+            raise ValueError(f"--{name} must be >= {2 if name == 'points' else 1}")
+    groups = group_runs(args.runs, args.model_file)
+    space = _space([r for runs in groups.values() for r in runs])
+    generalist = _generalist(groups, args.generalist)
     designs = grid_designs(space, args.points) + other_designs(space, args.off_grid)
     seeds = list(range(args.seed, args.seed + args.episodes))
     optimizer = {"harmonics": args.harmonics, "size": args.size, "generations": args.generations}

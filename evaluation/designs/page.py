@@ -1,5 +1,5 @@
 """The report of ``evaluate.py designs``: JSON, Markdown tables, heatmaps and the generalist's targets as
-computed claims (``evaluation.pages``)."""
+computed claims (``evaluation.claims``)."""
 
 from __future__ import annotations
 
@@ -11,8 +11,8 @@ from typing import Any
 import numpy as np
 
 from agents.gaits import GAITS
+from evaluation.claims import Claim, above, cell, targets_table
 from evaluation.designs.compute import Design, summary
-from evaluation.pages import Claim, above, cell, targets_table
 from evaluation.plots import plt, save
 
 MEAN_TARGET, WORST_TARGET, OFF_GRID_TOLERANCE = 0.95, 0.90, 0.01

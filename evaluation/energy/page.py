@@ -6,7 +6,7 @@ from __future__ import annotations
 import itertools
 from typing import Any
 
-from evaluation.pages import Claim
+from evaluation.claims import Claim
 from evaluation.reproduce.page import claims_side_by_side
 
 KEY_CLAIMS = (

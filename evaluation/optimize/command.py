@@ -2,14 +2,15 @@
 
 from __future__ import annotations
 
+import argparse
 import json
-import sys
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from agents.gaits import DIRECT_FAMILIES, GAITS
+from evaluation.arguments import model_argument, periods_argument
 from evaluation.optimize.compute import optimize_fourier, optimize_piecewise, sweep_bang_bang
 from evaluation.plots import plt, save
 from swimmer_env.core import DEFAULT_EPISODE_PERIODS, DEFAULT_STEPS_PER_PERIOD
@@ -106,7 +107,26 @@ SECTIONS = {"phased_bangbang": _bang_bang_section, "piecewise": _piecewise_secti
 assert set(SECTIONS) == set(DIRECT_FAMILIES)
 
 
-def run_optimize_command(args) -> int:
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--family", choices=[*DIRECT_FAMILIES, "all"], default="all", help="a direct gait family")
+    parser.add_argument("--objective", choices=["speed", "weighted"], default="speed")
+    parser.add_argument(
+        "--energy-cost-weight", type=float, default=None, help="energy_cost_weight of 'weighted' (default: the model's)"
+    )
+    parser.add_argument("--harmonics", type=int, default=3)
+    parser.add_argument("--restarts", type=int, default=3)
+    parser.add_argument("--maxiter", type=int, default=60, help="differential-evolution generations per restart")
+    parser.add_argument("--popsize", type=int, default=10)
+    parser.add_argument("--phases", type=int, default=144, help="bang-bang phase grid points")
+    parser.add_argument(
+        "--coarse", action="store_true", help="a quick preview (1 restart, few generations, coarse grid)"
+    )
+    parser.add_argument("--out", type=Path, default=Path("runs/optimize"))
+    model_argument(parser)
+    periods_argument(parser)
+
+
+def run(args) -> int:
     default = get_model(args.model).energy_cost_weight
     given = args.energy_cost_weight
     energy_cost_weight = 0.0 if args.objective == "speed" else (default if given is None else given)
@@ -114,8 +134,7 @@ def run_optimize_command(args) -> int:
         args.restarts, args.maxiter, args.popsize, args.phases, args.harmonics = 1, 10, 6, 36, min(args.harmonics, 2)
     for name in ("harmonics", "restarts", "maxiter", "popsize", "phases"):
         if getattr(args, name) < 1:
-            print(f"error: --{name} must be >= 1", file=sys.stderr)
-            return 2
+            raise ValueError(f"--{name} must be >= 1")
     out: Path = args.out
     out.mkdir(parents=True, exist_ok=True)
     params = SwimmerParams(model=args.model)

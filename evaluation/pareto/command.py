@@ -2,26 +2,39 @@
 
 from __future__ import annotations
 
+import argparse
 import json
-import sys
+from pathlib import Path
 
 import numpy as np
 
+from evaluation.arguments import model_argument, periods_argument
 from evaluation.pareto.compute import bang_bang_family, cosine_family, learned_family, optimizer_family
 from evaluation.pareto.page import write_page
 from evaluation.pareto.records import fronts_report, pareto_summary
 from swimmer_env.params import SwimmerParams
 
 
-def run_pareto_command(args) -> int:
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("runs", nargs="*", type=Path, help="trained run directories (learned agents)")
+    parser.add_argument(
+        "--energy-cost-weights",
+        default="0,100,200,300,450,700",
+        help="energy_cost_weight values for the direct optimizer",
+    )
+    parser.add_argument("--coarse", action="store_true")
+    parser.add_argument("--out", type=Path, default=Path("runs/pareto"))
+    model_argument(parser)
+    periods_argument(parser)
+
+
+def run(args) -> int:
     try:
         weights = [float(w) for w in args.energy_cost_weights.split(",")]
     except ValueError:
-        print(
-            f"error: --energy-cost-weights {args.energy_cost_weights!r}: expected comma-separated numbers",
-            file=sys.stderr,
-        )
-        return 2
+        raise ValueError(
+            f"--energy-cost-weights {args.energy_cost_weights!r}: expected comma-separated numbers"
+        ) from None
     if args.coarse:
         amplitudes, ratios = np.linspace(0.2, 1.0, 5), np.linspace(0.5, 2.0, 7)
         phases, centres, bb_amplitudes = 24, np.array([0.0, 0.01]), np.array([0.5, 1.0])

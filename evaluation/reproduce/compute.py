@@ -1,7 +1,7 @@
 """Reproduction of the paper's results with the continuous psi(t) of its eq. 16 (no control-rate hold),
 through the batched runner and the one metrics function: the escape manoeuvre (Fig. 3) with and
 without the hull, and the pulsed-swimming sweep (Fig. 4). Each claim is a record with a computed
-verdict (``evaluation.pages``)."""
+verdict (``evaluation.claims``)."""
 
 from __future__ import annotations
 

@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from evaluation.pages import Claim
+from evaluation.claims import Claim
 from evaluation.plots import plt, save
 from swimmer_env.models import model_names
 

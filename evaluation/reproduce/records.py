@@ -1,4 +1,4 @@
-"""The paper's claims as records (``evaluation.pages``), judged on the reproduction's measurements.
+"""The paper's claims as records (``evaluation.claims``), judged on the reproduction's measurements.
 
 How "~" is read: the paper rounds, so "~X" is judged as within a stated relative tolerance of X
 (``ROUNDED``: 10 %; speeds read off the paper's figures: 15 %). Argmax claims are judged to half the
@@ -11,7 +11,7 @@ import itertools
 import math
 from typing import Any
 
-from evaluation.pages import Claim, above, approximately, below, calibrated, drops_on_both_sides, largest_at, spans
+from evaluation.claims import Claim, above, approximately, below, calibrated, drops_on_both_sides, largest_at, spans
 from swimmer_env.params import deformation_inertia_from_exit_location
 
 ROUNDED = 0.10  # "~17", "~100", "approaches 25 %"

@@ -75,7 +75,17 @@ def _plot(entries: list[dict[str, Any]], docs: Path) -> None:
         save(fig, docs / file)
 
 
-def run_tasks_command(args: argparse.Namespace) -> int:
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--trained", type=Path, default=Path("trained/tasks"), help="folder of <model>_<task>_<algo>/seed*"
+    )
+    parser.add_argument("--out", type=Path, default=Path("docs"))
+    parser.add_argument("--model", choices=model_names(), help="one physics model (default: every one)")
+    parser.add_argument("--quick", action="store_true", help="a small MPPI and open-loop optimizer, for tests")
+    parser.add_argument("--no-plots", action="store_true")
+
+
+def run(args: argparse.Namespace) -> int:
     models = [args.model] if args.model else list(model_names())
     entries = [measure_entry(m, task, start, args.trained, args.quick) for m in models for task, start in TASK_STARTS]
     report = {"command": args.command_line, "entries": entries}

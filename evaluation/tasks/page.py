@@ -10,7 +10,7 @@ from typing import Any
 
 import numpy as np
 
-from evaluation.pages import Claim, above, below, cell, targets_table
+from evaluation.claims import Claim, above, below, cell, targets_table
 from evaluation.tasks.compute import EVAL_SEEDS, HIGHER_IS_BETTER, MPPI_SEEDS, SCORE_NAMES, PolicyScore
 from swimmer_env.tasks import TASKS
 

@@ -12,15 +12,16 @@ from collections.abc import Callable
 from pathlib import Path
 
 from agents.gaits import GAITS
-from evaluation.findings import Finding, summary_lines
-from evaluation.pages import TARGET_WORDS
-from evaluation.performance import cold_start_claims, performance_claims
+from evaluation.claims import TARGET_WORDS
+from evaluation.findings.page import summary_lines
+from evaluation.findings.records import Finding
+from evaluation.performance.records import cold_start_claims, performance_claims
 from swimmer_env.models import models
 from swimmer_env.parameters import markdown_rows
 from swimmer_env.quantities import info_keys_markdown
 from swimmer_env.tasks import TASKS
 
-README = Path(__file__).resolve().parent.parent / "README.md"
+README = Path(__file__).resolve().parents[2] / "README.md"
 # the files with generated sections: the README (the front door) and the environment reference
 GENERATED_FILES = (README, README.parent / "docs" / "env.md")
 

@@ -11,9 +11,9 @@ import json
 from pathlib import Path
 from typing import Any
 
-from evaluation.pages import TARGET_WORDS, cell
+from evaluation.claims import TARGET_WORDS, cell
 
-DOCS = Path(__file__).resolve().parent.parent / "docs"
+DOCS = Path(__file__).resolve().parents[2] / "docs"
 COMMANDS = """```bash
 python train.py --config configs/ppo_speed_generalist.yaml --seed N --out trained/ppo_speed_generalist/seedN         # N = 0, 1, 2
 python train.py --config configs/ppo_speed_generalist_blind.yaml --seed N --out trained/ppo_speed_generalist_blind/seedN
@@ -141,3 +141,9 @@ def write_design_page(root: Path = DOCS / "design", page: Path = DOCS / "design.
             f" the blind {b} {cell(o['mean'])} (worst {cell(o['worst'])})."
         )
     page.write_text("\n".join(lines) + "\n")
+
+
+def regenerate(docs: Path | None = None) -> None:
+    """docs/design.md from the committed records (docs/design/)."""
+    docs = docs or DOCS
+    write_design_page(docs / "design", docs / "design.md")

@@ -73,25 +73,3 @@ def _track(draw, top: int, bottom: int, position: float) -> None:
     draw.line([(6, mid), (WIDTH - 7, mid)], fill="#35556b", width=1)
     px = 6 + (WIDTH - 13) * min(position, 1.0)
     draw.rectangle((px - 3, top + 1, px + 3, bottom - 1), fill="#f4a261")
-
-
-def write(path: Path, images: list[np.ndarray], fps: int) -> None:
-    """A GIF (Pillow) or an MP4 (the ``video`` extra); ImportError with what to install."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    if path.suffix.lower() == ".gif":
-        from PIL import Image
-
-        pictures = [Image.fromarray(f).quantize(colors=32) for f in images]
-        pictures[0].save(
-            path, save_all=True, append_images=pictures[1:], duration=round(1000 / fps), loop=0, optimize=True
-        )
-        return
-    if path.suffix.lower() != ".mp4":
-        raise ValueError(f"--out {path}: expected a .gif or .mp4 file")
-    try:
-        import imageio.v3 as iio
-    except ImportError:
-        raise ImportError(
-            "MP4 needs the video extra: pip install -e '.[video]' (imageio, imageio-ffmpeg); or write a .gif"
-        ) from None
-    iio.imwrite(path, np.stack(images), fps=fps)

@@ -6,20 +6,18 @@ where its cost of transport is lowest, learned gaits against the cosine, bang-ba
 Every number is a ``Finding``: its value, the file it was read from, and, where it answers a question, a
 verdict the code computes (the project's targets: met / missed, judged on the worst seed). Writes
 docs/findings.md and docs/findings.json; a test regenerates both and fails when they are stale. The
-README's Findings section is generated from the same records (``evaluation.readme``).
+README's Findings section is generated from the same records (``evaluation.readme.page``).
 """
 
 from __future__ import annotations
 
 import json
-import math
 from dataclasses import asdict, dataclass
-from pathlib import Path
 from typing import Any
 
 from agents.gaits import GAITS
 from agents.optima import ROOT, load_optima
-from evaluation.pages import REPRODUCED
+from evaluation.claims import REPRODUCED
 from swimmer_env.models import models
 
 DOCS = ROOT / "docs"
@@ -287,106 +285,3 @@ def _task_findings() -> list[Finding]:
 def findings() -> list[Finding]:
     model_findings = [f for m in models() if m.name in COMPARE for f in _model_findings(m.name)]
     return model_findings + _other_findings() + _task_findings()
-
-
-def _cell(f: Finding) -> str:
-    value = f"{f.value:.4g}" if math.isfinite(f.value) else "-"
-    return f"{value} {f.unit}" + (f" ({f.comparison}: {f.verdict})" if f.verdict else "")
-
-
-def summary_lines(records: list[Finding]) -> list[str]:
-    """The answer in words with its numbers, one line per model (the README's Findings section)."""
-    by_id = {f.id: f for f in records}
-    lines = []
-    for m in models():
-        if m.name not in COMPARE:
-            continue
-        fastest, beaten = by_id[f"{m.name}_fastest"], by_id[f"{m.name}_cosine_is_beaten"]
-        frequency = by_id.get(f"{m.name}_fastest_frequency")
-        at = f" at {frequency.value:.2f} f_n" if frequency else ""
-        lines.append(
-            f"- **{m.label}** (`{m.env_id}`, 1 time unit = 1/{m.natural_frequency_rad_s:g} s): the resonant cosine "
-            f"{'is not' if beaten.verdict == MET else 'is'} the fastest gait; {fastest.statement.split(': ')[1]}{at} "
-            f"swims {fastest.value:.4g} L omega_n, {beaten.value:.3g} x the cosine at omega_n "
-            f"({by_id[f'{m.name}_cosine_speed'].value:.4g}), whose speed peaks at "
-            f"{by_id[f'{m.name}_cosine_peak'].value:g} f_n. Learned speed agents reach "
-            f"{by_id[f'{m.name}_learned_over_optimum'].value:.3g} of that optimum on their worst seed "
-            f"({by_id[f'{m.name}_learned_over_cosine'].value:.3g} x the cosine); efficiency agents cut the cost of "
-            f"transport to {by_id[f'{m.name}_efficient_cot'].value:.3g} of the cosine's." + _missed(records, m.name)
-        )
-        tasks = [f for f in records if f.model == m.name and f.source == TASKS_SOURCE]
-        if tasks:
-            met = [f for f in tasks if f.verdict == MET]
-            missed = "; ".join(f"{f.statement} is {f.value:.3g} ({f.comparison})" for f in tasks if f.verdict != MET)
-            lines[-1] += (
-                f" Feedback tasks ([docs/tasks.md](docs/tasks.md): track, sprint, stop): the learned agents meet "
-                f"{len(met)} of {len(tasks)} targets on their worst seed" + (f"; missed: {missed}." if missed else ".")
-            )
-    return lines
-
-
-def _missed(records: list[Finding], model: str) -> str:
-    missed = [f for f in records if f.model == model and f.verdict == MISSED and f.source != TASKS_SOURCE]
-    if not missed:
-        return " Every target of the benchmark is met."
-    return " Missed: " + "; ".join(f"{f.statement} is {f.value:.3g} ({f.comparison})" for f in missed) + "."
-
-
-def glossary_lines() -> list[str]:
-    """The terms the pages use, defined once (gaits from the gait registry, time units from the models)."""
-    printed, consistent = (m for m in models() if m.name in COMPARE)
-    shorter = consistent.natural_frequency_rad_s / printed.natural_frequency_rad_s
-    return [
-        "## Glossary",
-        "",
-        *(
-            f"- **{GAITS[k].label}** (`{k}`): {GAITS[k].description}."
-            for k in ("cosine", "bangbang", "phased_bangbang")
-        ),
-        "- **direct optimum, best direct speed**: the fastest open-loop gait the direct optimizer found for a vehicle "
-        "(`docs/direct_optima.json`, `python evaluate.py optima`), over the Fourier, piecewise-constant and phased "
-        "bang-bang families.",
-        "- **f / f_n**: a gait's frequency over the natural frequency of the deformation mode, omega_n / 2 pi.",
-        "- **stroke** (amplitude of b): half the swing of b over the steady window, in L.",
-        "- **eta**: P_tow / P_in, where P_tow = (1/2) C_D pi b0^2 abs(u) u^2 is the drag power at the resting size "
-        "b0 (the inertial part of towing averages to zero over a cycle) and P_in the mean input power psi bdot. "
-        "Under the printed model eta can exceed 1 (the printed equations create energy, docs/energy.md).",
-        "- **COT** (cost of transport): the mean positive input power (psi bdot)^+ over the mean speed: energy per "
-        "body length.",
-        "- **worst seed**: the project's targets are judged on the worst of a group's training seeds.",
-        *(
-            f"- **time unit of the {m.label} model**: 1/{m.natural_frequency_rad_s:g} s (its emptying time is 1 s); "
-            f"speeds in L omega_n times {m.natural_frequency_rad_s:g} are body lengths per second."
-            for m in (printed, consistent)
-        ),
-        f"- The consistent calibration's time unit is {shorter:.2f} x shorter than the printed one: for the same "
-        "emptying time the energy-consistent vehicle is a stiffer one, so its L/s figures are not the printed "
-        "model's.",
-    ]
-
-
-def page(records: list[Finding]) -> str:
-    lines = [
-        "# Findings",
-        "",
-        "Generated by `python evaluate.py findings` from the committed results (each row names its file); the",
-        "project's targets are judged on the worst seed. Speeds are in L omega_n of each model's own time unit",
-        "(" + ", ".join(f"{m.name}: 1/{m.natural_frequency_rad_s:g} s" for m in models() if m.name in COMPARE) + ").",
-        "",
-        *summary_lines(records),
-        "",
-        "| model | finding | value | source |",
-        "|---|---|---|---|",
-        *(f"| {f.model or '-'} | {f.statement} | {_cell(f)} | {f.source} |" for f in records),
-        "",
-        *glossary_lines(),
-        "",
-    ]
-    return "\n".join(lines)
-
-
-def write_findings(docs: Path = DOCS) -> list[Finding]:
-    records = findings()
-    (docs / "findings.json").write_text(json.dumps([f.as_dict() for f in records], indent=2) + "\n")
-    (docs / "findings.md").write_text(page(records))
-    return records

@@ -1,0 +1,18 @@
+"""``evaluate.py findings``: its arguments and its run."""
+
+from __future__ import annotations
+
+import argparse
+
+from evaluation.findings.page import summary_lines, write_findings
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    """No arguments: it reads the committed results."""
+
+
+def run(args: argparse.Namespace) -> int:
+    records = write_findings()
+    print("\n".join(summary_lines(records)))
+    print(f"wrote docs/findings.md and docs/findings.json ({len(records)} records)")
+    return 0

@@ -1,0 +1,27 @@
+"""``evaluate.py study``: its arguments and its run."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from evaluation.study.page import report_study
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--storage", required=True, help="SQLAlchemy URL, e.g. sqlite:///runs/studies/NAME/study.db")
+    parser.add_argument("--study", required=True)
+    parser.add_argument("--out", type=Path, default=None)
+    parser.add_argument("--top", type=int, default=10)
+
+
+def run(args: argparse.Namespace) -> int:
+    out = args.out or Path("runs/studies") / args.study / "report"
+    try:
+        summary = report_study(args.storage, args.study, out, args.top)
+    except KeyError:
+        raise ValueError(f"no study {args.study!r} in {args.storage}") from None
+    print((out / "trials.md").read_text())
+    print(f"best trial {summary.get('best_trial')}: {summary.get('best_params')}")
+    print(f"wrote {out}/trials.md, history.png, importances.png, best_config.yaml")
+    return 0
