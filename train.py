@@ -19,7 +19,9 @@ from __future__ import annotations
 
 import argparse
 import sys
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # agents/ and swimmer_env/ beside this file
 
@@ -190,37 +192,40 @@ def _study_main(command: str, argv: list[str]) -> int:
     return 0
 
 
-def _resume(args: argparse.Namespace) -> int:
-    """train.py --resume RUN_DIR: continue a run directory from its newest complete state (the final model or
-    the latest checkpoint) by --timesteps (default: up to its n_timesteps)."""
-    from stable_baselines3 import PPO  # noqa: F401  (fail early if training extras are missing)
+@dataclass(frozen=True)
+class Launch:
+    """One training run as train.py works it out, once: the config (loaded once, overrides applied), the run
+    directory, the seed, the steps to train, the --stop-at target, and whether it continues a run."""
 
+    config: Any  # agents.config.Experiment
+    run_dir: Path
+    seed: int
+    timesteps: int
+    stop: Any  # agents.solve.StopTarget or None
+    resume: bool
+
+
+def _launch(args: argparse.Namespace) -> Launch | None:
+    """The run of ``--config`` (a new run directory) or ``--resume RUN_DIR`` (continued from its newest
+    complete state: the final model or the latest checkpoint, by --timesteps, default up to n_timesteps);
+    None when a resumed run has nothing left to train. ValueError, ConfigError or FileNotFoundError for bad
+    input, before anything trains."""
     from agents.checkpoints import newest_state, remove_orphaned_temporaries
     from agents.config import load_config
-    from agents.training import train
 
-    run_dir = Path(args.resume)
-    if not (run_dir / "config.yaml").is_file():
+    run_dir = Path(args.resume) if args.resume else None
+    if run_dir is not None and not (run_dir / "config.yaml").is_file():
         raise FileNotFoundError(f"{run_dir}: not a run directory (no config.yaml); start a run with --config")
-    config = load_config(run_dir / "config.yaml", args.set)
+    config = load_config(run_dir / "config.yaml" if run_dir else args.config, args.set)
     stop = _stop_target(config, args)
-    remove_orphaned_temporaries(run_dir)  # a kill in the middle of a save leaves its temporary
-    done = newest_state(run_dir).timesteps
-    remaining = args.timesteps if args.timesteps is not None else config.n_timesteps - done
-    if remaining <= 0:
-        print(f"{run_dir}: already trained {done} of {config.n_timesteps} steps; pass --timesteps to go on")
-        return 0
-    seed = config.seeds[0]
-    return train(config, run_dir, seed, remaining, not args.no_progress, args.verbose, resume=True, stop=stop).status
-
-
-def _fresh(args: argparse.Namespace) -> int:
-    """train.py --config CONFIG: a new run directory."""
-    from agents.config import load_config
-    from agents.training import train
-
-    config = load_config(args.config, args.set)
-    stop = _stop_target(config, args)
+    if run_dir is not None:
+        remove_orphaned_temporaries(run_dir)  # a kill in the middle of a save leaves its temporary
+        done = newest_state(run_dir).timesteps
+        remaining = args.timesteps if args.timesteps is not None else config.n_timesteps - done
+        if remaining <= 0:
+            print(f"{run_dir}: already trained {done} of {config.n_timesteps} steps; pass --timesteps to go on")
+            return None
+        return Launch(config, run_dir, config.seeds[0], remaining, stop, resume=True)
     seed = args.seed if args.seed is not None else config.seeds[0]
     if seed < 0:
         raise ValueError("--seed must be >= 0")
@@ -228,7 +233,21 @@ def _fresh(args: argparse.Namespace) -> int:
     if timesteps < 1:
         raise ValueError("--timesteps must be >= 1")
     out = Path(args.out) if args.out else Path("runs") / Path(args.config).stem / f"seed{seed}"
-    return train(config, out, seed, timesteps, not args.no_progress, args.verbose, stop=stop).status
+    return Launch(config, out, seed, timesteps, stop, resume=False)
+
+
+def _train(args: argparse.Namespace) -> int:
+    """train.py --config CONFIG | --resume RUN_DIR: one launch, one call of agents.training.train."""
+    from stable_baselines3 import PPO  # noqa: F401  (fail early if training extras are missing)
+
+    from agents.training import train
+
+    launch = _launch(args)
+    if launch is None:
+        return 0
+    progress, verbose = not args.no_progress, args.verbose
+    c = launch
+    return train(c.config, c.run_dir, c.seed, c.timesteps, progress, verbose, resume=c.resume, stop=c.stop).status
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -239,7 +258,7 @@ def main(argv: list[str] | None = None) -> int:
     from agents.config import ConfigError
 
     try:
-        return _resume(args) if args.resume else _fresh(args)
+        return _train(args)
     except (ConfigError, FileNotFoundError, ValueError) as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
