@@ -29,7 +29,7 @@ from typing import Any
 
 import numpy as np
 
-from .parameters import RANDOMISABLE
+from .parameter_table import RANDOMISABLE
 from .params import PSI_MAX_PER_STIFFNESS, SwimmerParams
 
 # The fields that can differ between the swimmers of one batch, with their default scale: the parameter table.

@@ -10,7 +10,7 @@ import math
 from dataclasses import dataclass, fields
 
 from .models import ENERGY_TERMS, TERM_NAMES, get_model, model_names
-from .parameters import BY_NAME
+from .parameter_table import BY_NAME
 
 # Upper bound of the minor semi-axis: at b = 1 the prolate body has become a sphere (B = L). The model
 # assumes a slender prolate ellipsoid (1D internal flow, inscribed-sphere added mass), so it is not

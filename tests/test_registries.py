@@ -18,7 +18,7 @@ from evaluation.reproduce.compute import COARSE_RATIOS, run_reproduction, terms_
 from evaluation.sweep.compute import run_sweep
 from swimmer_env.design import RANDOMISABLE
 from swimmer_env.models import PhysicsModel, get_model, model_names, models, temporary_model
-from swimmer_env.parameters import PARAMETERS, markdown_rows
+from swimmer_env.parameter_table import PARAMETERS, markdown_rows
 from swimmer_env.params import PARAM_NAMES, SwimmerParams
 from swimmer_env.reference import calibrated_natural_frequency
 from swimmer_env.vehicle import Vehicle
@@ -117,3 +117,15 @@ def test_the_env_docstring_documents_every_argument_and_parameter():
     documented = set(re.findall(r"^\s*\| `(\w+)`", arguments, flags=re.M))
     signature = set(inspect.signature(SizeChangingSwimmerEnv.__init__).parameters) - {"self", "param_overrides"}
     assert documented == signature | set(PARAM_NAMES)
+
+
+def test_the_old_parameter_table_name_is_a_deprecated_alias():
+    import importlib
+    import sys
+
+    from swimmer_env import parameter_table
+
+    sys.modules.pop("swimmer_env.parameters", None)
+    with pytest.warns(DeprecationWarning, match="renamed swimmer_env.parameter_table"):
+        alias = importlib.import_module("swimmer_env.parameters")
+    assert alias.PARAMETERS is parameter_table.PARAMETERS and alias.BY_NAME is parameter_table.BY_NAME

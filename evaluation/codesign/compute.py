@@ -30,7 +30,7 @@ from agents.baselines import FourierGait
 from evaluation.optimize.compute import COEFFICIENT_BOUND, RATIO_BOUNDS
 from swimmer_env.core import DEFAULT_STEPS_PER_PERIOD
 from swimmer_env.metrics import measure
-from swimmer_env.parameters import DESIGN_BOUNDS as DESIGN_SPACE
+from swimmer_env.parameter_table import DESIGN_BOUNDS as DESIGN_SPACE
 from swimmer_env.params import SwimmerParams
 
 OBJECTIVES = {"speed": "maximize", "cot": "minimize"}
@@ -55,7 +55,8 @@ class Problem:
         ]
         return design, np.array(z)
 
-    def vehicle(self, design: dict[str, float]) -> SwimmerParams | None:
+    def params(self, design: dict[str, float]) -> SwimmerParams | None:
+        """The SwimmerParams of a design (its fields on the model's defaults), or None where invalid."""
         try:
             return SwimmerParams(model=self.model, **design)
         except ValueError:
@@ -68,15 +69,15 @@ class Problem:
 
     def score(self, designs: list[dict[str, float]], gaits: np.ndarray) -> tuple[np.ndarray, list[dict[str, Any]]]:
         """Objective values of a population (one batch) and each member's measured metrics."""
-        vehicles = [self.vehicle(d) for d in designs]
-        valid = [i for i, v in enumerate(vehicles) if v is not None]
+        params = [self.params(d) for d in designs]
+        valid = [i for i, v in enumerate(params) if v is not None]
         values = np.full(len(designs), self.worst)
         details: list[dict[str, Any]] = [{"valid": False} for _ in designs]
         if not valid:
             return values, details
         metrics = measure(
             FourierGait(gaits[valid]),
-            [vehicles[i] for i in valid],
+            [params[i] for i in valid],
             [0] * len(valid),
             self.periods * DEFAULT_STEPS_PER_PERIOD,
         )
@@ -140,19 +141,19 @@ def best_result(study, problem: Problem, seeds: int = 3) -> dict[str, Any]:
     best = study.best_trial
     design = {name: best.params[name] for name in problem.bounds}
     z = np.array([best.params["ratio"]] + [best.params[f"c{k}"] for k in range(2 * problem.harmonics + 1)])
-    vehicle = problem.vehicle(design)
+    params = problem.params(design)
     metrics = measure(
-        FourierGait(z), vehicle, list(range(1000, 1000 + seeds)), problem.periods * DEFAULT_STEPS_PER_PERIOD
+        FourierGait(z), params, list(range(1000, 1000 + seeds)), problem.periods * DEFAULT_STEPS_PER_PERIOD
     )
     return {
         "trial": best.number,
         "value": best.value,
         "design": {
-            "exit_area": vehicle.exit_area,
-            "b0": vehicle.b0,
-            "stiffness": vehicle.stiffness,
-            "psi_max": vehicle.psi_max,
-            "deformation_inertia": vehicle.deformation_inertia,
+            "exit_area": params.exit_area,
+            "b0": params.b0,
+            "stiffness": params.stiffness,
+            "psi_max": params.psi_max,
+            "deformation_inertia": params.deformation_inertia,
         },
         "gait": z.tolist(),
         "mean_speed": float(np.mean(metrics.mean_speed)),

@@ -17,7 +17,7 @@ from evaluation.findings.page import summary_lines
 from evaluation.findings.records import Finding
 from evaluation.performance.records import cold_start_claims, performance_claims
 from swimmer_env.models import models
-from swimmer_env.parameters import markdown_rows
+from swimmer_env.parameter_table import markdown_rows
 from swimmer_env.quantities import info_keys_markdown
 from swimmer_env.tasks import TASKS
 

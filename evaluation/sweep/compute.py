@@ -24,7 +24,7 @@ from agents.runs import load_run
 from evaluation.plots import plt, save
 from swimmer_env.core import DEFAULT_EPISODE_PERIODS, DEFAULT_STEPS_PER_PERIOD
 from swimmer_env.metrics import SteadyMetrics, measure
-from swimmer_env.parameters import BY_NAME, SWEEPABLE
+from swimmer_env.parameter_table import BY_NAME, SWEEPABLE
 from swimmer_env.params import SwimmerParams
 
 GAIT_KEYS = ("frequency_ratio", "amplitude")
