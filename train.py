@@ -112,12 +112,11 @@ def _study_parser(command: str) -> argparse.ArgumentParser:
 def _study_plan(command: str, args: argparse.Namespace):
     """(raw config with overrides, search space, enqueued trials, default study name); raises
     ConfigError or ValueError for anything wrong, before anything runs."""
-    import yaml
-
-    from agents.config import apply_overrides, load_config
+    from agents.config import load_raw, validate
     from agents.study import load_search_space, parse_seeds
 
-    config = load_config(args.config, args.set)  # validate the base config before anything runs
+    raw = load_raw(args.config, args.set)  # read once: the trials sample on top of it
+    config = validate(raw, args.config)  # the base config is checked before anything runs
     if getattr(args, "objective", "return") == "time-to-solve":
         from agents.solve import stop_target
 
@@ -127,7 +126,6 @@ def _study_plan(command: str, args: argparse.Namespace):
             parse_seeds(args.trial_seeds)
         every = args.stop_every or config.eval.stop_interval
         stop_target(config, args.stop_at, every, args.time_limit)
-    raw = apply_overrides(yaml.safe_load(Path(args.config).read_text()), args.set)
     if command == "sweep":
         if args.trials < 1:
             raise ValueError("--trials must be >= 1")

@@ -349,6 +349,12 @@ def apply_overrides(raw: dict[str, Any], overrides: list[str]) -> dict[str, Any]
 
 def load_config(path: str | Path, overrides: list[str] | None = None) -> Experiment:
     """Read, override and validate a config file. Raises ConfigError with a one-line message."""
+    return validate(load_raw(path, overrides), str(path))
+
+
+def load_raw(path: str | Path, overrides: list[str] | None = None) -> dict[str, Any]:
+    """A config file's mapping with the overrides applied, not yet validated (what a study samples on top
+    of). Raises ConfigError with a one-line message for an unreadable file or invalid YAML."""
     source = str(path)
     try:
         text = Path(path).read_text()
@@ -366,4 +372,4 @@ def load_config(path: str | Path, overrides: list[str] | None = None) -> Experim
         if not isinstance(raw, dict):
             raise ConfigError(source, "<top>", "expected a mapping of keys")
         raw = apply_overrides(raw, overrides)
-    return validate(raw, source)
+    return raw
