@@ -64,6 +64,7 @@ from .dynamics import (
     translation_inertia,
     volume_rate,
 )
+from .models import START_SPEED, START_STRETCH, get_model
 from .params import SwimmerParams
 from .quantities import INFO_LEVELS, KERNEL_MEANS, MEAN_COLUMN
 
@@ -85,6 +86,7 @@ KERNEL_PARAMETERS: tuple[tuple[str, Callable[[SwimmerParams], float]], ...] = (
     ("jet_back_pressure", lambda p: float(p.jet_back_pressure)),  # 1: the jet's pressure pushes the wall out
     ("added_mass_suction", lambda p: float(p.added_mass_suction)),  # 1: (1/2) dm_a/db u^2 on the wall
     ("refill_momentum", lambda p: p.refill_momentum),  # kappa: the fraction of refill water brought to speed
+    ("start_substeps", lambda p: float(get_model(p.model).start_substeps)),  # the floor of a jet from rest
 )
 PARAM_COLUMN = {name: column for column, (name, _) in enumerate(KERNEL_PARAMETERS)}
 N_PARAMS = len(KERNEL_PARAMETERS)
@@ -102,6 +104,7 @@ P_MAX_SPEED = PARAM_COLUMN["max_speed"]
 P_JET_BACK_PRESSURE = PARAM_COLUMN["jet_back_pressure"]
 P_ADDED_MASS_SUCTION = PARAM_COLUMN["added_mass_suction"]
 P_REFILL_MOMENTUM = PARAM_COLUMN["refill_momentum"]
+P_START_SUBSTEPS = PARAM_COLUMN["start_substeps"]
 # the parameters the right-hand side reads, by name (a named tuple compiles to the same scalars as a tuple)
 RhsParameters = namedtuple(
     "RhsParameters",
@@ -638,7 +641,9 @@ def stiff_substeps(y, p, e, duration, substeps, stiffness_limit):
     h lambda <= ``stiffness_limit``. The wall's damping force is D bdot^2 with D = (1/2) C_F + (1/2)
     (8/3 pi)^3 b^3 / a_e^2 with the jet back-pressure ((1/2) u_j^2 dV/db, u_j = dV/dt / a_e), so its rate is
     lambda = 2 D |bdot| / m_b; bdot relaxes towards the rate where D bdot^2 balances the net push on the
-    wall, so lambda is taken at the larger of |bdot| and that rate (a swimmer at rest about to deflate)."""
+    wall, so lambda is taken at the larger of |bdot| and that rate (a swimmer at rest about to deflate).
+    A swimmer about to jet from a standstill (models.START_SPEED, START_STRETCH) takes at least its model's
+    ``start_substeps``."""
     b, bdot, u = y[B], y[BDOT], y[U]
     damping = 0.5 * p[P_FRICTION_FACTOR]
     if p[P_JET_BACK_PRESSURE] != 0.0:
@@ -648,6 +653,8 @@ def stiff_substeps(y, p, e, duration, substeps, stiffness_limit):
     if p[P_ADDED_MASS_SUCTION] != 0.0:
         push += PI * b * b * u * u
     rate = 2.0 * max(damping * abs(bdot), np.sqrt(damping * push)) / p[P_DEFORMATION_INERTIA]
+    if abs(u) < START_SPEED and b > (1.0 + START_STRETCH) * p[P_B0]:  # about to jet from a standstill
+        substeps = max(substeps, int(p[P_START_SUBSTEPS]))
     needed = duration * rate / stiffness_limit
     if needed >= MAX_SUBSTEPS:
         return max(substeps, MAX_SUBSTEPS)

@@ -26,6 +26,12 @@ DEFAULT_STEPS_PER_PERIOD = 16  # control steps per natural period
 # sub-steps keep that control step within 1e-6 of solve_ivp where 8 give 3.6e-6; elsewhere 8 do.
 BASE_SUBSTEPS = 8
 STIFFNESS_LIMIT = 0.5
+# A swimmer about to jet from a standstill (|u| < START_SPEED with its wall stretched beyond (1 + START_STRETCH)
+# b0: the first deflation from rest) gains most of its speed within one control step; a model's start_substeps
+# are the least sub-steps it takes there (benchmarks/accuracy_from_rest.py: the consistent model's first jet
+# under bang-bang was 1.9e-5 off solve_ivp in u at 8 sub-steps, against the 1e-5 the kernel keeps).
+START_SPEED = 0.05
+START_STRETCH = 0.1
 ENV_NAME = "SizeChangingSwimmer"
 
 
@@ -74,6 +80,7 @@ class PhysicsModel:
     # the steady speed (L omega_n) of the cosine at omega_n, full amplitude, held at 16 steps per period: the
     # scale of the tasks' commands and targets (swimmer_env.tasks; a test recomputes it); None: no tasks
     cosine_speed: float | None = None
+    start_substeps: int = 0  # the least sub-steps of a jet from a standstill (START_SPEED); 0: no floor
 
     def __post_init__(self) -> None:
         unknown = sorted(set(self.terms) - set(TERM_NAMES))
@@ -128,6 +135,7 @@ CONSISTENT = PhysicsModel(
     episode_periods=64,  # its transient is slower: compare, optimize and pareto measure it over 64 periods
     env_version=1,
     cosine_speed=0.6714,
+    start_substeps=16,
 )
 
 _MODELS: dict[str, PhysicsModel] = {PRINTED.name: PRINTED, CONSISTENT.name: CONSISTENT}

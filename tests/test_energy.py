@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 
 from agents.baselines import CosinePolicy, FourierGait
 from swimmer_env import integrate as kernel
-from swimmer_env.models import BASE_SUBSTEPS, STIFFNESS_LIMIT
+from swimmer_env.models import BASE_SUBSTEPS, START_SPEED, STIFFNESS_LIMIT
 from swimmer_env.params import SwimmerParams
 from swimmer_env.reference import calibrated_natural_frequency, reference_solve
 from swimmer_env.runner import run_gait
@@ -199,7 +199,9 @@ def stiff_substeps(params: SwimmerParams, y, psi: float) -> int:
 
 def test_the_stiffness_rule_adds_substeps_only_where_the_wall_is_stiff():
     inflated = [0.0, 0.0, CONSISTENT.inflated_minor_axis, 0.0]
-    assert stiff_substeps(CONSISTENT, inflated, 0.0) == 13  # the back-pressure on an inflated body
+    moving = [0.0, 2 * START_SPEED, CONSISTENT.inflated_minor_axis, 0.0]
+    assert stiff_substeps(CONSISTENT, moving, 0.0) == 13  # the back-pressure on an inflated body
+    assert stiff_substeps(CONSISTENT, inflated, 0.0) == 16  # ... which at rest is about to jet: the start floor
     assert stiff_substeps(CONSISTENT, [0.0, 1.0, CONSISTENT.b0, 0.0], PSI) == BASE_SUBSTEPS
     # the printed model's wall (friction only) never needs more, even at the edge of the valid range
     printed = SwimmerParams()
@@ -210,6 +212,33 @@ def test_the_stiffness_rule_adds_substeps_only_where_the_wall_is_stiff():
     fixed = kernel_run(CONSISTENT, inflated, DT, BASE_SUBSTEPS)[0]
     ruled = kernel_run(CONSISTENT, inflated, DT, BASE_SUBSTEPS, stiffness_limit=STIFFNESS_LIMIT)[0]
     assert abs(fixed[3] - ref[3]) > 1e-6 > abs(ruled[3] - ref[3])
+
+
+def test_the_first_jet_from_rest_keeps_the_kernels_tolerance():
+    """Half a period of psi = +psi_max from rest, then -psi_max: the first deflation of the stretched wall, with
+    the swimmer still at a standstill, gains most of its speed in one control step (u to 0.02). The floor keeps
+    that step within 1e-5 relative in u and 1e-6 in b, bdot of solve_ivp; the stiffness rule's 8 did not."""
+    from swimmer_env.runner import run_gait
+
+    class SquareWave:
+        continuous, k = False, 0
+
+        def actions(self, swimmers):
+            self.k += 1
+            return np.full(len(swimmers.b), 1.0 if self.k <= 8 else -1.0)
+
+    run = run_gait(SquareWave(), CONSISTENT, [0], 16, record="all")
+    k = int(np.flatnonzero(run["psi"][:, 0] < 0)[0])  # the first jet
+    y0 = np.array([0.0, run["u"][k - 1, 0], run["b"][k - 1, 0], run["bdot"][k - 1, 0]])
+    assert abs(y0[1]) < START_SPEED and y0[2] > 1.1 * CONSISTENT.b0
+    psi = float(run["psi"][k, 0])
+    ref, _ = reference_solve(CONSISTENT, y0, (0.0, DT), psi=lambda t: psi)
+    errors = {}
+    for name, substeps, limit in (("default", BASE_SUBSTEPS, STIFFNESS_LIMIT), ("fixed 8", BASE_SUBSTEPS, 0.0)):
+        y = kernel_run(CONSISTENT, y0, DT, substeps, (psi, 0, 0, 0), stiffness_limit=limit)[0]
+        errors[name] = (abs(y[1] - ref[1]) / max(abs(ref[1]), 1e-3), max(abs(y[2] - ref[2]), abs(y[3] - ref[3])))
+    assert ref[1] > 10 * abs(y0[1]) and errors["default"][0] < 1e-5 and errors["default"][1] < 1e-6
+    assert errors["fixed 8"][0] > 1e-5  # the state the floor is for
 
 
 def _episode_states(hull: bool, start: str, seed: int) -> list:
