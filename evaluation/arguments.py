@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+from pathlib import Path
 
 from swimmer_env.core import DEFAULT_EPISODE_PERIODS
 from swimmer_env.models import model_names, models
@@ -32,3 +33,8 @@ def periods_argument(parser: argparse.ArgumentParser, per_run: bool = False) -> 
         default=None if per_run else DEFAULT_EPISODE_PERIODS,
         help=f"natural periods per run, measured over the second half (default {default})",
     )
+
+
+def docs_argument(parser: argparse.ArgumentParser) -> None:
+    """--docs: where a page that regenerates from committed data reads and writes (default: the project's)."""
+    parser.add_argument("--docs", type=Path, default=None, help="the docs folder (default: the project's)")

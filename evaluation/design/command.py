@@ -1,15 +1,11 @@
-"""``evaluate.py design``: its arguments and its run."""
+"""``evaluate.py design``: docs/design.md regenerated from its committed records (also ``evaluate.py pages``)."""
 
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
+from evaluation.arguments import docs_argument as add_arguments  # noqa: F401  (its one argument: --docs)
 from evaluation.design.page import regenerate
-
-
-def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--docs", type=Path, default=None, help="the docs folder (default: the project's)")
 
 
 def run(args: argparse.Namespace) -> int:

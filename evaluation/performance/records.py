@@ -94,6 +94,20 @@ KERNEL_LOG = (
         "the first step with an empty compile cache 44.8 -> 9.6 s (v0 single env, benchmarks/cold_start.py); "
         "regression.py against 44191be, 4 rounds: rates 0.99-1.08, kernel 0.94-0.98 (ns)",
     ),
+    (
+        "ffad5e1",
+        "nothing hand-kept: the functions compiled per level derived from the code's global names, the parameter "
+        "row packed by name, the right-hand side reading a named tuple",
+        "regression.py at 1ce94d7 against c5bd868, 3 rounds: rates 0.99-1.05, kernel 0.93-1.00 (ns) "
+        "(performance_log/regression_issue30.json)",
+    ),
+    (
+        "989e3f8",
+        "the consistent model's start floor: at least 16 sub-steps for a jet from a standstill (|u| < 0.05, the "
+        "wall beyond 1.1 b0), so one control step from rest stays within 1e-5 of solve_ivp in u",
+        "regression.py against 0448aae, 4 rounds: rates 0.95-1.03 (consistent make_vec 1.01), kernel 1.02-1.03 "
+        "(ns) (performance_log/regression_start_floor.json)",
+    ),
 )
 
 
