@@ -154,7 +154,9 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
     * v1: the energy-consistent model (``model="consistent"``) with its own defaults: energy-cost weight 71,
       64-period episodes (1024 steps). Use it for energy and efficiency work (eta <= 1). Its default sub-steps
       were 16 per control step; they now follow the wall's stiffness (8, 13 at the inflated start), which moves
-      its trajectories within the integrator's tolerance (one control step within 1e-6 of solve_ivp).
+      its trajectories within the integrator's tolerance (one control step within 1e-6 of solve_ivp); a jet
+      from a standstill (|u| < 0.05 with the wall beyond 1.1 b0) takes at least 16, so that step stays within
+      1e-5 of solve_ivp in u as well.
       Gymnasium warns that v0 is "out of date" when v1 is registered; here they are two physics models,
       and ``import swimmer_env`` silences that warning.
     * Both: an unknown constructor keyword raises ``TypeError`` in Python's own words ("got an unexpected
