@@ -66,11 +66,11 @@ def _planner_core(params: SwimmerParams, task: str, n: int, reward: str) -> Swim
     return SwimmerCore(n, reward=reward, params=params, info_level="minimal", task=task)
 
 
-def _load_plans(plant: SwimmerCore, planner: SwimmerCore, episodes: int, samples: int) -> None:
+def _load_plans(plant: SwimmerCore, planner: SwimmerCore, episodes: int, samples: int, preview: bool) -> None:
     src = np.repeat(np.arange(episodes), samples)
     dst = np.arange(episodes * samples)
     planner.batch.copy_swimmers(plant.batch, src, dst)
-    planner.task.copy_from(plant.task, src, dst)
+    planner.task.copy_from(plant.task, src, dst, preview)
 
 
 def run_mppi(
@@ -85,9 +85,11 @@ def run_mppi(
     noise: float = 0.5,
     temperature: float = 0.05,
     seed: int = 0,
+    preview: bool = False,
 ) -> MPPIResult:
     """MPPI over len(seeds) episodes at once (each started as the env with that seed); the temperature is
-    relative to the spread of the returns at each step."""
+    relative to the spread of the returns at each step. With ``preview`` the planner knows what the vehicle
+    cannot (the command profile to come, the current): with a long horizon, an estimate of the bound."""
     episodes = len(seeds)
     plant = SwimmerCore(episodes, reward=reward, params=params, info_level="minimal", task=task)
     plant.reset(slice(None), [seeding.np_random(s)[0] for s in seeds], {"start": start})
@@ -98,7 +100,7 @@ def run_mppi(
     records = {name: np.zeros((steps, episodes)) for name in names}
     started = time.perf_counter()
     for k in range(steps):
-        _load_plans(plant, planner, episodes, samples)
+        _load_plans(plant, planner, episodes, samples, preview)
         perturbed = np.clip(plan[:, None, :] + noise * rng.standard_normal((episodes, samples, horizon)), -1, 1)
         perturbed[:, 0] = plan  # the current plan is one of the candidates
         returns = np.zeros(episodes * samples)
@@ -107,7 +109,8 @@ def run_mppi(
             within = ~planner.task_truncated()  # past the task's own horizon nothing counts
             out = planner.step_clipped(flat[:, j])
             valid = planner.batch.valid
-            returns += within * np.where(valid, out.reward, -1e3)
+            gain = planner.task.planning_reward(out.reward, out.task_info)  # the task's dense objective
+            returns += within * np.where(valid, gain, -1e3)
         returns = returns.reshape(episodes, samples)
         spread = np.maximum(returns.std(axis=1, keepdims=True), 1e-12)
         weights = np.exp((returns - returns.max(axis=1, keepdims=True)) / (temperature * spread))

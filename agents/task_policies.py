@@ -1,25 +1,33 @@
 """Baselines for the feedback tasks (``swimmer_env.tasks``), as batched gaits of ``swimmer_env.runner``.
 
 Each reads what the env observes: [u, b, bdot] then the task's components (u_cmd for track;
-distance_left and time_left for stop), and the time since the reset.
+position_error for station), and the time since the reset.
+
+``BASELINES`` is their registry, by name: a task names its baselines (``swimmer_env.tasks``), each entry says
+how to build one from the control interval and which grid of its free parameters the tuning searches.
 
 * :class:`PICosine` (track): the cosine at omega_n with its amplitude set by a PI controller on the speed
   error, with anti-windup (the integral stops while the amplitude is saturated in the error's direction).
 * :class:`PIBangBang` (track): a square wave at omega_n, psi = +psi_max for a fraction ``duty`` of each
   period and -psi_max for the rest, the duty cycle (in [0, 1/2]) set by the same PI law.
-* :class:`StopRule` (stop): the cosine at omega_n with amplitude ``amplitude`` until the distance left
-  falls below ``lead`` times the speed (the coast it predicts), then psi = ``after`` psi_max for the rest
-  of the episode (-1: the membrane pressed on the hull, so it neither pumps nor jets).
+* :class:`StationPI` (station): the cosine at omega_n with its amplitude set by a PID law on the position
+  error (the integral learns the current the vehicle does not observe).
 * :class:`SequenceGait`: an open-loop sequence of held actions, one per control step (the direct
   optimizer's pulses for sprint, ``agents.planning``).
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
 import numpy as np
 
+from agents.baselines import CosinePolicy, ZeroPolicy
+
 U, CMD = 0, 3  # observation columns: u, then the first task component
-DISTANCE_LEFT = 3
+POSITION_ERROR = 3
 
 
 class _Stateful:
@@ -65,19 +73,25 @@ class PIBangBang(PICosine):
         return np.where(phase < duty, 1.0, -1.0)
 
 
-class StopRule(_Stateful):
-    """amplitude cos(omega_n t) until distance_left < lead u, then psi = after psi_max (latched)."""
+class StationPI(_Stateful):
+    """The PI cosine on the position error: amplitude = clip(kp e + ki int e dt + kd de/dt, 0, 1) with
+    e = -position_error (how far behind the mark, L) and de/dt its backward difference over the last step
+    (0 at the first); psi = amplitude psi_max cos(omega_n t). The integral, with anti-windup, learns the
+    thrust the unobserved current asks for."""
 
-    def __init__(self, lead: float, amplitude: float = 1.0, after: float = -1.0) -> None:
-        self.lead, self.amplitude, self.after = float(lead), float(amplitude), float(after)
+    def __init__(self, kp: float, ki: float, dt: float, kd: float = 0.0) -> None:
+        self.kp, self.ki, self.kd, self.dt = float(kp), float(ki), float(kd), float(dt)
 
     def actions(self, swimmers) -> np.ndarray:
-        stopped = self._memory(swimmers)
-        u = swimmers.observations[:, U].astype(float)
-        left = swimmers.observations[:, DISTANCE_LEFT].astype(float)
-        stopped[:, 0] = np.maximum(stopped[:, 0], (left < self.lead * u).astype(float))
-        cosine = self.amplitude * np.cos(swimmers.natural_frequency * swimmers.time)
-        return np.where(stopped[:, 0] > 0, self.after, cosine)
+        memory = self._memory(swimmers, 2)  # the integral, the last error
+        error = -swimmers.observations[:, POSITION_ERROR].astype(float)
+        first = np.asarray(swimmers.time) == 0.0
+        rate = np.where(first, 0.0, (error - memory[:, 1]) / self.dt)
+        raw = self.kp * error + self.ki * memory[:, 0] + self.kd * rate
+        saturated = ((raw >= 1.0) & (error > 0)) | ((raw <= 0.0) & (error < 0))
+        memory[:, 0] += np.where(saturated, 0.0, error * self.dt)
+        memory[:, 1] = error
+        return np.clip(raw, 0.0, 1.0) * np.cos(swimmers.natural_frequency * swimmers.time)
 
 
 class SequenceGait:
@@ -91,3 +105,44 @@ class SequenceGait:
         k = np.minimum(np.round(np.asarray(swimmers.time) / self.dt).astype(int), self.sequences.shape[1] - 1)
         rows = np.arange(len(k)) % self.sequences.shape[0]
         return self.sequences[rows, k]
+
+
+@dataclass(frozen=True)
+class Baseline:
+    """A task baseline: ``make(dt, **point)`` builds it for a grid point; ``kind`` "bound" marks the open-loop
+    sequence the batched optimizer searches (``agents.planning.best_sequence``), which has no ``make``."""
+
+    name: str
+    label: str  # for tables and plots, never a key
+    kind: str = "baseline"
+    make: Callable[..., Any] | None = None
+    grid: dict[str, tuple] = field(default_factory=dict)
+    uses_start: bool = False  # measured from the task's start (rest or inflated) rather than from rest
+
+
+FIXED_AMPLITUDES = {"amplitude": tuple(round(0.1 * k, 1) for k in range(1, 11))}  # the trivial reference: no feedback
+PI_GAINS = {"kp": (0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0), "ki": (0.0, 0.05, 0.1, 0.2, 0.4)}
+STATION_GAINS = {"kp": (0.03, 0.1, 0.3, 1.0), "ki": (0.001, 0.003, 0.01, 0.03), "kd": (0.3, 1.0, 3.0, 10.0)}
+BASELINES: dict[str, Baseline] = {
+    b.name: b
+    for b in (
+        Baseline(
+            "fixed_cosine",
+            "the best fixed-amplitude cosine at omega_n",
+            make=lambda dt, amplitude: CosinePolicy(amplitude=amplitude, dt=dt),
+            grid=FIXED_AMPLITUDES,
+            uses_start=True,
+        ),
+        Baseline("pi_cosine", "PI cosine", make=lambda dt, kp, ki: PICosine(kp, ki, dt), grid=PI_GAINS),
+        Baseline("pi_bang_bang", "PI bang-bang", make=lambda dt, kp, ki: PIBangBang(kp, ki, dt), grid=PI_GAINS),
+        Baseline("escape", "escape (psi = 0)", make=lambda dt: ZeroPolicy(), uses_start=True),
+        Baseline("cosine", "cosine at omega_n", make=lambda dt: CosinePolicy(dt=dt), uses_start=True),
+        Baseline("open_loop_bound", "best open-loop pulse", kind="bound", uses_start=True),
+        Baseline(
+            "station_pi",
+            "PI cosine on the position error",
+            make=lambda dt, kp, ki, kd: StationPI(kp, ki, dt, kd),
+            grid=STATION_GAINS,
+        ),
+    )
+}

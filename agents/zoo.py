@@ -1,7 +1,8 @@
 """rl_zoo3's hyperparameter file, made from the project's own configs: with it,
 ``python -m rl_zoo3.train --algo ppo --env SizeChangingSwimmer-v0 --gym-packages swimmer_env --conf-file
 configs/zoo/ppo.yml`` trains with the hyperparameters of ``train.py --config configs/ppo_speed_fast.yaml``
-(and v1 with those of configs/consistent_ppo_speed_fast.yaml). ``python evaluate.py readme`` writes the file;
+(and v1 with those of configs/consistent_ppo_speed_fast.yaml), and each task id (``--env
+SizeChangingSwimmerStation-v0``) with its config of configs/tasks/. ``python evaluate.py readme`` writes the file;
 a test checks that the committed one is current."""
 
 from __future__ import annotations
@@ -11,12 +12,25 @@ from typing import Any
 
 import yaml
 
+from swimmer_env.tasks import DEFAULT_TASK, task_env_id
+
 from .config import ACTIVATIONS, Experiment, load_config
 
 ROOT = Path(__file__).resolve().parent.parent
 ZOO_FILE = ROOT / "configs" / "zoo" / "ppo.yml"
-# the config of each env id in the file: the time-to-solve configs of each physics model
-ZOO_SOURCES = ("configs/ppo_speed_fast.yaml", "configs/consistent_ppo_speed_fast.yaml")
+# the config of each env id in the file: the time-to-solve configs of each physics model, then each task's
+# PPO config (configs/tasks/<model>_<task>_ppo.yaml) under the task's own id (SizeChangingSwimmerTrack-v0, ...)
+ZOO_SOURCES = (
+    "configs/ppo_speed_fast.yaml",
+    "configs/consistent_ppo_speed_fast.yaml",
+    *sorted(p.relative_to(ROOT).as_posix() for p in (ROOT / "configs" / "tasks").glob("*_ppo.yaml")),
+)
+
+
+def zoo_env_id(config: Experiment) -> str:
+    """The id an entry trains: the config's, or its task's id on it."""
+    task = config.env.kwargs.get("task", DEFAULT_TASK)
+    return config.env.id if task == DEFAULT_TASK else task_env_id(task, config.env.id)
 
 
 def zoo_entry(config: Experiment) -> dict[str, Any]:
@@ -45,7 +59,7 @@ def zoo_text() -> str:
             " --conf-file configs/zoo/ppo.yml\n",
         ]
     )
-    return header + yaml.safe_dump({c.env.id: zoo_entry(c) for c in configs}, sort_keys=False)
+    return header + yaml.safe_dump({zoo_env_id(c): zoo_entry(c) for c in configs}, sort_keys=False)
 
 
 def write_zoo_file() -> bool:

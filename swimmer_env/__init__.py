@@ -3,8 +3,11 @@ Giorgio-Serchi, with Stable-Baselines3 training and evaluation on top.
 
 ``import swimmer_env`` registers one env id per physics model of ``swimmer_env.models``:
 ``SizeChangingSwimmer-v0`` (the printed model, to reproduce the paper) and ``SizeChangingSwimmer-v1``
-(the energy-consistent model with its own defaults, for energy and efficiency work);
-``gymnasium.make("swimmer_env:SizeChangingSwimmer-v1")`` works without a prior import.
+(the energy-consistent model with its own defaults, for energy and efficiency work), and one per (model,
+task) of ``swimmer_env.tasks`` beyond cruise, generated from the two registries
+(``SizeChangingSwimmerTrack-v0``, ``SizeChangingSwimmerStation-v1``, ...), so that scripts that take only
+an env id run every task; ``gymnasium.make("swimmer_env:SizeChangingSwimmer-v1")`` works without a prior
+import.
 """
 
 from __future__ import annotations
@@ -16,6 +19,7 @@ from gymnasium.envs.registration import register, registry
 from .env import DEFAULT_ENERGY_COST_WEIGHT, DEFAULT_MAX_EPISODE_STEPS, SizeChangingSwimmerEnv
 from .models import PhysicsModel, get_model, models
 from .params import SwimmerParams
+from .tasks import DEFAULT_TASK, task_env_id, task_names, task_steps
 
 __all__ = [
     "DEFAULT_ENERGY_COST_WEIGHT",
@@ -23,6 +27,7 @@ __all__ = [
     "ENV_ID",
     "SizeChangingSwimmerEnv",
     "SwimmerParams",
+    "env_ids",
     "env_spec_kwargs",
     "register_envs",
 ]
@@ -36,17 +41,28 @@ def env_spec_kwargs(model: PhysicsModel) -> dict[str, object]:
     return {} if model.name == "printed" else {"model": model.name}
 
 
+def env_ids() -> dict[str, tuple[PhysicsModel, str]]:
+    """Every env id the registries give: (its model, its task), the cruise ids first."""
+    ids = {}
+    for task in task_names():
+        for model in models():
+            if model.env_id is not None:
+                ids[model.env_id if task == DEFAULT_TASK else task_env_id(task, model.env_id)] = (model, task)
+    return ids
+
+
 def register_envs() -> None:
-    """Register the env id of every registered model that has one and is not registered yet."""
-    for model in models():
-        if model.env_id is None or model.env_id in registry:
+    """Register every env id of the registered models and tasks that is not registered yet."""
+    for env_id, (model, task) in env_ids().items():
+        if env_id in registry:
             continue
+        kwargs = env_spec_kwargs(model) | ({} if task == DEFAULT_TASK else {"task": task})
         register(
-            id=model.env_id,
+            id=env_id,
             entry_point="swimmer_env.env:SizeChangingSwimmerEnv",
             vector_entry_point="swimmer_env.vector:SwimmerVectorEnv",
-            max_episode_steps=model.max_episode_steps,
-            kwargs=env_spec_kwargs(model),
+            max_episode_steps=task_steps(task, model.max_episode_steps),
+            kwargs=kwargs,
         )
 
 
@@ -54,5 +70,5 @@ register_envs()
 # Gymnasium reads a higher version as a newer release of the same env and warns that v0 is "out of date";
 # here the versions are different physics (v0 reproduces the paper, v1 is energy-consistent), both current.
 warnings.filterwarnings(
-    "ignore", message=r".*The environment SizeChangingSwimmer-v0 is out of date", category=DeprecationWarning
+    "ignore", message=r".*The environment SizeChangingSwimmer\w*-v0 is out of date", category=DeprecationWarning
 )

@@ -441,13 +441,13 @@ class SwimmerCore:
         x = self.batch.x
         if not self._cruise:
             out.apply_task(self.task.task_reward(out.reward_forward, x), self._efficient, {})
-        self.task.advance(skip)
+        self.task.advance(skip, x)
         if not self._cruise:
             out.task_info.update({k: np.array(v) for k, v in self.task.info(x).items()})
         return out
 
     def task_truncated(self) -> np.ndarray:
-        """(N,) bool: the swimmers at their task's horizon (sprint, stop)."""
+        """(N,) bool: the swimmers at their task's horizon (sprint, station)."""
         return self.task.truncated()
 
     def step_excitation(self, excitation: np.ndarray, skip: np.ndarray | None = None) -> StepOutput:
@@ -502,5 +502,5 @@ class SwimmerCore:
         if self.observe_design:
             parts.append(self.design_observations)
         if not self._cruise:
-            parts.append(self.task.observe(self.batch.x))
+            parts.append(self.task.observe(self.batch.x, self.batch.u))
         return np.concatenate(parts, axis=1) if len(parts) > 1 else parts[0]

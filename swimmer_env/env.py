@@ -85,10 +85,11 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
       cosine gait (printed: 270, COT = 1.85e-3; consistent: 71): for that gait the energy term is half the
       forward term.
 
-    With `task="track"`, `"sprint"` or `"stop"` (`swimmer_env.tasks`) the task's term replaces the forward
-    speed (track: -|u_step - u_cmd|; sprint: the speed over a 2-period horizon; stop: -|target - x| / target)
-    and the observation gains the task's components (u_cmd; time_left; distance_left and time_left); sprint
-    and stop truncate at their own horizon (32 and 256 steps).
+    With `task="track"`, `"sprint"` or `"station"` (`swimmer_env.tasks`) the task's term replaces the forward
+    speed (track: -|u_step - u_cmd|; sprint: the speed over a 2-period horizon; station: 1 inside a band
+    around the mark, decaying outside)
+    and the observation gains the task's components (u_cmd; time_left; position_error and ground_speed); sprint
+    and station truncate at their own horizon (32 and 512 steps).
 
     Both terms are in `info` (`reward_forward`, `reward_energy`) whichever reward is used. `info` holds
     what `info_level` asks for and the kernel integrates only that: `"minimal"` (t, x, psi, the input,
@@ -138,7 +139,7 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
     | `refill_momentum`    | `None`           | kappa in [0, 1], refill water brought to speed (None: the model's) |
     | `design_ranges`      | `None`           | randomise these fields at every reset (`swimmer_env.design`)   |
     | `observe_design`     | `False`          | append the randomised fields, scaled to [-1, 1], to the obs    |
-    | `task`               | `"cruise"`       | a task of `swimmer_env.tasks`: `"cruise"`, `"track"`, `"sprint"`, `"stop"` |
+    | `task`               | `"cruise"`       | a task of `swimmer_env.tasks`: `"cruise"`, `"track"`, `"sprint"`, `"station"` |
     | `info_level`         | `"forces"`       | what the kernel integrates and `info` holds: `"minimal"` (rewards, powers), `"forces"` (+ forces), `"audit"` (+ the energy audit) |
     | `render_mode`        | `None`           | `"rgb_array"`                                                  |
 
@@ -159,6 +160,8 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
       1e-5 of solve_ivp in u as well.
       Gymnasium warns that v0 is "out of date" when v1 is registered; here they are two physics models,
       and ``import swimmer_env`` silences that warning.
+    * Both: ``task="station"`` (station keeping in a current) added, ``task="stop"`` retired (no policy can
+      come to rest in still water; it raises ``ValueError``).
     * Both: an unknown constructor keyword raises ``TypeError`` in Python's own words ("got an unexpected
       keyword argument"), which TorchRL's ``GymEnv`` relies on to drop ``frameskip``.
     """

@@ -63,7 +63,7 @@ def recorded_fields(info_level: str = DEFAULT_INFO_LEVEL) -> tuple[str, ...]:
 
 BOOLEAN = ("on_hull", "hull_contact")
 # what a whole run of a task other than cruise records besides: the reward, its task term, the task's keys
-TASK_RECORDS = ("reward", "reward_task", "u_cmd", "distance_left")
+TASK_RECORDS = ("reward", "reward_task")  # and the task's own info keys (``Task.info``)
 # what ``record="window"`` keeps: the fields swimmer_env.metrics reads (a sweep of 10,000 swimmers
 # would otherwise hold every quantity of the table for every step of its window)
 WINDOW_FIELDS = ("b", "x", "mean_speed", "power_in", "power_in_positive", "power_tow")
@@ -151,7 +151,7 @@ def _record(records: dict[str, np.ndarray], row: int, core: SwimmerCore, out: St
             values[row] = sources[name]
         elif name in INFO_KEYS:
             values[row] = out.values(INFO_BY_NAME[name])
-        elif name in TASK_RECORDS:
+        elif name in TASK_RECORDS or name in out.task_info:
             values[row] = out.reward if name == "reward" else out.task_info[name]
         else:  # the kernel's bookkeeping columns (mean_speed, elapsed)
             values[row] = getattr(out.quantities, name)

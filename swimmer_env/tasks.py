@@ -11,7 +11,9 @@ every task with the same code.
 * ``track``: follow a commanded speed u_cmd(t), piecewise constant, observed as an extra component.
 * ``sprint``: the largest distance in a short horizon (2 natural periods), from rest or from the paper's
   inflated start (``options={"start": "inflated"}``).
-* ``stop``: reach a target distance drawn at reset (observed as the distance left) and stay there.
+* ``station``: reach a mark drawn at reset and hold it against a current the vehicle does not observe
+  (observed: its position error against the mark). ``stop`` (stop at a mark in still water) is retired:
+  nothing comes to rest without a brake.
 
 Speeds and distances are scaled by the physics model's ``cosine_speed`` (the steady speed of the resonant
 cosine at full amplitude, ``swimmer_env.models``), so every drawn command is one the vehicle can reach.
@@ -42,6 +44,15 @@ class Task:
     observation_names: ClassVar[tuple[str, ...]] = ()
     rewards: ClassVar[tuple[str, ...]] = ("speed",)  # the ``reward=`` values it accepts
     horizon_periods: ClassVar[float | None] = None  # its own truncation, in natural periods
+    # how an episode is scored (evaluation/tasks): the name of the score, its direction, the look-ahead of the
+    # model-predictive baseline (control steps) and the baselines (agents.task_policies.BASELINES) it has, the
+    # first of them the trivial reference of the normalised score (0: it, 1: the bound)
+    score_name: ClassVar[str] = "distance (L)"
+    higher_is_better: ClassVar[bool] = True
+    planning_horizon: ClassVar[int] = 16
+    baselines: ClassVar[tuple[str, ...]] = ()
+    score_detail_names: ClassVar[tuple[str, ...]] = ()  # the keys of score_details
+    previews: ClassVar[bool] = False  # an episode holds something to know in advance (the hindsight bound's)
 
     def __init__(self, num_swimmers: int, model: str, steps_per_period: int, dt: float) -> None:
         self.num_swimmers = num_swimmers
@@ -57,8 +68,8 @@ class Task:
     def reset(self, idx: np.ndarray, rng: Any) -> None:
         self.steps[idx] = 0
 
-    def observe(self, x: np.ndarray) -> np.ndarray:
-        """(N, k) float32 extra observations at positions ``x``."""
+    def observe(self, x: np.ndarray, u: np.ndarray) -> np.ndarray:
+        """(N, k) float32 extra observations at positions ``x`` and speeds through the water ``u``."""
         return np.zeros((self.num_swimmers, 0), dtype=np.float32)
 
     def observation_bounds(self) -> tuple[np.ndarray, np.ndarray]:
@@ -69,8 +80,8 @@ class Task:
         """The task's term of the reward for the step just taken (before ``advance``)."""
         return mean_speed
 
-    def advance(self, skip: np.ndarray | None) -> None:
-        """The clock of every swimmer not skipped this step moves on."""
+    def advance(self, skip: np.ndarray | None, x: np.ndarray | None = None) -> None:
+        """The clock of every swimmer not skipped this step moves on (``x``: the positions after the step)."""
         if skip is None:
             self.steps += 1
         else:
@@ -86,9 +97,26 @@ class Task:
         """The task's info keys, (N,) arrays (after the step)."""
         return {}
 
+    # --- scoring ------------------------------------------------------------------------------------
+    @classmethod
+    def score(cls, records: dict[str, np.ndarray]) -> np.ndarray:
+        """(episodes,) the score of each episode from a run's records (rows: steps; ``record="all"``)."""
+        return records["x"][-1]
+
+    @classmethod
+    def score_details(cls, records: dict[str, np.ndarray]) -> dict[str, float]:
+        """Further measures of the episodes (means over them), beside the score."""
+        return {}
+
     # --- planning -----------------------------------------------------------------------------------
-    def copy_from(self, other: Task, src: np.ndarray, dst: np.ndarray) -> None:
-        """Give swimmers ``dst`` the task state of ``other``'s swimmers ``src`` as a planner knows it."""
+    def planning_reward(self, reward: np.ndarray, info: dict[str, np.ndarray]) -> np.ndarray:
+        """What a model-predictive planner maximises over its horizon: the reward, unless the task's reward
+        is flat far from its goal (then a dense version of the same aim)."""
+        return reward
+
+    def copy_from(self, other: Task, src: np.ndarray, dst: np.ndarray, preview: bool = False) -> None:
+        """Give swimmers ``dst`` the task state of ``other``'s swimmers ``src`` as a planner knows it: what the
+        vehicle observes, or with ``preview`` everything to come as well (the bound's hindsight)."""
         self.steps[dst] = other.steps[src]
 
 
@@ -114,6 +142,11 @@ class TrackTask(Task):
     reward_doc = "minus the absolute error of the step's mean speed, -abs(u_step - u_cmd); `efficiency`: minus the energy term too"
     episode_end_doc = "the registration's time limit; the command changes every 4 to 12 natural periods"
     rewards = ("speed", "efficiency")
+    score_name = "tracking error (L omega_n)"
+    higher_is_better = False
+    planning_horizon = 16  # a period
+    baselines = ("fixed_cosine", "pi_cosine", "pi_bang_bang")
+    previews = True  # the command profile
     LEVELS = (0.2, 0.8)  # of the model's cosine speed
     SEGMENT_PERIODS = (4.0, 12.0)
     MAX_SEGMENTS = 32  # enough for 128 periods at the shortest segments
@@ -139,7 +172,7 @@ class TrackTask(Task):
         segment = (self.switch_steps[idx] <= self.steps[idx, None]).sum(axis=1)
         self.command[idx] = self.levels[idx, np.minimum(segment, self.MAX_SEGMENTS - 1)]
 
-    def observe(self, x: np.ndarray) -> np.ndarray:
+    def observe(self, x: np.ndarray, u: np.ndarray) -> np.ndarray:
         return self.command[:, None].astype(np.float32)
 
     def observation_bounds(self) -> tuple[np.ndarray, np.ndarray]:
@@ -149,18 +182,27 @@ class TrackTask(Task):
     def task_reward(self, mean_speed: np.ndarray, x: np.ndarray) -> np.ndarray:
         return -np.abs(mean_speed - self.command)
 
-    def advance(self, skip: np.ndarray | None) -> None:
-        super().advance(skip)
+    def advance(self, skip: np.ndarray | None, x: np.ndarray | None = None) -> None:
+        super().advance(skip, x)
         self._update(self._rows)
 
     def info(self, x: np.ndarray) -> dict[str, np.ndarray]:
         return {"u_cmd": self.command}
 
-    def copy_from(self, other: Task, src: np.ndarray, dst: np.ndarray) -> None:
-        """The planner knows the command now, not when it will change: it plans for it held."""
-        super().copy_from(other, src, dst)
-        self.levels[dst] = other.command[src, None]
+    @classmethod
+    def score(cls, records: dict[str, np.ndarray]) -> np.ndarray:
+        """The tracking error: the mean of |u_step - u_cmd| over the episode."""
+        return -records["reward_task"].mean(axis=0)
+
+    def copy_from(self, other: Task, src: np.ndarray, dst: np.ndarray, preview: bool = False) -> None:
+        """The planner knows the command now, not when it will change: it plans for it held; with
+        ``preview`` it knows the whole profile."""
+        super().copy_from(other, src, dst, preview)
         self.command[dst] = other.command[src]
+        if preview:
+            self.levels[dst], self.switch_steps[dst] = other.levels[src], other.switch_steps[src]
+        else:
+            self.levels[dst] = other.command[src, None]
 
 
 class SprintTask(Task):
@@ -172,63 +214,201 @@ class SprintTask(Task):
     reward_doc = "the mean forward speed over the step (the return is the distance over dt)"
     episode_end_doc = "truncated after 2 natural periods (32 steps at 16 per period)"
     horizon_periods = 2.0
+    planning_horizon = 32  # the whole sprint
+    baselines = ("fixed_cosine", "escape", "cosine", "open_loop_bound")
 
-    def observe(self, x: np.ndarray) -> np.ndarray:
+    def observe(self, x: np.ndarray, u: np.ndarray) -> np.ndarray:
         return (1.0 - self.steps / self.horizon)[:, None].astype(np.float32)
 
     def observation_bounds(self) -> tuple[np.ndarray, np.ndarray]:
         return np.zeros(1, np.float32), np.ones(1, np.float32)
 
 
-class StopTask(Task):
-    """A target distance uniform in TARGET x cosine_speed (in L: the cosine covers it in 1 to 4 time
-    units at full speed), drawn at reset; 16 natural periods to get there and stay."""
+class StationTask(Task):
+    """Reach a mark drawn at reset and hold it against a current the vehicle does not observe.
 
-    name = "stop"
-    label = "stop at a mark"
-    description = "reach a target distance drawn at reset and come to rest there"
-    observation_names = ("distance_left", "time_left")
-    observation_doc = "distance_left = target - x (L), then time_left, the fraction of the horizon still to go"
-    reward_doc = (
-        "minus the distance to the mark after the step over the target, -abs(target - x) / target: its sum "
-        "weighs the time taken and the final error"
+    The current flows against the heading at U_c(t) = mean + sum_k a_k sin(w_k t + phi_k): its mean uniform in
+    CURRENT_MEAN x cosine_speed, three sinusoids of amplitude CURRENT_RIPPLE x cosine_speed each, periods
+    CURRENT_PERIODS natural periods, phases uniform; so U_c stays in [0.05, 0.55] x cosine_speed, which the
+    cosine at omega_n beats (it swims 1.0). The body is neutrally buoyant, so in the water's frame its
+    equations are those of still water (docs/env.md): the kernel integrates x in the water, and the ground
+    position is x_ground = x - D(t), D(t) = int_0^t U_c, exact for the sinusoids. The mark is uniform in
+    MARK (L) ahead of the start. Drawn at reset in the order mark, mean, three phases."""
+
+    name = "station"
+    label = "station keeping in a current"
+    description = "reach a mark drawn at reset and hold it against an unobserved current"
+    observation_names = ("position_error", "error_rate", "error_mean")
+    observation_doc = (
+        "position_error = x_ground - mark (L), the vehicle's position against the mark, not the current; from its "
+        "history, what a PID law uses: error_rate, its change over the last control step / dt (0 at the reset), "
+        "and error_mean, its exponential moving average over MEMORY_PERIODS natural periods"
     )
-    episode_end_doc = "truncated after 16 natural periods (256 steps at 16 per period)"
-    horizon_periods = 16.0
-    TARGET = (1.0, 4.0)
+    reward_doc = (
+        "dm_control's tolerance: 1 while |position_error| <= BAND (L), decaying as a Gaussian outside it to 0.1 "
+        "at MARGIN beyond; passing through the mark scores little"
+    )
+    episode_end_doc = "truncated after 32 natural periods (512 steps at 16 per period)"
+    horizon_periods = 32.0
+    score_name = "position error after arrival (L)"
+    higher_is_better = False
+    planning_horizon = 32  # two periods: enough to see the coast to the mark
+    baselines = ("fixed_cosine", "station_pi")
+    previews = True  # the current
+    score_detail_names = ("success_rate", "arrival_periods")
+    MARK = (0.0, 3.0)  # L ahead of the start
+    CURRENT_MEAN = (0.2, 0.4)  # of the model's cosine speed
+    CURRENT_RIPPLE = 0.05  # of the cosine speed, per sinusoid
+    CURRENT_PERIODS = (8.0, 13.0, 21.0)  # natural periods of the three sinusoids
+    # the band, +-BAND L, holds the position ripple (peak to peak) of the cosine holding the strongest current,
+    # 0.129 L under v0 and 0.084 L under v1, with its own size to spare on either side (2 BAND >= 3 x ripple;
+    # benchmarks/station_band.py), so a held station scores 1 at every step
+    BAND = 0.25
+    MARGIN = 1.0
+    SUCCESS_PERIODS = 8.0  # success: inside the band at every step of the episode's last 8 periods
+    DISTANCE_BOUND = 1.0e4  # |position_error| stays below the strongest current times the horizon: a finite box
+    RATE_BOUND = 1.0e3  # |error_rate| <= the model's max_speed (467 at the defaults) plus the current
+    MEMORY_PERIODS = 4.0  # error_mean's time constant
 
     def __init__(self, num_swimmers: int, model: str, steps_per_period: int, dt: float) -> None:
         super().__init__(num_swimmers, model, steps_per_period, dt)
-        self.target = np.ones(num_swimmers)
+        self.mark = np.zeros(num_swimmers)
+        self.mean = np.zeros(num_swimmers)
+        self.phases = np.zeros((num_swimmers, len(self.CURRENT_PERIODS)))
+        period = steps_per_period * dt  # a natural period, in time units
+        self.omegas = 2 * np.pi / (period * np.asarray(self.CURRENT_PERIODS))
+        self.amplitude = np.full(num_swimmers, self.CURRENT_RIPPLE * self.cosine_speed)
+
+        self.offset = np.zeros(num_swimmers)  # a displacement already taken (a planner's copy of a vehicle)
+        self.error_rate = np.zeros(num_swimmers)  # the history the observation carries (after the last step)
+        self.error_mean = np.zeros(num_swimmers)
+        self.last_error = np.zeros(num_swimmers)
+        self.smoothing = min(1.0, dt / (self.MEMORY_PERIODS * period))
 
     def reset(self, idx: np.ndarray, rng: Any) -> None:
         super().reset(idx, rng)
-        low, high = (f * self.cosine_speed for f in self.TARGET)
-        self.target[idx] = low + (high - low) * uniform_draws(rng, idx, 1)[:, 0]
+        draws = uniform_draws(rng, idx, 2 + len(self.CURRENT_PERIODS))
+        self.mark[idx] = self.MARK[0] + (self.MARK[1] - self.MARK[0]) * draws[:, 0]
+        low, high = (f * self.cosine_speed for f in self.CURRENT_MEAN)
+        self.mean[idx] = low + (high - low) * draws[:, 1]
+        self.phases[idx] = 2 * np.pi * draws[:, 2:]
+        self.amplitude[idx], self.offset[idx] = self.CURRENT_RIPPLE * self.cosine_speed, 0.0
+        self.error_rate[idx], self.error_mean[idx], self.last_error[idx] = 0.0, -self.mark[idx], -self.mark[idx]
 
-    def observe(self, x: np.ndarray) -> np.ndarray:
-        left = self.target - x
-        return np.column_stack([left, 1.0 - self.steps / self.horizon]).astype(np.float32)
+    def _time(self) -> np.ndarray:
+        return self.steps * self.dt
 
-    # |x| stays below u_max (467 at the defaults) times the horizon (about 100 time units): a finite box
-    DISTANCE_BOUND = 1.0e5
+    def current(self, t: np.ndarray | None = None) -> np.ndarray:
+        """(N,) U_c at time t (default: now), L omega_n against the heading."""
+        t = self._time() if t is None else t
+        waves = np.sin(self.omegas * np.asarray(t)[:, None] + self.phases)
+        return self.mean + self.amplitude * waves.sum(axis=1)
+
+    def displacement(self, t: np.ndarray | None = None) -> np.ndarray:
+        """(N,) D(t) = int_0^t U_c: how far the water has carried the vehicle back."""
+        t = np.asarray(self._time() if t is None else t)[:, None]
+        waves = (np.cos(self.phases) - np.cos(self.omegas * t + self.phases)) / self.omegas
+        return self.offset + self.mean * t[:, 0] + self.amplitude * waves.sum(axis=1)
+
+    def position_error(self, x: np.ndarray) -> np.ndarray:
+        return x - self.displacement() - self.mark
+
+    def observe(self, x: np.ndarray, u: np.ndarray) -> np.ndarray:
+        return np.column_stack([self.position_error(x), self.error_rate, self.error_mean]).astype(np.float32)
 
     def observation_bounds(self) -> tuple[np.ndarray, np.ndarray]:
-        bound = self.DISTANCE_BOUND
-        return np.array([-bound, 0.0], np.float32), np.array([bound, 1.0], np.float32)
+        bound = np.array([self.DISTANCE_BOUND, self.RATE_BOUND, self.DISTANCE_BOUND], np.float32)
+        return -bound, bound
+
+    def advance(self, skip: np.ndarray | None, x: np.ndarray | None = None) -> None:
+        """The clock moves on, then the error's history takes the step's end (the swimmers not skipped)."""
+        super().advance(skip, x)
+        if x is None:
+            return
+        moved = np.ones(self.num_swimmers, dtype=bool) if skip is None else ~skip
+        error = self.position_error(x)
+        self.error_rate[moved] = (error[moved] - self.last_error[moved]) / self.dt
+        self.error_mean[moved] += self.smoothing * (error[moved] - self.error_mean[moved])
+        self.last_error[moved] = error[moved]
 
     def task_reward(self, mean_speed: np.ndarray, x: np.ndarray) -> np.ndarray:
-        return -np.abs(self.target - x) / self.target
+        """After the step: the clock is still at its start, so the error is taken at the step's end."""
+        t_end = (self.steps + 1) * self.dt
+        error = x - self.displacement(t_end) - self.mark
+        outside = np.maximum(np.abs(error) - self.BAND, 0.0) / self.MARGIN
+        return np.exp(np.log(0.1) * outside * outside)
 
     def info(self, x: np.ndarray) -> dict[str, np.ndarray]:
-        return {"distance_left": self.target - x}
+        return {"position_error": self.position_error(x), "current": self.current()}
 
-    def copy_from(self, other: Task, src: np.ndarray, dst: np.ndarray) -> None:
-        super().copy_from(other, src, dst)
-        self.target[dst] = other.target[src]
+    @classmethod
+    def _arrival(cls, error: np.ndarray) -> np.ndarray:
+        """(episodes,) the first step inside the band (the number of steps where none is)."""
+        inside = np.abs(error) <= cls.BAND
+        return np.where(inside.any(axis=0), inside.argmax(axis=0), len(error))
+
+    @classmethod
+    def score(cls, records: dict[str, np.ndarray]) -> np.ndarray:
+        """The mean |position_error| from the arrival (the first step inside the band) to the end; with no
+        arrival, over the whole episode."""
+        error = np.abs(records["position_error"])
+        arrival = cls._arrival(records["position_error"])
+        rows = np.arange(len(error))[:, None]
+        after = (rows >= np.where(arrival < len(error), arrival, 0)[None, :]).astype(float)
+        return (error * after).sum(axis=0) / after.sum(axis=0)
+
+    @classmethod
+    def score_details(cls, records: dict[str, np.ndarray]) -> dict[str, float]:
+        """The success rate (inside the band at every step of the last SUCCESS_PERIODS) and the mean time to
+        arrive (natural periods; the episode's length where it never does)."""
+        error = records["position_error"]
+        last = round(cls.SUCCESS_PERIODS * DEFAULT_STEPS_PER_PERIOD)
+        success = (np.abs(error[-last:]) <= cls.BAND).all(axis=0)
+        arrival = cls._arrival(error) / DEFAULT_STEPS_PER_PERIOD
+        return {"success_rate": float(success.mean()), "arrival_periods": float(arrival.mean())}
+
+    def planning_reward(self, reward: np.ndarray, info: dict[str, np.ndarray]) -> np.ndarray:
+        """Minus the distance to the mark: the tolerance reward is flat beyond a few margins."""
+        return -np.abs(info["position_error"])
+
+    def copy_from(self, other: Task, src: np.ndarray, dst: np.ndarray, preview: bool = False) -> None:
+        """The planner knows the mark and where the vehicle is, not the current: it plans in still water from
+        the displacement taken so far; with ``preview`` it knows the current, past and to come."""
+        super().copy_from(other, src, dst, preview)
+        self.mark[dst] = other.mark[src]
+        self.error_rate[dst], self.error_mean[dst] = other.error_rate[src], other.error_mean[src]
+        self.last_error[dst] = other.last_error[src]
+        if preview:
+            self.mean[dst], self.amplitude[dst], self.phases[dst] = (
+                other.mean[src],
+                other.amplitude[src],
+                other.phases[src],
+            )
+            self.offset[dst] = other.offset[src]
+        else:
+            self.offset[dst] = other.displacement()[src]
+            self.mean[dst], self.amplitude[dst], self.phases[dst] = 0.0, 0.0, 0.0
 
 
-TASKS: dict[str, type[Task]] = {t.name: t for t in (CruiseTask, TrackTask, SprintTask, StopTask)}
+RETIRED_TASKS = {
+    "stop": "stop was retired: with no brake and quadratic drag nothing comes to rest in still water; use "
+    "task='station' (a mark held against a current)"
+}
+
+
+TASKS: dict[str, type[Task]] = {t.name: t for t in (CruiseTask, TrackTask, SprintTask, StationTask)}
+
+
+def task_env_id(task: str, env_id: str) -> str:
+    """The env id of a task on a model's id: SizeChangingSwimmer-v1 -> SizeChangingSwimmerTrack-v1."""
+    name, version = env_id.rsplit("-", 1)
+    return f"{name}{task.capitalize()}-{version}"
+
+
+def task_steps(task: str, model_steps: int) -> int:
+    """An episode's control steps: the task's horizon (at 16 steps per period), else the model's episode."""
+    horizon = TASKS[task].horizon_periods
+    return model_steps if horizon is None else round(horizon * DEFAULT_STEPS_PER_PERIOD)
 
 
 def task_names() -> tuple[str, ...]:
@@ -236,6 +416,8 @@ def task_names() -> tuple[str, ...]:
 
 
 def get_task(name: str) -> type[Task]:
+    if name in RETIRED_TASKS:
+        raise ValueError(RETIRED_TASKS[name])
     if name not in TASKS:
         raise ValueError(f"task must be one of {task_names()}, got {name!r}")
     return TASKS[name]

@@ -84,7 +84,7 @@ class VectorCore(SwimmerCore):
             truncated = np.zeros(self.num_envs, dtype=bool)
         else:
             truncated = self.elapsed_steps >= self.max_episode_steps
-        if self.task.horizon is not None:  # the task's own horizon (sprint, stop)
+        if self.task.horizon is not None:  # the task's own horizon (sprint, station)
             truncated |= self.task_truncated()
         if skip is not None:
             truncated &= ~skip

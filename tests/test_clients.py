@@ -129,19 +129,20 @@ def test_the_zoo_hyperparameter_file_is_current():
 
 
 @pytest.mark.slow
-def test_rl_zoo3_trains_by_id(tmp_path):
+@pytest.mark.parametrize("env_id", ["SizeChangingSwimmer-v1", "SizeChangingSwimmerStation-v0"])
+def test_rl_zoo3_trains_by_id(tmp_path, env_id):
     """``python -m rl_zoo3.train`` by env id, with the shipped hyperparameter file (in its own process:
-    rl_zoo3 patches Gymnasium's TimeLimit when imported)."""
+    rl_zoo3 patches Gymnasium's TimeLimit when imported); a task is an id of its own."""
     client("rl_zoo3")
     command = [
-        sys.executable, "-m", "rl_zoo3.train", "--algo", "ppo", "--env", "SizeChangingSwimmer-v1",
+        sys.executable, "-m", "rl_zoo3.train", "--algo", "ppo", "--env", env_id,
         "--gym-packages", "swimmer_env", "--conf-file", str(ROOT / "configs" / "zoo" / "ppo.yml"),
         "-n", "256", "--hyperparams", "n_envs:2", "n_steps:64", "batch_size:64",
         "--log-folder", str(tmp_path), "--seed", "0", "--eval-freq", "-1", "--device", "cpu",
     ]  # fmt: skip
     done = subprocess.run(command, capture_output=True, text=True, cwd=tmp_path, timeout=600)
     assert done.returncode == 0, done.stderr[-3000:]
-    assert list(tmp_path.glob("ppo/SizeChangingSwimmer-v1_1/SizeChangingSwimmer-v1.zip")), done.stdout[-2000:]
+    assert list(tmp_path.glob(f"ppo/{env_id}_1/{env_id}.zip")), done.stdout[-2000:]
 
 
 @pytest.mark.parametrize(("env_id", "kwargs"), CASES, ids=CASE_IDS)

@@ -8,12 +8,12 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import swimmer_env  # noqa: F401
-from agents.task_policies import PICosine, StopRule
+from agents.task_policies import PICosine, StationPI
 from swimmer_env.core import SwimmerCore
 from swimmer_env.models import models
 from swimmer_env.params import SwimmerParams
 from swimmer_env.runner import run_gait
-from swimmer_env.tasks import TASKS, TrackTask
+from swimmer_env.tasks import TASKS, StationTask, TrackTask
 
 ENV_IDS = [m.env_id for m in models() if m.env_id]
 TASK_NAMES = [t for t in TASKS if t != "cruise"]
@@ -63,8 +63,8 @@ def test_gymnasium_vector_env_runs_every_task():
         assert np.all(np.isfinite(reward)) and "reward_task" in info
 
 
-def test_sprint_and_stop_truncate_at_their_horizon():
-    for task, horizon in (("sprint", 32), ("stop", 256)):
+def test_sprint_and_station_truncate_at_their_horizon():
+    for task, horizon in (("sprint", 32), ("station", 512)):
         env = gym.make("SizeChangingSwimmer-v0", task=task)
         env.reset(seed=0)
         steps, truncated = 0, False
@@ -102,14 +102,65 @@ def test_track_reward_is_minus_the_speed_error_and_efficiency_takes_off_the_ener
     np.testing.assert_allclose(out_e.reward, out.reward - out_e.reward_energy)
 
 
-def test_stop_reward_and_observation_follow_the_target():
-    core = SwimmerCore(3, task="stop")
-    core.reset(slice(None), np.random.default_rng(2))
-    target = core.task.target.copy()
-    out = core.step_clipped(np.ones(3))
-    x = core.batch.state[:, 0]
-    np.testing.assert_allclose(core.observations()[:, 3], target - x, rtol=1e-6)
-    np.testing.assert_allclose(out.reward, -np.abs(target - x) / target)
+def test_station_keeping_is_the_still_water_swim_carried_by_the_current():
+    """The body is neutrally buoyant, so in the water's frame its equations are unchanged: its ground
+    position is the solve_ivp reference's still-water x less the current's displacement int U_c dt (done
+    here by quadrature of the task's U_c), and the observed error follows."""
+    from scipy.integrate import quad
+
+    from swimmer_env.reference import reference_solve
+
+    core = SwimmerCore(1, task="station")
+    core.reset(slice(None), np.random.default_rng(4))
+    task, params, dt = core.task, core.params[0], core.dt
+    y = np.array([0.0, *core.batch.state[0, 1:]])
+    on_hull = False
+    actions = 0.6 * np.cos(2 * np.pi * np.arange(24) / 16)
+    for k, action in enumerate(actions):
+        out = core.step_clipped(np.array([action]))
+        y, on_hull = reference_solve(params, y, (k * dt, (k + 1) * dt), psi=lambda t, a=action: a * params.psi_max,
+                                     on_hull=on_hull)  # fmt: skip
+    t = len(actions) * dt
+    carried, _ = quad(lambda s: float(task.current(np.array([s]))[0]), 0.0, t, epsabs=1e-12, limit=200)
+    expected = y[0] - carried - task.mark[0]
+    assert out.task_info["position_error"][0] == pytest.approx(expected, abs=1e-6)
+    assert core.observations()[0, 3] == pytest.approx(expected, abs=1e-5)
+    assert np.all(task.current(np.linspace(0.0, 1000.0, 50)) > 0)  # always against the heading
+
+
+def test_station_reward_is_one_in_the_band_and_decays_outside():
+    task = StationTask(3, "printed", 16, 2 * np.pi / 16)
+    task.reset(np.arange(3), np.random.default_rng(0))
+    carried = task.displacement(np.full(3, task.dt))
+    error = np.array([0.0, StationTask.BAND + StationTask.MARGIN, -StationTask.BAND - 3 * StationTask.MARGIN])
+    reward = task.task_reward(np.zeros(3), carried + task.mark + error)
+    assert reward[0] == 1.0 and reward[1] == pytest.approx(0.1) and reward[2] < 1e-8
+    records = {"position_error": np.array([[-2.0, 1.0], [-1.0, 0.1], *([[0.1, 2.0]] * 200)])}
+    np.testing.assert_allclose(StationTask.score(records), [0.1, (0.1 + 2.0 * 200) / 201])  # from arrival
+    assert StationTask.score_details(records)["success_rate"] == 0.5
+
+
+def test_every_task_has_an_env_id_of_its_own():
+    """One id per (model, task) from the two registries: the task set, the model's keywords, the task's own
+    episode; a script that takes only an id (CleanRL, rl_zoo3) runs every task."""
+    from swimmer_env import env_ids
+    from swimmer_env.tasks import task_env_id
+
+    ids = env_ids()
+    assert len(ids) == len(ENV_IDS) * len(TASKS)
+    for env_id, (model, task) in ids.items():
+        env = gym.make(env_id)
+        assert env.unwrapped._core.task.name == task and env.unwrapped.params.model == model.name
+        horizon = TASKS[task].horizon_periods
+        assert env.spec.max_episode_steps == (model.max_episode_steps if horizon is None else round(16 * horizon))
+        obs, _ = env.reset(seed=0)
+        assert obs.shape == (3 + len(TASKS[task].observation_names),)
+    assert task_env_id("station", "SizeChangingSwimmer-v1") == "SizeChangingSwimmerStation-v1"
+
+
+def test_the_stop_task_is_retired_with_its_reason():
+    with pytest.raises(ValueError, match=r"stop was retired.*station"):
+        gym.make("SizeChangingSwimmer-v0", task="stop")
 
 
 @pytest.mark.parametrize("bad", [{"task": "swim"}, {"task": 3}, {"task": "sprint", "reward": "efficiency"}])
@@ -123,8 +174,8 @@ def test_bad_task_settings_are_one_line_errors(bad):
 def test_the_batched_runner_runs_every_task(task):
     params = SwimmerParams()
     dt = SwimmerCore(1, params=params).dt
-    gait = {"track": PICosine(1.0, 0.1, dt), "stop": StopRule(10.0)}.get(task)
-    steps = {"sprint": 32, "stop": 256, "track": 128}[task]
+    gait = {"track": PICosine(1.0, 0.1, dt), "station": StationPI(0.3, 0.01, dt, 3.0)}.get(task)
+    steps = {"sprint": 32, "station": 128, "track": 128}[task]
     run = run_gait(gait or PICosine(1.0, 0.0, dt), params, [0, 1], steps, record="all", task=task)
     assert run["reward"].shape == (steps, 2) and np.all(np.isfinite(run["reward"]))
     np.testing.assert_allclose(run["reward"], run["reward_task"])
@@ -156,6 +207,22 @@ def test_the_committed_task_verdicts_are_computed_from_the_committed_scores():
     assert recomputed == report["targets"] and recomputed
 
 
+def test_the_bound_claim_counts_the_episodes_a_policy_wins():
+    """The bound claim's count is the number of (policy, seed, episode) scores that beat the best bound
+    estimate on that episode: 0 for a true bound, each one counted otherwise."""
+    from evaluation.tasks.compute import EVAL_SEEDS, MPPI_SEEDS, PolicyScore, bound_violations
+
+    episodes = len(EVAL_SEEDS)
+    bound = PolicyScore("b", "bound", [1.0], {"task": "track", "episode_scores": [1.0] * episodes})
+    planner = PolicyScore("m", "planner", [2.0], {"task": "track", "episode_scores": [2.0] * len(MPPI_SEEDS)})
+    every = [[2.0] * episodes, [0.5] + [2.0] * (episodes - 1)]  # tracking error: lower is better
+    learned = PolicyScore(
+        "l", "learned", [2.0, 1.9], {"task": "track", "episode_scores": every[0], "seed_episode_scores": every}
+    )
+    assert bound_violations("track", [bound, planner]) == 0
+    assert bound_violations("track", [bound, planner, learned]) == 1
+
+
 @pytest.mark.slow
 def test_evaluate_tasks_writes_its_page(tmp_path):
     import evaluate
@@ -163,4 +230,4 @@ def test_evaluate_tasks_writes_its_page(tmp_path):
     assert evaluate.main(["tasks", "--model", "printed", "--quick", "--no-plots", "--trained", str(tmp_path),
                           "--out", str(tmp_path)]) == 0  # fmt: skip
     page = (tmp_path / "tasks.md").read_text()
-    assert "No learned runs were found" in page and "pi_cosine" in page and "mppi" in page
+    assert "beats the bound estimate" in page and "pi_cosine" in page and "hindsight_bound" in page and "station_pi" in page

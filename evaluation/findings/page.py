@@ -51,7 +51,7 @@ def summary_lines(records: list[Finding]) -> list[str]:
             met = [f for f in tasks if f.verdict == MET]
             missed = "; ".join(f"{f.statement} is {f.value:.3g} ({f.comparison})" for f in tasks if f.verdict != MET)
             lines[-1] += (
-                f" Feedback tasks ([docs/tasks.md](docs/tasks.md): track, sprint, stop): the learned agents meet "
+                f" Feedback tasks ([docs/tasks.md](docs/tasks.md): track, sprint, station): the learned agents meet "
                 f"{len(met)} of {len(tasks)} targets on their worst seed" + (f"; missed: {missed}." if missed else ".")
             )
     return lines

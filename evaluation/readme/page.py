@@ -16,10 +16,11 @@ from evaluation.claims import TARGET_WORDS
 from evaluation.findings.page import summary_lines
 from evaluation.findings.records import Finding
 from evaluation.performance.records import cold_start_claims, performance_claims
+from swimmer_env import env_ids
 from swimmer_env.models import models
 from swimmer_env.parameter_table import markdown_rows
 from swimmer_env.quantities import info_keys_markdown
-from swimmer_env.tasks import TASKS
+from swimmer_env.tasks import DEFAULT_TASK, TASKS
 
 README = Path(__file__).resolve().parents[2] / "README.md"
 # the files with generated sections: the README (the front door) and the environment reference
@@ -33,6 +34,11 @@ def env_ids_table() -> str:
             episode = f"{m.max_episode_steps} steps ({m.episode_periods} periods)"
             weight = f"{m.energy_cost_weight:g}"
             rows.append(f"| `{m.env_id}` | `{m.name}` | {m.description} | {weight} | {episode} |")
+    tasks = [i for i, (_, task) in env_ids().items() if task != DEFAULT_TASK]
+    rows.append(
+        "| " + ", ".join(f"`{i}`" for i in tasks) + " | the same | a task of the task registry on each model's id "
+        "(`task=` set, its own episode) | the same | the task's horizon, else the model's |"
+    )
     return "\n".join(rows)
 
 

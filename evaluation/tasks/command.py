@@ -11,13 +11,23 @@ from typing import Any
 import numpy as np
 
 from agents.runs import load_run
-from agents.task_policies import PICosine, StopRule
+from agents.task_policies import BASELINES
 from evaluation.plots import plt, save
-from evaluation.tasks.compute import CEM, EVAL_SEEDS, baselines, control_interval, learned, mppi, run_policy
+from evaluation.tasks.compute import (
+    CEM,
+    EVAL_SEEDS,
+    baselines,
+    control_interval,
+    hindsight_bound,
+    learned,
+    mppi,
+    run_policy,
+)
 from evaluation.tasks.page import write
 from swimmer_env.models import model_names
+from swimmer_env.tasks import StationTask, get_task
 
-TASK_STARTS = (("track", "rest"), ("sprint", "rest"), ("sprint", "inflated"), ("stop", "rest"))
+TASK_STARTS = (("track", "rest"), ("sprint", "rest"), ("sprint", "inflated"), ("station", "rest"))
 
 
 def _runs(trained: Path, model: str, task: str) -> dict[str, list[Path]]:
@@ -34,6 +44,8 @@ def measure_entry(model: str, task: str, start: str, trained: Path, quick: bool)
     results = baselines(model, task, start, {"samples": 64, "generations": 3} if quick else CEM)
     options = {"samples": 32, "horizon": 8} if quick else {}
     results.append(mppi(model, task, start, **options))
+    if get_task(task).previews:  # else its bound is the open-loop optimum the baselines include
+        results.append(hindsight_bound(model, task, start, quick))
     for paths in _runs(trained, model, task).values():
         entry = learned(paths, model, task, start)
         if entry is not None:
@@ -46,28 +58,31 @@ def _policy(entry: dict[str, Any], name: str):
 
 
 def _plot(entries: list[dict[str, Any]], docs: Path) -> None:
-    """A tracked profile and a stop: the first evaluation episode, the PI cosine or stop rule against the
-    first learned run, each model in its own panel."""
-    for task, file, ylabel in (("track", "tasks_track.png", "speed u (L omega_n)"),
-                               ("stop", "tasks_stop.png", "distance x (L)")):  # fmt: skip
+    """A tracked profile and a station kept: the first evaluation episode, the task's trivial reference and
+    first feedback baseline against the first learned run, each model in its own panel."""
+    for task, file, name, ylabel in (("track", "tasks_track.png", "u", "speed u (L omega_n)"),
+                                     ("station", "tasks_station.png", "position_error", "position error (L)")):  # fmt: skip
         chosen = [e for e in entries if e["task"] == task]
         fig, axes = plt.subplots(1, len(chosen), figsize=(5.5 * len(chosen), 3.6), squeeze=False)
         for ax, entry in zip(axes[0], chosen, strict=True):
             model, dt = entry["model"], control_interval(entry["model"])
-            base = _policy(entry, "pi_cosine" if task == "track" else "stop_rule")
-            gaits = {"PI cosine" if task == "track" else "stop rule": PICosine(base["details"]["kp"], base["details"]["ki"], dt)
-                     if task == "track" else StopRule(base["details"]["lead"], base["details"]["amplitude"])}  # fmt: skip
+            gaits = {}
+            for key in get_task(task).baselines[:2]:  # the trivial reference and the first feedback baseline
+                baseline, tuned = BASELINES[key], _policy(entry, key)["details"]
+                gaits[baseline.label] = baseline.make(dt, **{k: tuned[k] for k in baseline.grid})
             learned_entry = next((r for r in entry["results"] if r["kind"] == "learned"), None)
             if learned_entry is not None:
                 gaits[learned_entry["name"]] = load_run(learned_entry["details"]["runs"][0])
             for label, gait in gaits.items():
                 records = run_policy(gait, model, task, EVAL_SEEDS[:1])
                 t = dt * np.arange(1, len(records["x"]) + 1) / (2 * np.pi)
-                ax.plot(t, records["u"][:, 0] if task == "track" else records["x"][:, 0], label=label, lw=1.2)
-            reference = (
-                records["u_cmd"][:, 0] if task == "track" else records["x"][:, 0] + records["distance_left"][:, 0]
-            )
-            ax.plot(t, reference, "k--", lw=1, label="command" if task == "track" else "target")
+                ax.plot(t, records[name][:, 0], label=label, lw=1.2)
+            if task == "track":
+                ax.plot(t, records["u_cmd"][:, 0], "k--", lw=1, label="command")
+            else:
+                band = StationTask.BAND
+                ax.axhspan(-band, band, color="0.85", label=f"band (+-{band:g} L)")
+                ax.set_ylim(-4, 2)
             ax.set_xlabel("time (natural periods)")
             ax.set_ylabel(ylabel)
             ax.set_title(f"{task}, {model} model, episode seed {EVAL_SEEDS[0]}")

@@ -1,9 +1,10 @@
 """The feedback tasks measured: every policy of every task under every physics model, on the same held-out
 episodes (the env's seeded resets), through the one batched runner (MPPI runs its own plant and planner).
 
-Per task one score, from the recorded steps (``score``): the tracking error (the mean of |u_step - u_cmd|
-over the episode), the sprint's distance at the horizon, the stop's final error |target - x_T| / target.
-The baselines' free parameters are chosen on tuning episodes (seeds ``TUNE_SEEDS``) by a grid search and
+Per task one score, from the recorded steps, as its registry entry defines it (``Task.score``: the tracking
+error, the sprint's distance at the horizon, station keeping's position error after arrival), with the
+task's further measures (``Task.score_details``). The task names its baselines (``agents.task_policies.
+BASELINES``); their free parameters are chosen on tuning episodes (seeds ``TUNE_SEEDS``) by a grid search and
 measured on the evaluation episodes (``EVAL_SEEDS``); learned runs are measured on the same episodes and
 reported per seed (the worst seed is the one the verdicts use).
 """
@@ -17,44 +18,32 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from scipy.stats import trim_mean
 
-from agents.baselines import CosinePolicy, ZeroPolicy
 from agents.planning import best_sequence, run_mppi
 from agents.runs import load_run
-from agents.task_policies import PIBangBang, PICosine, SequenceGait, StopRule
+from agents.task_policies import BASELINES, Baseline, SequenceGait
 from swimmer_env.core import SwimmerCore
-from swimmer_env.models import DEFAULT_STEPS_PER_PERIOD, get_model
+from swimmer_env.models import get_model
 from swimmer_env.params import SwimmerParams
 from swimmer_env.runner import run_gait
 from swimmer_env.tasks import get_task
+from swimmer_env.tasks import task_steps as episode_steps
 
 TUNE_SEEDS = list(range(8))
 EVAL_SEEDS = list(range(1000, 1016))
 MPPI_SEEDS = EVAL_SEEDS[:8]  # MPPI is the costly one: half the episodes
-# MPPI's look-ahead per task, in control steps: a period for tracking, the whole sprint, four periods to
-# see a coast to the mark (with 256 sampled sequences each)
-MPPI_HORIZON = {"track": 16, "sprint": 32, "stop": 64}
 CEM = {"samples": 1024, "generations": 80}
-HIGHER_IS_BETTER = {"track": False, "sprint": True, "stop": False}
-SCORE_NAMES = {"track": "tracking error (L omega_n)", "sprint": "distance (L)", "stop": "final error / target"}
-PI_GAINS = {"kp": (0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0), "ki": (0.0, 0.05, 0.1, 0.2, 0.4)}
-STOP_RULE = {"lead": (5.0, 10.0, 20.0, 40.0, 80.0, 160.0, 320.0), "amplitude": (0.05, 0.1, 0.2, 0.3, 0.5, 1.0)}
 
 
 def task_steps(task: str, model: str) -> int:
     """Control steps of one episode: the task's horizon, or the model's registered episode."""
-    horizon = get_task(task).horizon_periods
-    return round(horizon * DEFAULT_STEPS_PER_PERIOD) if horizon is not None else get_model(model).max_episode_steps
+    return episode_steps(task, get_model(model).max_episode_steps)
 
 
 def score(task: str, records: dict[str, np.ndarray]) -> np.ndarray:
     """(episodes,) the task's score from a run's records (rows: steps)."""
-    if task == "track":
-        return -records["reward_task"].mean(axis=0)
-    if task == "sprint":
-        return records["x"][-1]
-    target = records["distance_left"][0] + records["x"][0]
-    return np.abs(records["distance_left"][-1]) / target
+    return get_task(task).score(records)
 
 
 def run_policy(gait: Any, model: str, task: str, seeds: list[int], start: str = "rest") -> dict[str, np.ndarray]:
@@ -68,7 +57,14 @@ def evaluate(gait: Any, model: str, task: str, seeds: list[int], start: str = "r
     """The mean score over the episodes and how the policy acts: the mean of |psi| / psi_max and the share
     of steps at the bounds (|psi| >= 0.99 psi_max: bang-bang)."""
     records = run_policy(gait, model, task, seeds, start)
-    return float(np.mean(score(task, records))), action_stats(records["psi"], model)
+    return _summary(task, model, records)
+
+
+def _summary(task: str, model: str, records: dict[str, np.ndarray]) -> tuple[float, dict]:
+    """The mean score, and the details: how the policy acts, the task's measures, each episode's score."""
+    scores = score(task, records)
+    details = {**action_stats(records["psi"], model), **get_task(task).score_details(records)}
+    return float(np.mean(scores)), {**details, "episode_scores": [float(v) for v in scores]}
 
 
 def action_stats(psi: np.ndarray, model: str) -> dict[str, float]:
@@ -83,7 +79,7 @@ def control_interval(model: str) -> float:
 def _grid(make, grid: dict[str, tuple], model: str, task: str) -> tuple[dict[str, float], float]:
     """The grid point with the best mean score on the tuning episodes."""
     best, best_value = None, None
-    sign = 1.0 if HIGHER_IS_BETTER[task] else -1.0
+    sign = 1.0 if get_task(task).higher_is_better else -1.0
     for values in itertools.product(*grid.values()):
         point = dict(zip(grid, values, strict=True))
         value = float(np.mean(score(task, run_policy(make(**point), model, task, TUNE_SEEDS))))
@@ -101,47 +97,85 @@ class PolicyScore:
 
     @property
     def worst(self) -> float:
-        return min(self.scores) if HIGHER_IS_BETTER[self.details["task"]] else max(self.scores)
+        return min(self.scores) if get_task(self.details["task"]).higher_is_better else max(self.scores)
+
+
+def _baseline(baseline: Baseline, model: str, task: str, start: str, cem: dict[str, int]) -> PolicyScore:
+    dt = control_interval(model)
+    begin = start if baseline.uses_start else "rest"
+    if baseline.kind == "bound":  # the open-loop sequence the batched optimizer finds
+        steps = task_steps(task, model)
+        sequence, _ = best_sequence(SwimmerParams(model=model), task, steps, begin, seed=0, **cem)
+        value, acts = evaluate(SequenceGait(sequence, dt), model, task, EVAL_SEEDS, begin)
+        return PolicyScore(
+            baseline.name, "bound", [value], {"task": task, "sequence": sequence.tolist(), **cem, **acts}
+        )
+    point, tuned = (
+        ({}, None) if not baseline.grid else _grid(lambda **p: baseline.make(dt, **p), baseline.grid, model, task)
+    )
+    value, acts = evaluate(baseline.make(dt, **point), model, task, EVAL_SEEDS, begin)
+    tuning = {} if tuned is None else {"tuning_score": tuned}
+    return PolicyScore(baseline.name, "baseline", [value], {"task": task, **point, **tuning, **acts})
 
 
 def baselines(model: str, task: str, start: str, cem: dict[str, int] = CEM) -> list[PolicyScore]:
-    dt, out = control_interval(model), []
-    if task == "track":
-        for name, cls in (("pi_cosine", PICosine), ("pi_bang_bang", PIBangBang)):
-            gains, tuned = _grid(lambda kp, ki, cls=cls: cls(kp, ki, dt), PI_GAINS, model, task)
-            value, acts = evaluate(cls(gains["kp"], gains["ki"], dt), model, task, EVAL_SEEDS)
-            out.append(PolicyScore(name, "baseline", [value], {"task": task, **gains, "tuning_score": tuned, **acts}))
-    elif task == "stop":
-        rule, tuned = _grid(lambda lead, amplitude: StopRule(lead, amplitude), STOP_RULE, model, task)
-        value, acts = evaluate(StopRule(**rule), model, task, EVAL_SEEDS)
-        out.append(PolicyScore("stop_rule", "baseline", [value], {"task": task, **rule, "tuning_score": tuned, **acts}))
-    else:
-        for name, gait in (("escape", ZeroPolicy()), ("cosine", CosinePolicy(dt=dt))):
-            value, acts = evaluate(gait, model, task, EVAL_SEEDS, start)
-            out.append(PolicyScore(name, "baseline", [value], {"task": task, **acts}))
-        sequence, _ = best_sequence(SwimmerParams(model=model), task, task_steps(task, model), start, seed=0, **cem)
-        value, acts = evaluate(SequenceGait(sequence, dt), model, task, EVAL_SEEDS, start)
-        details = {"task": task, "sequence": sequence.tolist(), **cem, **acts}
-        out.append(PolicyScore("open_loop_bound", "bound", [value], details))
-    return out
+    """The task's baselines (its registry entry names them), each tuned on the tuning episodes where it has
+    free parameters, measured on the evaluation episodes."""
+    return [_baseline(BASELINES[name], model, task, start, cem) for name in get_task(task).baselines]
 
 
 def mppi(model: str, task: str, start: str, **options: Any) -> PolicyScore:
     """MPPI on the MPPI episodes; its compute per control step timed on one episode alone (32 steps), as a
     vehicle would run it."""
-    options = {"horizon": MPPI_HORIZON[task], **options}
+    options = {"horizon": get_task(task).planning_horizon, **options}
     params = SwimmerParams(model=model)
     result = run_mppi(params, task, MPPI_SEEDS, task_steps(task, model), start, **options)
     alone = run_mppi(params, task, MPPI_SEEDS[:1], 32, start, **options)
+    value, measured = _summary(task, model, result.records)
     details = {
         "task": task,
         "seconds_per_step": alone.seconds_per_step,
         "swimmer_steps_per_step": result.swimmer_steps_per_step,
         "episodes": len(MPPI_SEEDS),
         **options,
-        **action_stats(result.records["psi"], model),
+        **measured,
     }
-    return PolicyScore("mppi", "planner", [float(np.mean(score(task, result.records)))], details)
+    return PolicyScore("mppi", "planner", [value], details)
+
+
+# the bound's search: MPPI that knows everything to come, over twice the task's look-ahead; the check runs the
+# first BOUND_CHECK_EPISODES episodes again with twice the samples and three times the look-ahead
+BOUND_SEARCH = {"samples": 256, "horizon_factor": 2}
+BOUND_CHECK = {"samples": 512, "horizon_factor": 3}
+BOUND_CHECK_EPISODES = 2
+
+
+def _preview_mppi(model: str, task: str, start: str, seeds: list[int], search: dict, quick: bool) -> dict:
+    horizon = (8 if quick else get_task(task).planning_horizon) * search["horizon_factor"]
+    samples = 32 if quick else search["samples"]
+    steps = task_steps(task, model)
+    result = run_mppi(SwimmerParams(model=model), task, seeds, steps, start, samples=samples, horizon=horizon,
+                      preview=True)  # fmt: skip
+    return {"records": result.records, "samples": samples, "horizon": horizon}
+
+
+def hindsight_bound(model: str, task: str, start: str, quick: bool = False) -> PolicyScore:
+    """An estimate of the best any controller can do on each evaluation episode: MPPI with the whole
+    episode known in advance (the command profile, the current) and a long horizon; ``check`` records how
+    much more search (twice the samples, a longer horizon, on the first episodes) changed it."""
+    found = _preview_mppi(model, task, start, EVAL_SEEDS, BOUND_SEARCH, quick)
+    value, measured = _summary(task, model, found["records"])
+    seeds = EVAL_SEEDS[:BOUND_CHECK_EPISODES]
+    more = _preview_mppi(model, task, start, seeds, BOUND_CHECK, quick)
+    check = {
+        "episodes": len(seeds),
+        "samples": more["samples"],
+        "horizon": more["horizon"],
+        "score": float(np.mean(score(task, more["records"]))),
+        "score_with_the_search": float(np.mean(measured["episode_scores"][: len(seeds)])),
+    }
+    details = {"task": task, "samples": found["samples"], "horizon": found["horizon"], "check": check, **measured}
+    return PolicyScore("hindsight_bound", "bound", [value], details)
 
 
 def predict_seconds(run, observation: np.ndarray, calls: int = 200, blocks: int = 5) -> float:
@@ -167,6 +201,40 @@ def learned(run_dirs: list[Path], model: str, task: str, start: str) -> PolicySc
     scores = [value for value, _ in measured]
     per_step = predict_seconds(runs[0], np.zeros((1, 3 + len(get_task(task).observation_names)), np.float32))
     algo = runs[0].config.algo
-    worst = int(np.argmin(scores) if HIGHER_IS_BETTER[task] else np.argmax(scores))
-    details = {"task": task, "runs": [str(p) for p in run_dirs], "seconds_per_step": per_step, **measured[worst][1]}
+    worst = int(np.argmin(scores) if get_task(task).higher_is_better else np.argmax(scores))
+    every = [m[1]["episode_scores"] for m in measured]
+    details = {
+        "task": task,
+        "runs": [str(p) for p in run_dirs],
+        "seconds_per_step": per_step,
+        **measured[worst][1],
+        "seed_episode_scores": every,
+        "iqm": float(trim_mean(np.ravel(every), 0.25)),  # rliable's interquartile mean over seeds x episodes
+    }
     return PolicyScore(f"learned_{algo}", "learned", scores, details)
+
+
+def normalized(task: str, results: list[PolicyScore]) -> dict[str, float]:
+    """Each policy's normalised score (a learned one's worst seed): 0 the task's trivial reference (its first
+    baseline, the best fixed-amplitude cosine at omega_n), 1 the best bound estimate."""
+    by_name = {r.name: r for r in results}
+    trivial = by_name[get_task(task).baselines[0]].worst
+    sign = 1.0 if get_task(task).higher_is_better else -1.0
+    bound = max((r.worst for r in results if r.kind == "bound"), key=lambda v: sign * v)
+    span = bound - trivial
+    return {r.name: (r.worst - trivial) / span if span else float("nan") for r in results}
+
+
+def bound_violations(task: str, results: list[PolicyScore]) -> int:
+    """How many (policy, seed, episode) scores beat the best bound estimate on that episode (0: it bounds them
+    all). MPPI ran on the MPPI episodes only."""
+    sign = 1.0 if get_task(task).higher_is_better else -1.0
+    bounds = [sign * np.array(r.details["episode_scores"]) for r in results if r.kind == "bound"]
+    best, count = np.max(bounds, axis=0), 0
+    for r in results:
+        if r.kind == "bound":
+            continue
+        for scores in r.details.get("seed_episode_scores", [r.details["episode_scores"]]):
+            ahead = best if len(scores) == len(best) else best[[EVAL_SEEDS.index(s) for s in MPPI_SEEDS]]
+            count += int(np.sum(sign * np.array(scores) > ahead + 1e-12))
+    return count

@@ -1,0 +1,34 @@
+# SAC on the station-keeping task (swimmer_env.tasks), consistent model: python train.py --config configs/tasks/consistent_station_sac.yaml
+# Not tuned: the cruise SAC configs' shape. evaluate.py tasks measures the runs.
+algo: sac
+env:
+  id: SizeChangingSwimmer-v1
+  kwargs:
+    task: station
+    reward: speed
+n_envs: 4
+n_timesteps: 60000
+seeds: [0, 1, 2]
+normalize:
+  norm_obs: true
+  norm_reward: true
+  gamma: 0.99
+policy: MlpPolicy
+policy_kwargs:
+  net_arch: [64, 64]
+  activation_fn: relu
+hyperparams:
+  learning_rate: 1.0e-3
+  buffer_size: 60000
+  learning_starts: 2000
+  batch_size: 256
+  tau: 0.01
+  gamma: 0.99
+  train_freq: 1
+  gradient_steps: 1
+  ent_coef: auto
+eval:
+  freq: 10000000
+  episodes: 1
+checkpoint_freq: 500000
+vec_env: native
