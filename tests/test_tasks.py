@@ -230,4 +230,9 @@ def test_evaluate_tasks_writes_its_page(tmp_path):
     assert evaluate.main(["tasks", "--model", "printed", "--quick", "--no-plots", "--trained", str(tmp_path),
                           "--out", str(tmp_path)]) == 0  # fmt: skip
     page = (tmp_path / "tasks.md").read_text()
-    assert "beats the bound estimate" in page and "pi_cosine" in page and "hindsight_bound" in page and "station_pi" in page
+    assert (
+        "beats the bound estimate" in page
+        and "pi_cosine" in page
+        and "hindsight_bound" in page
+        and "station_pi" in page
+    )
