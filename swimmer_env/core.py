@@ -502,5 +502,5 @@ class SwimmerCore:
         if self.observe_design:
             parts.append(self.design_observations)
         if not self._cruise:
-            parts.append(self.task.observe(self.batch.x, self.batch.u))
+            parts.append(self.task.observe(self.batch.x))
         return np.concatenate(parts, axis=1) if len(parts) > 1 else parts[0]

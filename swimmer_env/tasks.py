@@ -68,8 +68,8 @@ class Task:
     def reset(self, idx: np.ndarray, rng: Any) -> None:
         self.steps[idx] = 0
 
-    def observe(self, x: np.ndarray, u: np.ndarray) -> np.ndarray:
-        """(N, k) float32 extra observations at positions ``x`` and speeds through the water ``u``."""
+    def observe(self, x: np.ndarray) -> np.ndarray:
+        """(N, k) float32 extra observations at positions ``x``."""
         return np.zeros((self.num_swimmers, 0), dtype=np.float32)
 
     def observation_bounds(self) -> tuple[np.ndarray, np.ndarray]:
@@ -172,7 +172,7 @@ class TrackTask(Task):
         segment = (self.switch_steps[idx] <= self.steps[idx, None]).sum(axis=1)
         self.command[idx] = self.levels[idx, np.minimum(segment, self.MAX_SEGMENTS - 1)]
 
-    def observe(self, x: np.ndarray, u: np.ndarray) -> np.ndarray:
+    def observe(self, x: np.ndarray) -> np.ndarray:
         return self.command[:, None].astype(np.float32)
 
     def observation_bounds(self) -> tuple[np.ndarray, np.ndarray]:
@@ -217,7 +217,7 @@ class SprintTask(Task):
     planning_horizon = 32  # the whole sprint
     baselines = ("fixed_cosine", "escape", "cosine", "open_loop_bound")
 
-    def observe(self, x: np.ndarray, u: np.ndarray) -> np.ndarray:
+    def observe(self, x: np.ndarray) -> np.ndarray:
         return (1.0 - self.steps / self.horizon)[:, None].astype(np.float32)
 
     def observation_bounds(self) -> tuple[np.ndarray, np.ndarray]:
@@ -313,7 +313,7 @@ class StationTask(Task):
     def position_error(self, x: np.ndarray) -> np.ndarray:
         return x - self.displacement() - self.mark
 
-    def observe(self, x: np.ndarray, u: np.ndarray) -> np.ndarray:
+    def observe(self, x: np.ndarray) -> np.ndarray:
         return np.column_stack([self.position_error(x), self.error_rate, self.error_mean]).astype(np.float32)
 
     def observation_bounds(self) -> tuple[np.ndarray, np.ndarray]:
