@@ -113,7 +113,7 @@ def _study_plan(command: str, args: argparse.Namespace):
     """(raw config with overrides, search space, enqueued trials, default study name); raises
     ConfigError or ValueError for anything wrong, before anything runs."""
     from agents.config import load_raw, validate
-    from agents.study import load_search_space, parse_seeds
+    from agents.study import config_point, load_search_space, parse_seeds
 
     raw = load_raw(args.config, args.set)  # read once: the trials sample on top of it
     config = validate(raw, args.config)  # the base config is checked before anything runs
@@ -129,7 +129,8 @@ def _study_plan(command: str, args: argparse.Namespace):
     if command == "sweep":
         if args.trials < 1:
             raise ValueError("--trials must be >= 1")
-        space, enqueue = load_search_space(args.search), [{} for _ in range(args.trials)]
+        space = load_search_space(args.search)
+        enqueue = [config_point(raw, space)] + [{} for _ in range(args.trials - 1)]
         default_name = f"{Path(args.config).stem}-{Path(args.search).stem}"
     else:
         space, enqueue = None, [{"seed": s} for s in parse_seeds(args.seeds)]

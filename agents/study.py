@@ -72,6 +72,24 @@ def load_search_space(path: str | Path) -> dict[str, dict[str, Any]]:
     return raw
 
 
+def config_point(config_raw: dict[str, Any], space: dict[str, dict[str, Any]]) -> dict[str, Any]:
+    """The config's own values at the space's keys, where the space holds them: enqueued as a sweep's first
+    trial, so the search starts from the config as given and cannot pick worse than it on its objective."""
+    point = {}
+    for key, spec in space.items():
+        value: Any = config_raw
+        for part in key.split("."):
+            value = value.get(part) if isinstance(value, dict) else None
+        if spec["type"] == "categorical":
+            held = value in spec["choices"]
+        else:
+            held = isinstance(value, (int, float)) and not isinstance(value, bool)
+            held = held and spec["low"] <= value <= spec["high"]
+        if held:
+            point[key] = value
+    return point
+
+
 def suggest(trial, space: dict[str, dict[str, Any]]) -> list[str]:
     """Sample the space into ``--set``-style overrides."""
     overrides = []

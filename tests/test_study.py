@@ -14,7 +14,7 @@ optuna = pytest.importorskip("optuna")
 pytest.importorskip("stable_baselines3")
 
 from agents.config import ConfigError  # noqa: E402
-from agents.study import load_search_space, parse_seeds  # noqa: E402
+from agents.study import config_point, load_search_space, parse_seeds  # noqa: E402
 
 ROOT = Path(__file__).parents[1]
 TINY = [
@@ -67,6 +67,18 @@ def test_search_spaces_load_and_bad_ones_are_clear(tmp_path):
         bad.write_text(text)
         with pytest.raises(ConfigError, match=expected):
             load_search_space(bad)
+
+
+def test_a_sweep_starts_from_the_configs_own_values():
+    space = {
+        "n_envs": {"type": "categorical", "choices": [32, 64]},
+        "hyperparams.learning_rate": {"type": "float", "low": 1e-4, "high": 1e-2, "log": True},
+        "hyperparams.gamma": {"type": "categorical", "choices": [0.98, 0.99]},
+        "hyperparams.clip_range": {"type": "float", "low": 0.1, "high": 0.3},
+    }
+    raw = {"n_envs": 64, "hyperparams": {"learning_rate": 1e-3, "gamma": 0.995, "clip_range": 0.5}}
+    # values outside the space (gamma 0.995, clip_range 0.5) are left to the sampler
+    assert config_point(raw, space) == {"n_envs": 64, "hyperparams.learning_rate": 1e-3}
 
 
 def test_parse_seeds():
