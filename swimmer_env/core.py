@@ -13,12 +13,13 @@ import numpy as np
 
 from .batch import (
     DEFAULT_RESET_NOISE,
-    START_STATES,
+    START_CHOICES,
     StepQuantities,
     SwimmerBatch,
     observation_bounds,
     params_table,
     status_name,
+    uniform_draws,
 )
 from .design import DesignSpace
 from .models import BASE_SUBSTEPS, DEFAULT_STEPS_PER_PERIOD, PRINTED, STIFFNESS_LIMIT, get_model
@@ -160,17 +161,18 @@ def check_actions(actions: Any, shape: tuple[int, ...]) -> np.ndarray:
     return np.clip(array, -1.0, 1.0)
 
 
-def parse_reset_options(options: dict[str, Any] | None) -> tuple[str, float, dict[str, Any]]:
-    """(start, noise, exact design values) from reset options, with a clear error for anything else."""
+def parse_reset_options(options: dict[str, Any] | None, start: str = "rest") -> tuple[str, float, dict[str, Any]]:
+    """(start, noise, exact design values) from reset options (``start`` where they name none), with a clear
+    error for anything else."""
     if options is not None and not isinstance(options, dict):
         raise ValueError(f"reset options must be a dict with keys {list(RESET_OPTIONS)}, got {options!r}")
     options = dict(options or {})
     unknown = sorted(set(options) - set(RESET_OPTIONS))
     if unknown:
         raise ValueError(f"unknown reset option(s) {unknown}; allowed: {list(RESET_OPTIONS)}")
-    start = options.get("start", "rest")
-    if start not in START_STATES:
-        raise ValueError(f"options['start'] must be one of {START_STATES}, got {start!r}")
+    start = options.get("start", start)
+    if start not in START_CHOICES:
+        raise ValueError(f"options['start'] must be one of {START_CHOICES}, got {start!r}")
     return start, options.get("noise", DEFAULT_RESET_NOISE), options.get("params", {})
 
 
@@ -328,9 +330,10 @@ class SwimmerCore:
         observe_design: bool = False,
         info_level: str = DEFAULT_INFO_LEVEL,
         task: str = DEFAULT_TASK,
+        start: str = "rest",
         **param_overrides: Any,
     ) -> None:
-        """``control_interval`` (for analyses, not the env) replaces 2 pi / omega_n / steps_per_period;
+        """``start``: the start state where reset options name none (``START_CHOICES``); ``control_interval`` (for analyses, not the env) replaces 2 pi / omega_n / steps_per_period;
         ``design_ranges`` and ``observe_design``: ``swimmer_env.design``; ``info_level``: what the kernel
         integrates and ``info`` gives (``quantities.INFO_LEVELS``); ``task``: a key of
         ``swimmer_env.tasks.TASKS``."""
@@ -342,6 +345,9 @@ class SwimmerCore:
         check_reward_settings(reward, energy_cost_weight)
         if not isinstance(task, str):
             raise ValueError(f"task must be a task name (swimmer_env.tasks), got {task!r}")
+        if start not in START_CHOICES:
+            raise ValueError(f"start must be one of {START_CHOICES}, got {start!r}")
+        self.start = start
         self.reward = reward
         self._efficient = reward == "efficiency"
         self.energy_cost_weight = float(energy_cost_weight)
@@ -398,10 +404,16 @@ class SwimmerCore:
         )
 
     def reset(self, indices: np.ndarray | slice, rng, options: dict[str, Any] | None = None) -> None:
-        start, noise, exact = parse_reset_options(options)
+        start, noise, exact = parse_reset_options(options, self.start)
+        idx = np.arange(self.num_swimmers)[indices]
         if self.design.fields or exact:
-            self._draw_designs(np.arange(self.num_swimmers)[indices], rng, exact)
-        self.batch.reset(indices, rng, start=start, noise=noise)
+            self._draw_designs(idx, rng, exact)
+        if start == "either":  # one more draw first, only here: the other starts draw as they always did
+            inflated = uniform_draws(rng, idx, 1)[:, 0] < 0.5
+            self.batch.reset(idx[~inflated], rng, start="rest", noise=noise)
+            self.batch.reset(idx[inflated], rng, start="inflated", noise=noise)
+        else:
+            self.batch.reset(indices, rng, start=start, noise=noise)
         self.task.reset(np.arange(self.num_swimmers)[indices], rng)  # after the start: its draws come next
 
     def _draw_designs(self, idx: np.ndarray, rng, exact: Any) -> None:

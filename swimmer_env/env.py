@@ -100,7 +100,9 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
     ## Starting State
 
     `options={"start": "rest"}` (default): b = b0, u = bdot = 0; `"inflated"`: b = b0 sqrt(3.5), the
-    paper's 3.5 times the resting internal mass. Seeded noise is added: b += noise U(0, 1),
+    paper's 3.5 times the resting internal mass; `"either"`: one of the two, drawn at the reset with equal
+    odds (one uniform draw before the noise). The `start` argument sets the start where the options name
+    none (default `"rest"`), so that a vector env trains from both (the sprint's agents do). Seeded noise is added: b += noise U(0, 1),
     u and bdot += noise U(-1, 1), with `options={"noise": ...}` (default 1e-3, at most 0.01). With
     `design_ranges` the vehicle is drawn first (or set by `options={"params": {...}}`); `info["design"]`
     holds it.
@@ -140,6 +142,7 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
     | `design_ranges`      | `None`           | randomise these fields at every reset (`swimmer_env.design`)   |
     | `observe_design`     | `False`          | append the randomised fields, scaled to [-1, 1], to the obs    |
     | `task`               | `"cruise"`       | a task of `swimmer_env.tasks`: `"cruise"`, `"track"`, `"sprint"`, `"station"` |
+    | `start`              | `"rest"`         | the start state where reset options name none: `"rest"`, `"inflated"`, `"either"` |
     | `info_level`         | `"forces"`       | what the kernel integrates and `info` holds: `"minimal"` (rewards, powers), `"forces"` (+ forces), `"audit"` (+ the energy audit) |
     | `render_mode`        | `None`           | `"rgb_array"`                                                  |
 
@@ -162,6 +165,7 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
       and ``import swimmer_env`` silences that warning.
     * Both: ``task="station"`` (station keeping in a current) added, ``task="stop"`` retired (no policy can
       come to rest in still water; it raises ``ValueError``).
+    * Both: the ``start`` argument and the ``"either"`` start added (the default, ``"rest"``, unchanged).
     * Both: an unknown constructor keyword raises ``TypeError`` in Python's own words ("got an unexpected
       keyword argument"), which TorchRL's ``GymEnv`` relies on to drop ``frameskip``.
     """
@@ -180,6 +184,7 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
         observe_design: bool = False,
         info_level: str = DEFAULT_INFO_LEVEL,
         task: str = DEFAULT_TASK,
+        start: str = "rest",
         **param_overrides: Any,
     ) -> None:
         check_keywords(type(self).__name__, param_overrides, type(self).__init__)
@@ -196,6 +201,7 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
             observe_design=observe_design,
             info_level=info_level,
             task=task,
+            start=start,
             **param_overrides,
         )
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:

@@ -64,7 +64,9 @@ def test_an_unknown_argument_reads_as_pythons_own():
     ):
         with pytest.raises(TypeError, match=rf"{owner}.__init__\(\) got an unexpected keyword argument 'frameskip'"):
             make()
-    with pytest.raises(TypeError, match=r"'frameskip'; it takes the arguments \[.*'task'\] and the model parameters"):
+    with pytest.raises(
+        TypeError, match=r"'frameskip'; it takes the arguments \[.*'task', 'start'\] and the model parameters"
+    ):
         SwimmerVecEnv(2, frameskip=4)
 
 

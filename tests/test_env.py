@@ -112,6 +112,28 @@ def test_reset_starts_and_options():
         env.reset(options={"noise": float("nan")})
 
 
+def test_the_start_argument_draws_either_start_from_the_seed():
+    p = SwimmerParams()
+    env = gym.make("SizeChangingSwimmer-v0", task="sprint", start="either")
+    walls = np.array([env.reset(seed=s, options={"noise": 0.0})[0][1] for s in range(40)])
+    inflated = np.isclose(walls, p.b0 * math.sqrt(3.5), rtol=1e-6)
+    assert np.all(inflated | np.isclose(walls, p.b0, rtol=1e-6)) and 10 <= inflated.sum() <= 30
+    again = np.array([env.reset(seed=s, options={"noise": 0.0})[0][1] for s in range(40)])
+    np.testing.assert_array_equal(walls, again)  # from np_random: the seed decides
+    # the options still choose; the argument's default leaves the starts as they were
+    assert env.reset(seed=0, options={"start": "rest", "noise": 0.0})[0][1] == np.float32(p.b0)
+    plain = gym.make("SizeChangingSwimmer-v0", task="sprint")
+    np.testing.assert_array_equal(
+        plain.reset(seed=5)[0], gym.make("SizeChangingSwimmer-v0", task="sprint", start="rest").reset(seed=5)[0]
+    )
+    # a vector env's swimmer i starts as the single env seeded seed + i
+    vec = gym.make_vec("SizeChangingSwimmer-v0", num_envs=8, vectorization_mode="vector_entry_point", task="sprint",
+                       start="either")  # fmt: skip
+    np.testing.assert_array_equal(vec.reset(seed=0, options={"noise": 0.0})[0][:, 1], walls[:8])
+    with pytest.raises(ValueError, match="start must be one of"):
+        gym.make("SizeChangingSwimmer-v0", start="fast")
+
+
 @pytest.mark.parametrize(
     "bad",
     [

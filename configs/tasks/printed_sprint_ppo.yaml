@@ -6,6 +6,7 @@ env:
   id: SizeChangingSwimmer-v0
   kwargs:
     task: sprint
+    start: either  # rest or inflated at each reset: evaluate.py tasks measures both starts
     reward: speed
 n_envs: 64
 n_timesteps: 500000

@@ -5,6 +5,7 @@ env:
   id: SizeChangingSwimmer-v0
   kwargs:
     task: sprint
+    start: either  # rest or inflated at each reset: evaluate.py tasks measures both starts
     reward: speed
 n_envs: 4
 n_timesteps: 60000
