@@ -8,7 +8,8 @@
   (and its task's state, as a planner knows it: the command now, the target) is copied into ``samples``
   planning swimmers, which run ``samples`` perturbed action sequences over ``horizon`` steps; the
   sequences are averaged with weights exp(return / temperature) into the plan, whose first action is
-  applied and the rest shifted to warm-start the next step. Its compute per control step is reported.
+  applied and the rest shifted to warm-start the next step; where the task has one, a terminal reward scores
+  what lies past the horizon. Its compute per control step is reported.
 """
 
 from __future__ import annotations
@@ -86,10 +87,12 @@ def run_mppi(
     temperature: float = 0.05,
     seed: int = 0,
     preview: bool = False,
+    terminal: bool = True,
 ) -> MPPIResult:
     """MPPI over len(seeds) episodes at once (each started as the env with that seed); the temperature is
     relative to the spread of the returns at each step. With ``preview`` the planner knows what the vehicle
-    cannot (the command profile to come, the current): with a long horizon, an estimate of the bound."""
+    cannot (the command profile to come, the current): with a long horizon, an estimate of the bound. With
+    ``terminal`` the task's terminal reward (``Task.terminal_reward``) scores what lies past the horizon."""
     episodes = len(seeds)
     plant = SwimmerCore(episodes, reward=reward, params=params, info_level="minimal", task=task)
     plant.reset(slice(None), [seeding.np_random(s)[0] for s in seeds], {"start": start})
@@ -111,6 +114,8 @@ def run_mppi(
             valid = planner.batch.valid
             gain = planner.task.planning_reward(out.reward, out.task_info)  # the task's dense objective
             returns += within * np.where(valid, gain, -1e3)
+        if terminal:
+            returns += ~planner.task_truncated() * planner.task.terminal_reward(out.task_info)
         returns = returns.reshape(episodes, samples)
         spread = np.maximum(returns.std(axis=1, keepdims=True), 1e-12)
         weights = np.exp((returns - returns.max(axis=1, keepdims=True)) / (temperature * spread))

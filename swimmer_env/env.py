@@ -164,7 +164,9 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
       Gymnasium warns that v0 is "out of date" when v1 is registered; here they are two physics models,
       and ``import swimmer_env`` silences that warning.
     * Both: ``task="station"`` (station keeping in a current) added, ``task="stop"`` retired (no policy can
-      come to rest in still water; it raises ``ValueError``).
+      come to rest in still water; it raises ``ValueError``). Station's current then slowed to the vehicle's
+      pace (sinusoids of 16, 27 and 44 periods, 0.02 x the cosine speed each; they were 8, 13 and 21 and
+      0.05, faster than the vehicle's speed can follow).
     * Both: the ``start`` argument and the ``"either"`` start added (the default, ``"rest"``, unchanged).
     * Both: an unknown constructor keyword raises ``TypeError`` in Python's own words ("got an unexpected
       keyword argument"), which TorchRL's ``GymEnv`` relies on to drop ``frameskip``.

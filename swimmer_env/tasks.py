@@ -22,6 +22,7 @@ A new task is one ``Task`` subclass and its ``TASKS`` entry.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any, ClassVar
 
 import numpy as np
@@ -30,6 +31,34 @@ from .batch import uniform_draws
 from .models import DEFAULT_STEPS_PER_PERIOD, get_model
 
 DEFAULT_TASK = "cruise"
+
+
+@dataclass(frozen=True)
+class TaskTarget:
+    """A target ``evaluate.py tasks`` judges a learned policy by (on its worst seed): its score over the score
+    of the policy named ``reference`` (``kind="ratio"``), or its score detail named ``reference``
+    (``kind="detail"``), at least (``above``) or at most ``threshold``."""
+
+    key: str  # the claim id's suffix
+    statement: str
+    reference: str
+    threshold: float
+    above: bool
+    kind: str = "ratio"
+    note_above_one: str = ""  # said where the ratio exceeds 1
+
+
+@dataclass(frozen=True)
+class TaskPlot:
+    """The run ``evaluate.py tasks`` plots for the task: the recorded ``quantity`` against time, with the
+    recorded ``reference`` (a command) dashed and a ``band`` of +-band about 0 where the task has one."""
+
+    quantity: str
+    ylabel: str
+    caption: str
+    reference: str | None = None
+    band: float | None = None
+    ylim: tuple[float, float] | None = None
 
 
 class Task:
@@ -53,6 +82,10 @@ class Task:
     baselines: ClassVar[tuple[str, ...]] = ()
     score_detail_names: ClassVar[tuple[str, ...]] = ()  # the keys of score_details
     previews: ClassVar[bool] = False  # an episode holds something to know in advance (the hindsight bound's)
+    starts: ClassVar[tuple[str, ...]] = ("rest",)  # the starts it is measured from
+    targets: ClassVar[tuple[TaskTarget, ...]] = ()  # besides every task's: MPPI's score, 1/20 of its compute
+    plot: ClassVar[TaskPlot | None] = None
+    page_note: ClassVar[str] = ""  # what docs/tasks.md says of it below the tables
 
     def __init__(self, num_swimmers: int, model: str, steps_per_period: int, dt: float) -> None:
         self.num_swimmers = num_swimmers
@@ -114,6 +147,10 @@ class Task:
         is flat far from its goal (then a dense version of the same aim)."""
         return reward
 
+    def terminal_reward(self, info: dict[str, np.ndarray]) -> np.ndarray | float:
+        """What a planner adds at the end of its horizon for what lies beyond it (0: nothing)."""
+        return 0.0
+
     def copy_from(self, other: Task, src: np.ndarray, dst: np.ndarray, preview: bool = False) -> None:
         """Give swimmers ``dst`` the task state of ``other``'s swimmers ``src`` as a planner knows it: what the
         vehicle observes, or with ``preview`` everything to come as well (the bound's hindsight)."""
@@ -147,6 +184,8 @@ class TrackTask(Task):
     planning_horizon = 16  # a period
     baselines = ("fixed_cosine", "pi_cosine", "pi_bang_bang")
     previews = True  # the command profile
+    targets = (TaskTarget("vs_pi", "learned tracking error / the PI cosine's", "pi_cosine", 0.7, above=False),)
+    plot = TaskPlot("u", "speed u (L omega_n)", "a tracked speed profile", reference="u_cmd")
     LEVELS = (0.2, 0.8)  # of the model's cosine speed
     SEGMENT_PERIODS = (4.0, 12.0)
     MAX_SEGMENTS = 32  # enough for 128 periods at the shortest segments
@@ -216,6 +255,19 @@ class SprintTask(Task):
     horizon_periods = 2.0
     planning_horizon = 32  # the whole sprint
     baselines = ("fixed_cosine", "escape", "cosine", "open_loop_bound")
+    starts = ("rest", "inflated")
+    targets = (
+        TaskTarget(
+            "vs_bound",
+            "learned distance / the best open-loop pulse",
+            "open_loop_bound",
+            0.98,
+            above=True,
+            note_above_one="the learned policy beats the best sequence the optimizer found, so that sequence is "
+            "a lower bound on the open-loop optimum, not the optimum",
+        ),
+    )
+    plot = TaskPlot("x", "distance x (L)", "a sprint from rest")
 
     def observe(self, x: np.ndarray) -> np.ndarray:
         return (1.0 - self.steps / self.horizon)[:, None].astype(np.float32)
@@ -229,7 +281,7 @@ class StationTask(Task):
 
     The current flows against the heading at U_c(t) = mean + sum_k a_k sin(w_k t + phi_k): its mean uniform in
     CURRENT_MEAN x cosine_speed, three sinusoids of amplitude CURRENT_RIPPLE x cosine_speed each, periods
-    CURRENT_PERIODS natural periods, phases uniform; so U_c stays in [0.05, 0.55] x cosine_speed, which the
+    CURRENT_PERIODS natural periods, phases uniform; so U_c stays in [0.14, 0.46] x cosine_speed, which the
     cosine at omega_n beats (it swims 1.0). The body is neutrally buoyant, so in the water's frame its
     equations are those of still water (docs/env.md): the kernel integrates x in the water, and the ground
     position is x_ground = x - D(t), D(t) = int_0^t U_c, exact for the sinusoids. The mark is uniform in
@@ -255,13 +307,23 @@ class StationTask(Task):
     planning_horizon = 32  # two periods: enough to see the coast to the mark
     baselines = ("fixed_cosine", "station_pi")
     previews = True  # the current
+    targets = (
+        TaskTarget("vs_pi", "learned position error after arrival / the PI cosine's", "station_pi", 0.5, above=False),
+        TaskTarget("success", "learned success rate (worst seed)", "success_rate", 0.9, above=True, kind="detail"),
+    )
     score_detail_names = ("success_rate", "arrival_periods")
     MARK = (0.0, 3.0)  # L ahead of the start
     CURRENT_MEAN = (0.2, 0.4)  # of the model's cosine speed
-    CURRENT_RIPPLE = 0.05  # of the cosine speed, per sinusoid
-    CURRENT_PERIODS = (8.0, 13.0, 21.0)  # natural periods of the three sinusoids
+    CURRENT_RIPPLE = 0.02  # of the cosine speed, per sinusoid
+    # natural periods of the three sinusoids: the fastest 2.2 x the vehicle's speed response across the currents'
+    # range (7.3 periods under v0, 7.2 under v1, for 1 - 1/e of the step in the cosine's amplitude between the
+    # weakest and the strongest current; benchmarks/station_band.py), which no controller outpaces. At 8, 13
+    # and 21 periods and a ripple of 0.05 the hindsight bound (MPPI with preview, 256 samples, 64 steps, no
+    # terminal cost) held the band over the last 8 periods in 1 of the first 6 evaluation episodes under v0
+    # and 4 of 6 under v1; at 0.02 and these periods in 6 of 6 and 5 of 6
+    CURRENT_PERIODS = (16.0, 27.0, 44.0)
     # the band, +-BAND L, holds the position ripple (peak to peak) of the cosine holding the strongest current,
-    # 0.129 L under v0 and 0.084 L under v1, with its own size to spare on either side (2 BAND >= 3 x ripple;
+    # 0.091 L under v0 and 0.057 L under v1, with its own size to spare on either side (2 BAND >= 3 x ripple;
     # benchmarks/station_band.py), so a held station scores 1 at every step
     BAND = 0.25
     MARGIN = 1.0
@@ -269,6 +331,18 @@ class StationTask(Task):
     DISTANCE_BOUND = 1.0e4  # |position_error| stays below the strongest current times the horizon: a finite box
     RATE_BOUND = 1.0e3  # |error_rate| <= the model's max_speed (467 at the defaults) plus the current
     MEMORY_PERIODS = 4.0  # error_mean's time constant
+    TERMINAL_PERIODS = 2.0  # the drift a planner's terminal cost looks ahead to
+    plot = TaskPlot("position_error", "position error (L)", "station keeping against a current", band=BAND,
+                    ylim=(-4.0, 2.0))  # fmt: skip
+    page_note = (
+        "Station keeping replaced the stop at a mark: in still water the vehicle has no brake but drag, and "
+        "quadratic drag slows a coast only as 1 / t, so no policy could come to rest there. Against a current the "
+        "current is the brake. The vehicle observes its position error against the mark, not the current; the "
+        f"band is +-{BAND:g} L (it holds the position ripple of the cosine holding the strongest current with the "
+        "ripple's own size to spare on either side), success means inside it at every step of the last "
+        f"{SUCCESS_PERIODS:g} periods. The current changes no faster than the vehicle's speed can follow (its "
+        f"fastest sinusoid's period is {CURRENT_PERIODS[0]:g} natural periods; benchmarks/station_band.py)."
+    )
 
     def __init__(self, num_swimmers: int, model: str, steps_per_period: int, dt: float) -> None:
         super().__init__(num_swimmers, model, steps_per_period, dt)
@@ -371,9 +445,20 @@ class StationTask(Task):
         """Minus the distance to the mark: the tolerance reward is flat beyond a few margins."""
         return -np.abs(info["position_error"])
 
+    def terminal_reward(self, info: dict[str, np.ndarray]) -> np.ndarray:
+        """The planning reward of the next TERMINAL_PERIODS were the vehicle to go on drifting as it does over
+        its last step: K steps of -|e + k dt r|, k = 1..K, taken as K |e + (K + 1) dt r / 2| (r: error_rate).
+        Without it a horizon shorter than the vehicle's response (about 4 periods) cannot see the overshoot
+        a fast approach ends in."""
+        steps = round(self.TERMINAL_PERIODS * self.steps_per_period)
+        drift = info["position_error"] + 0.5 * (steps + 1) * self.dt * self.error_rate
+        return -steps * np.abs(drift)
+
     def copy_from(self, other: Task, src: np.ndarray, dst: np.ndarray, preview: bool = False) -> None:
-        """The planner knows the mark and where the vehicle is, not the current: it plans in still water from
-        the displacement taken so far; with ``preview`` it knows the current, past and to come."""
+        """The planner knows the mark, the model and the vehicle's state, not the current: it estimates the
+        current as its mean over the last control step (the model's displacement through the water minus the
+        ground's, i.e. D(t) - D(t - dt) over dt; 0 at the reset) and holds that estimate over its horizon.
+        With ``preview`` it knows the current, past and to come."""
         super().copy_from(other, src, dst, preview)
         self.mark[dst] = other.mark[src]
         self.error_rate[dst], self.error_mean[dst] = other.error_rate[src], other.error_mean[src]
@@ -386,8 +471,11 @@ class StationTask(Task):
             )
             self.offset[dst] = other.offset[src]
         else:
-            self.offset[dst] = other.displacement()[src]
-            self.mean[dst], self.amplitude[dst], self.phases[dst] = 0.0, 0.0, 0.0
+            now = other._time()
+            taken, before = other.displacement(), other.displacement(np.maximum(now - other.dt, 0.0))
+            estimate = np.where(now > 0.0, (taken - before) / other.dt, 0.0)[src]
+            self.mean[dst], self.amplitude[dst], self.phases[dst] = estimate, 0.0, 0.0
+            self.offset[dst] = taken[src] - estimate * now[src]  # D continues from where it is at the estimate
 
 
 RETIRED_TASKS = {

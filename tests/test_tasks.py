@@ -140,6 +140,26 @@ def test_station_reward_is_one_in_the_band_and_decays_outside():
     assert StationTask.score_details(records)["success_rate"] == 0.5
 
 
+def test_a_planner_without_preview_holds_the_current_it_measured_over_the_last_step():
+    """MPPI's copy of a station task: the mark and the displacement so far exact; the current held at its
+    mean over the last control step, (D(t) - D(t - dt)) / dt; with preview the current itself."""
+    task = StationTask(2, "printed", 16, 2 * np.pi / 16)
+    task.reset(np.arange(2), np.random.default_rng(1))
+    task.steps[:] = [0, 37]
+    blind, seeing = StationTask(2, "printed", 16, task.dt), StationTask(2, "printed", 16, task.dt)
+    for planner, preview in ((blind, False), (seeing, True)):
+        planner.copy_from(task, np.arange(2), np.arange(2), preview)
+        np.testing.assert_allclose(planner.displacement(), task.displacement(), rtol=1e-12)
+        np.testing.assert_array_equal(planner.mark, task.mark)
+    t = task.steps * task.dt
+    measured = (task.displacement(t) - task.displacement(t - task.dt))[1] / task.dt
+    later = t + 5 * task.dt
+    assert blind.current()[0] == 0.0 and blind.current()[1] == pytest.approx(measured, rel=1e-12)
+    assert blind.displacement(later)[1] == pytest.approx(task.displacement()[1] + 5 * task.dt * measured, rel=1e-12)
+    np.testing.assert_allclose(seeing.displacement(later), task.displacement(later), rtol=1e-12)
+    assert abs(measured - task.current()[1]) < 0.01 * task.current()[1]  # a step's mean: close to U_c(t)
+
+
 def test_every_task_has_an_env_id_of_its_own():
     """One id per (model, task) from the two registries: the task set, the model's keywords, the task's own
     episode; a script that takes only an id (CleanRL, rl_zoo3) runs every task."""
@@ -236,3 +256,15 @@ def test_evaluate_tasks_writes_its_page(tmp_path):
         and "hindsight_bound" in page
         and "station_pi" in page
     )
+
+
+def test_the_task_evaluation_names_no_task():
+    """A task's score, targets, starts, plot and baselines come from its registry entry: evaluation/tasks
+    names no task, so a new task is one registry entry (and its baselines)."""
+    from pathlib import Path
+
+    folder = Path(__file__).resolve().parents[1] / "evaluation" / "tasks"
+    for path in folder.glob("*.py"):
+        text = path.read_text()
+        for name in TASKS:
+            assert f'"{name}"' not in text and f"'{name}'" not in text, f"{path.name} names the task {name!r}"

@@ -51,6 +51,7 @@ SizeChangingSwimmerSprint-v1:
   policy_kwargs: dict(net_arch=[64, 64], activation_fn=nn.Tanh, log_std_init=-0.5)
   env_kwargs:
     task: sprint
+    start: either
     reward: speed
   learning_rate: 0.001
   n_steps: 64
@@ -114,6 +115,7 @@ SizeChangingSwimmerSprint-v0:
   policy_kwargs: dict(net_arch=[64, 64], activation_fn=nn.Tanh, log_std_init=-0.5)
   env_kwargs:
     task: sprint
+    start: either
     reward: speed
   learning_rate: 0.001
   n_steps: 64

@@ -23,11 +23,13 @@ from evaluation.tasks.compute import (
     mppi,
     run_policy,
 )
-from evaluation.tasks.page import write
+from evaluation.tasks.page import plot_file, write
 from swimmer_env.models import model_names
-from swimmer_env.tasks import StationTask, get_task
+from swimmer_env.tasks import TASKS, get_task
 
-TASK_STARTS = (("track", "rest"), ("sprint", "rest"), ("sprint", "inflated"), ("station", "rest"))
+# every task with baselines to measure against (cruise has none: evaluate.py compare measures it), from each
+# of its starts
+TASK_STARTS = tuple((name, start) for name, task in TASKS.items() if task.baselines for start in task.starts)
 
 
 def _runs(trained: Path, model: str, task: str) -> dict[str, list[Path]]:
@@ -58,36 +60,43 @@ def _policy(entry: dict[str, Any], name: str):
 
 
 def _plot(entries: list[dict[str, Any]], docs: Path) -> None:
-    """A tracked profile and a station kept: the first evaluation episode, the task's trivial reference and
-    first feedback baseline against the first learned run, each model in its own panel."""
-    for task, file, name, ylabel in (("track", "tasks_track.png", "u", "speed u (L omega_n)"),
-                                     ("station", "tasks_station.png", "position_error", "position error (L)")):  # fmt: skip
-        chosen = [e for e in entries if e["task"] == task]
+    """Each task's plot (its registry entry says what): the first evaluation episode from the task's first
+    start, its trivial reference and first feedback baseline against the first learned run, each model in
+    its own panel."""
+    for task in dict.fromkeys(e["task"] for e in entries):
+        plot = get_task(task).plot
+        chosen = [e for e in entries if e["task"] == task and e["start"] == get_task(task).starts[0]]
+        if plot is None or not chosen:
+            continue
         fig, axes = plt.subplots(1, len(chosen), figsize=(5.5 * len(chosen), 3.6), squeeze=False)
         for ax, entry in zip(axes[0], chosen, strict=True):
-            model, dt = entry["model"], control_interval(entry["model"])
-            gaits = {}
-            for key in get_task(task).baselines[:2]:  # the trivial reference and the first feedback baseline
-                baseline, tuned = BASELINES[key], _policy(entry, key)["details"]
-                gaits[baseline.label] = baseline.make(dt, **{k: tuned[k] for k in baseline.grid})
-            learned_entry = next((r for r in entry["results"] if r["kind"] == "learned"), None)
-            if learned_entry is not None:
-                gaits[learned_entry["name"]] = load_run(learned_entry["details"]["runs"][0])
-            for label, gait in gaits.items():
-                records = run_policy(gait, model, task, EVAL_SEEDS[:1])
-                t = dt * np.arange(1, len(records["x"]) + 1) / (2 * np.pi)
-                ax.plot(t, records[name][:, 0], label=label, lw=1.2)
-            if task == "track":
-                ax.plot(t, records["u_cmd"][:, 0], "k--", lw=1, label="command")
-            else:
-                band = StationTask.BAND
-                ax.axhspan(-band, band, color="0.85", label=f"band (+-{band:g} L)")
-                ax.set_ylim(-4, 2)
-            ax.set_xlabel("time (natural periods)")
-            ax.set_ylabel(ylabel)
-            ax.set_title(f"{task}, {model} model, episode seed {EVAL_SEEDS[0]}")
-            ax.legend()
-        save(fig, docs / file)
+            _panel(ax, entry, plot)
+        save(fig, docs / plot_file(task))
+
+
+def _panel(ax, entry: dict[str, Any], plot) -> None:
+    task, model, dt = entry["task"], entry["model"], control_interval(entry["model"])
+    gaits = {}
+    for key in get_task(task).baselines[:2]:  # the trivial reference and the first feedback baseline
+        baseline, tuned = BASELINES[key], _policy(entry, key)["details"]
+        gaits[baseline.label] = baseline.make(dt, **{k: tuned[k] for k in baseline.grid})
+    learned_entry = next((r for r in entry["results"] if r["kind"] == "learned"), None)
+    if learned_entry is not None:
+        gaits[f"{learned_entry['name']} (seed 0)"] = load_run(learned_entry["details"]["runs"][0])
+    for label, gait in gaits.items():
+        records = run_policy(gait, model, task, EVAL_SEEDS[:1])
+        t = dt * np.arange(1, len(records["x"]) + 1) / (2 * np.pi)
+        ax.plot(t, records[plot.quantity][:, 0], label=label, lw=1.2)
+    if plot.reference is not None:
+        ax.plot(t, records[plot.reference][:, 0], "k--", lw=1, label="command")
+    if plot.band is not None:
+        ax.axhspan(-plot.band, plot.band, color="0.85", label=f"band (+-{plot.band:g} L)")
+    if plot.ylim is not None:
+        ax.set_ylim(*plot.ylim)
+    ax.set_xlabel("time (natural periods)")
+    ax.set_ylabel(plot.ylabel)
+    ax.set_title(f"{get_task(task).label}, {model} model, episode seed {EVAL_SEEDS[0]}")
+    ax.legend(fontsize=8)
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:

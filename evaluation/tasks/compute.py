@@ -124,10 +124,47 @@ def baselines(model: str, task: str, start: str, cem: dict[str, int] = CEM) -> l
     return [_baseline(BASELINES[name], model, task, start, cem) for name in get_task(task).baselines]
 
 
-def mppi(model: str, task: str, start: str, **options: Any) -> PolicyScore:
-    """MPPI on the MPPI episodes; its compute per control step timed on one episode alone (32 steps), as a
-    vehicle would run it."""
-    options = {"horizon": get_task(task).planning_horizon, **options}
+# MPPI's free parameters, searched on the tuning episodes one at a time in this order (each at the best of
+# the ones before, the others at their defaults: a coordinate search), its samples held at the default: the
+# horizon as a multiple of the task's look-ahead, the temperature (relative to the returns' spread), the
+# exploration noise (in actions)
+MPPI_SEARCH = {"horizon": (0.5, 1.0, 2.0), "temperature": (0.02, 0.05, 0.2), "noise": (0.25, 0.5, 1.0)}
+MPPI_TUNE_SEEDS = TUNE_SEEDS[:4]
+
+
+def _mppi_score(model: str, task: str, start: str, seeds: list[int], options: dict[str, Any]) -> float:
+    result = run_mppi(SwimmerParams(model=model), task, seeds, task_steps(task, model), start, **options)
+    return float(np.mean(score(task, result.records)))
+
+
+def tune_mppi(model: str, task: str, start: str, search: dict[str, tuple] = MPPI_SEARCH) -> dict[str, Any]:
+    """MPPI's horizon, temperature and noise by a coordinate search over ``search`` on the tuning episodes:
+    {"options": the best, "trials": every point tried with its mean score}."""
+    sign = 1.0 if get_task(task).higher_is_better else -1.0
+    look_ahead, steps = get_task(task).planning_horizon, task_steps(task, model)
+    best: dict[str, Any] = {"horizon": look_ahead}
+    trials: list[dict[str, Any]] = []
+    for key, values in search.items():
+        scored = []
+        for value in values:
+            if key == "horizon":
+                value = int(min(max(round(value * look_ahead), 2), steps))
+            point = {**best, key: value}
+            known = next((t for t in trials if t["options"] == point), None)
+            if known is None:
+                known = {"options": point, "score": _mppi_score(model, task, start, MPPI_TUNE_SEEDS, point)}
+                trials.append(known)
+            scored.append(known)
+        best = max(scored, key=lambda t: sign * t["score"])["options"]
+    return {"options": best, "trials": trials, "seeds": MPPI_TUNE_SEEDS}
+
+
+def mppi(model: str, task: str, start: str, tune: bool = True, **options: Any) -> PolicyScore:
+    """MPPI on the MPPI episodes, its horizon, temperature and noise tuned on the tuning episodes
+    (:func:`tune_mppi`) unless ``options`` or ``tune=False`` set them; its compute per control step timed on
+    one episode alone (32 steps), as a vehicle would run it."""
+    tuning = tune_mppi(model, task, start) if tune and not options else None
+    options = {"horizon": get_task(task).planning_horizon, **(tuning["options"] if tuning else {}), **options}
     params = SwimmerParams(model=model)
     result = run_mppi(params, task, MPPI_SEEDS, task_steps(task, model), start, **options)
     alone = run_mppi(params, task, MPPI_SEEDS[:1], 32, start, **options)
@@ -138,6 +175,7 @@ def mppi(model: str, task: str, start: str, **options: Any) -> PolicyScore:
         "swimmer_steps_per_step": result.swimmer_steps_per_step,
         "episodes": len(MPPI_SEEDS),
         **options,
+        **({"tuning": tuning} if tuning else {}),
         **measured,
     }
     return PolicyScore("mppi", "planner", [value], details)

@@ -12,9 +12,13 @@ import numpy as np
 
 from evaluation.claims import Claim, above, below, cell, targets_table
 from evaluation.tasks.compute import EVAL_SEEDS, MPPI_SEEDS, PolicyScore, bound_violations, normalized
-from swimmer_env.tasks import TASKS, StationTask, get_task
+from swimmer_env.tasks import TASKS, TaskTarget, get_task
 
 COMPUTE_FRACTION = 1 / 20  # the learned policy's compute per control step, at most this fraction of MPPI's
+
+
+def plot_file(task: str) -> str:
+    return f"tasks_{task}.png"
 
 
 def target_record(model: str, claim: Claim, ratio: float) -> dict[str, Any]:
@@ -53,31 +57,22 @@ def _claims_of(learned: PolicyScore, model: str, task: str, start: str, named: d
         ratio = learned.details["seconds_per_step"] / planner.details["seconds_per_step"]
         out.append((below(f"{tag}_compute", f"{who}: learned compute per step / MPPI's", "<= 1/20", ratio,
                           COMPUTE_FRACTION + 1e-12), ratio))  # fmt: skip
-    if task == "track":
-        ratio = learned.worst / named["pi_cosine"].worst
-        out.append((below(f"{tag}_vs_pi", f"{who}: learned tracking error / the PI cosine's", "<= 0.7 (30 % below)",
-                          ratio, 0.7 + 1e-12), ratio))  # fmt: skip
-    elif task == "sprint":
-        bound = named["open_loop_bound"]
-        ratio = learned.worst / bound.worst
-        note = (
-            (
-                "the learned policy beats the best sequence the optimizer found, so that sequence is a lower "
-                "bound on the open-loop optimum, not the optimum"
-            )
-            if ratio > 1
-            else ""
-        )
-        out.append((above(f"{tag}_vs_bound", f"{who}: learned distance / the best open-loop pulse", ">= 0.98",
-                          ratio, 0.98 - 1e-12, note=note), ratio))  # fmt: skip
-    elif task == "station":
-        ratio = learned.worst / named["station_pi"].worst
-        out.append((below(f"{tag}_vs_pi", f"{who}: learned position error after arrival / the PI cosine's",
-                          "<= 0.5", ratio, 0.5 + 1e-12), ratio))  # fmt: skip
-        success = learned.details["success_rate"]
-        out.append((above(f"{tag}_success", f"{who}: learned success rate (worst seed)", ">= 0.9", success,
-                          0.9 - 1e-12), success))  # fmt: skip
+    for target in get_task(task).targets:  # the task's own, from its registry entry
+        out.append(_target_claim(target, learned, named, tag, who))
     return out
+
+
+def _target_claim(target: TaskTarget, learned: PolicyScore, named: dict, tag: str, who: str) -> tuple[Claim, float]:
+    if target.kind == "ratio":
+        value = learned.worst / named[target.reference].worst
+    else:
+        value = learned.details[target.reference]
+    note = target.note_above_one if value > 1 else ""
+    judge, margin = (above, -1e-12) if target.above else (below, 1e-12)
+    words = f"{'>=' if target.above else '<='} {target.threshold:g}"
+    claim = judge(f"{tag}_{target.key}", f"{who}: {target.statement}", words, value, target.threshold + margin,
+                  note=note)  # fmt: skip
+    return claim, value
 
 
 def _table(task: str, results: list[PolicyScore]) -> list[str]:
@@ -158,17 +153,8 @@ def write(report: dict[str, Any], docs: Path, command: str) -> list[Claim]:
         "## Scores",
         "",
         *sections,
-        "![a tracked speed profile](tasks_track.png)",
-        "",
-        "![station keeping against a current](tasks_station.png)",
-        "",
-        "Station keeping replaced the stop at a mark: in still water the vehicle has no brake but drag, and",
-        "quadratic drag slows a coast only as 1 / t, so no policy could come to rest there. Against a current",
-        "the current is the brake. The vehicle observes its position error against the mark, not the",
-        f"current; the band is +-{StationTask.BAND:g} L (it holds the position ripple of the cosine holding the",
-        "strongest current with the ripple's own size to spare on either side), success means inside it at every "
-        "step of the last "
-        f"{StationTask.SUCCESS_PERIODS:g} periods.",
+        *[f"![{t.plot.caption}]({plot_file(t.name)})\n" for t in TASKS.values() if t.plot is not None and t.baselines],
+        *[t.page_note + "\n" for t in TASKS.values() if t.page_note and t.baselines],
     ]
     (docs / "tasks.md").write_text("\n".join(lines) + "\n")
     report = {**report, "targets": targets}
