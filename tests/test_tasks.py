@@ -256,6 +256,15 @@ def test_evaluate_tasks_writes_its_page(tmp_path):
         and "hindsight_bound" in page
         and "station_pi" in page
     )
+    import json
+
+    first = json.loads((tmp_path / "tasks.json").read_text())
+    again = tmp_path / "again"
+    assert evaluate.main(["tasks", "--model", "printed", "--no-plots", "--trained", str(tmp_path), "--out", str(again),
+                          "--reuse", str(tmp_path / "tasks.json")]) == 0  # fmt: skip
+    second = json.loads((again / "tasks.json").read_text())
+    assert second["entries"] == first["entries"] and second["references_commit"] == first["commit"]
+    assert "reused with `--reuse`" in (again / "tasks.md").read_text()
 
 
 def test_the_task_evaluation_names_no_task():

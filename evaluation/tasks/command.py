@@ -5,6 +5,7 @@ docs/tasks.md, tasks.json and two plots."""
 from __future__ import annotations
 
 import argparse
+import json
 from pathlib import Path
 from typing import Any
 
@@ -13,9 +14,11 @@ import numpy as np
 from agents.runs import load_run
 from agents.task_policies import BASELINES
 from evaluation.plots import plt, save
+from evaluation.provenance import head_commit
 from evaluation.tasks.compute import (
     CEM,
     EVAL_SEEDS,
+    PolicyScore,
     baselines,
     control_interval,
     hindsight_bound,
@@ -42,12 +45,29 @@ def _runs(trained: Path, model: str, task: str) -> dict[str, list[Path]]:
     return found
 
 
-def measure_entry(model: str, task: str, start: str, trained: Path, quick: bool) -> dict[str, Any]:
+def measure_references(model: str, task: str, start: str, quick: bool) -> list[PolicyScore]:
+    """Everything but the learned runs: the baselines, MPPI and the bound, measured once and kept in
+    docs/tasks.json, so that scoring a new policy (``--reuse``) is cheap."""
     results = baselines(model, task, start, {"samples": 64, "generations": 3} if quick else CEM)
     options = {"samples": 32, "horizon": 8} if quick else {}
     results.append(mppi(model, task, start, **options))
     if get_task(task).previews:  # else its bound is the open-loop optimum the baselines include
         results.append(hindsight_bound(model, task, start, quick))
+    return results
+
+
+def _reused(report: dict[str, Any] | None, model: str, task: str, start: str) -> list[PolicyScore] | None:
+    """The references of (model, task, start) from an earlier report, if it holds them."""
+    for entry in (report or {}).get("entries", []):
+        if (entry["model"], entry["task"], entry["start"]) == (model, task, start):
+            return [PolicyScore(**r) for r in entry["results"] if r["kind"] != "learned"]
+    return None
+
+
+def measure_entry(
+    model: str, task: str, start: str, trained: Path, quick: bool, reuse: dict[str, Any] | None = None
+) -> dict[str, Any]:
+    results = _reused(reuse, model, task, start) or measure_references(model, task, start, quick)
     for paths in _runs(trained, model, task).values():
         entry = learned(paths, model, task, start)
         if entry is not None:
@@ -107,12 +127,22 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--model", choices=model_names(), help="one physics model (default: every one)")
     parser.add_argument("--quick", action="store_true", help="a small MPPI and open-loop optimizer, for tests")
     parser.add_argument("--no-plots", action="store_true")
+    parser.add_argument(
+        "--reuse",
+        type=Path,
+        help="a tasks.json whose baselines, MPPI and bounds to keep (only the learned runs are measured again)",
+    )
 
 
 def run(args: argparse.Namespace) -> int:
     models = [args.model] if args.model else list(model_names())
-    entries = [measure_entry(m, task, start, args.trained, args.quick) for m in models for task, start in TASK_STARTS]
-    report = {"command": args.command_line, "entries": entries}
+    reuse = json.loads(args.reuse.read_text()) if args.reuse else None
+    entries = [
+        measure_entry(m, task, start, args.trained, args.quick, reuse) for m in models for task, start in TASK_STARTS
+    ]
+    report = {"command": args.command_line, "commit": head_commit(), "entries": entries}
+    if reuse is not None:  # the baselines, MPPI and the bounds were measured then
+        report["references_commit"] = reuse.get("references_commit", reuse.get("commit", "unknown"))
     args.out.mkdir(parents=True, exist_ok=True)
     claims = write(report, args.out, args.command_line)
     if not args.no_plots:

@@ -118,6 +118,13 @@ def _bound_lines(results: list[PolicyScore]) -> list[str]:
     ]
 
 
+def _provenance(report: dict[str, Any]) -> str:
+    line = f"Measured at commit {report.get('commit', 'unknown')}"
+    if "references_commit" in report:
+        return line + f"; the baselines, MPPI and the bounds at {report['references_commit']} (reused with `--reuse`)."
+    return line + "."
+
+
 def write(report: dict[str, Any], docs: Path, command: str) -> list[Claim]:
     all_claims: list[Claim] = []
     targets: list[dict[str, Any]] = []
@@ -138,6 +145,8 @@ def write(report: dict[str, Any], docs: Path, command: str) -> list[Claim]:
         f"(MPPI on {len(MPPI_SEEDS)} of them), each started as `env.reset(seed=s)` for the seeds of",
         "`evaluation/tasks/compute.py`; a learned entry's score is its worst seed. The tasks, their observations",
         "and rewards are in [env.md](env.md) and `swimmer_env/tasks.py`.",
+        "",
+        _provenance(report),
         "",
         "Every score is also normalised: 0 is the task's trivial reference, the best fixed-amplitude cosine at",
         "omega_n (no feedback; its amplitude tuned on the tuning episodes), 1 is the hindsight bound, an",
