@@ -10,7 +10,7 @@ env:
     reward: speed
 n_envs: 64
 n_timesteps: 500000
-seeds: [0, 1, 2]
+seeds: [0, 1, 2, 3, 4]
 normalize:
   norm_obs: true
   norm_reward: true

@@ -136,11 +136,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     models = [args.model] if args.model else list(model_names())
+    commit = head_commit()  # the code that measures, read before anything runs
     reuse = json.loads(args.reuse.read_text()) if args.reuse else None
     entries = [
         measure_entry(m, task, start, args.trained, args.quick, reuse) for m in models for task, start in TASK_STARTS
     ]
-    report = {"command": args.command_line, "commit": head_commit(), "entries": entries}
+    report = {"command": args.command_line, "commit": commit, "entries": entries}
     if reuse is not None:  # the baselines, MPPI and the bounds were measured then
         report["references_commit"] = reuse.get("references_commit", reuse.get("commit", "unknown"))
     args.out.mkdir(parents=True, exist_ok=True)

@@ -1,15 +1,15 @@
 algo: ppo
 env:
-  id: SizeChangingSwimmer-v0
+  id: SizeChangingSwimmer-v1
   kwargs:
     task: track
     reward: speed
 n_timesteps: 3000000
 n_envs: 64
 seeds:
-- 2
 - 0
 - 1
+- 2
 normalize:
   norm_obs: true
   norm_reward: true
@@ -20,20 +20,20 @@ policy_kwargs:
   - 64
   - 64
   activation_fn: tanh
-  log_std_init: -0.5
+  log_std_init: -0.007242481684216928
 hyperparams:
-  learning_rate: 0.001
-  n_steps: 64
-  batch_size: 1024
-  n_epochs: 5
-  gamma: 0.99
+  learning_rate: 0.0027833603676500583
+  n_steps: 128
+  batch_size: 512
+  n_epochs: 3
+  gamma: 0.998
   gae_lambda: 0.95
-  clip_range: 0.2
+  clip_range: 0.3
   ent_coef: 0.0
   max_grad_norm: 0.5
 eval:
-  freq: 10000000
-  episodes: 1
+  freq: 1000000
+  episodes: 16
   stop_every: null
 checkpoint_freq: 500000
 checkpoint_keep: 2
