@@ -38,6 +38,24 @@ def _fmt(value: float, unit: str = "") -> str:
     return f"{value:.4g}{(' ' + unit) if unit else ''}"
 
 
+def beside(value: float, bound: float, digits: int = 4) -> str:
+    """``value`` with at least ``digits`` significant digits and as many more as it takes to fall, as printed,
+    on its own side of ``bound`` (0.97999 beside 0.98 prints as 0.97999, not 0.98)."""
+    if not math.isfinite(value):
+        return f"{value}"
+    side = (value > bound) - (value < bound)
+    for d in range(digits, 18):
+        text = f"{value:.{d}g}"
+        shown = float(text)
+        if ((shown > bound) - (shown < bound) == side and text != f"{bound:g}") or shown == value:
+            return text
+    return repr(value)
+
+
+def _fmt_beside(value: float, bound: float, unit: str = "") -> str:
+    return f"{beside(value, bound)}{(' ' + unit) if unit else ''}"
+
+
 def approximately(
     id: str, statement: str, reference: str, value: float, target: float, rel_tol: float, unit: str = "", note: str = ""
 ) -> Claim:
@@ -50,7 +68,8 @@ def approximately(
 def above(id: str, statement: str, reference: str, value: float, bound: float, unit: str = "", note: str = "") -> Claim:
     ok = math.isfinite(value) and value > bound
     comparison = f"> {bound:g}{(' ' + unit) if unit else ''}"
-    return Claim(id, statement, reference, comparison, _fmt(value, unit), REPRODUCED if ok else NOT_REPRODUCED, note)
+    value_text = _fmt_beside(value, bound, unit)
+    return Claim(id, statement, reference, comparison, value_text, REPRODUCED if ok else NOT_REPRODUCED, note)
 
 
 def calibrated(
@@ -132,7 +151,8 @@ def markdown_table(claims: Sequence[Claim]) -> str:
 def below(id: str, statement: str, reference: str, value: float, bound: float, unit: str = "", note: str = "") -> Claim:
     ok = math.isfinite(value) and value < bound
     comparison = f"< {bound:g}{(' ' + unit) if unit else ''}"
-    return Claim(id, statement, reference, comparison, _fmt(value, unit), REPRODUCED if ok else NOT_REPRODUCED, note)
+    value_text = _fmt_beside(value, bound, unit)
+    return Claim(id, statement, reference, comparison, value_text, REPRODUCED if ok else NOT_REPRODUCED, note)
 
 
 TARGET_WORDS = {REPRODUCED: "met", NOT_REPRODUCED: "missed"}

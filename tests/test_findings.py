@@ -28,3 +28,15 @@ def test_a_verdict_follows_its_numbers():
     assert (beaten.verdict == MET) == (beaten.value > 1)
     ratio = records["consistent_learned_over_bangbang"]
     assert (ratio.verdict == MET) == (ratio.value >= 1)
+
+
+def test_a_value_beside_its_threshold_prints_on_its_own_side():
+    """A value printed beside a threshold has the digits to fall on the right side of it."""
+    from evaluation.claims import above, below, beside
+
+    for value, bound in [(0.97999, 0.98), (1.1027, 1.1), (0.70001, 0.7), (0.69999, 0.7), (-0.00012, 0.0)]:
+        shown = float(beside(value, bound))
+        assert (shown > bound) == (value > bound) and (shown < bound) == (value < bound), (value, bound)
+    assert beside(0.7184, 0.7) == "0.7184"  # four digits where they suffice
+    assert above("x", "s", "r", 0.97999, 0.98).value == "0.97999"
+    assert below("x", "s", "r", 1.1027, 1.1).value == "1.103"

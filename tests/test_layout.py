@@ -147,7 +147,7 @@ def test_no_kernel_column_is_named_outside_the_batch_and_the_kernel():
     assert not leaks, "kernel internals named outside swimmer_env/batch.py and integrate.py:\n" + "\n".join(leaks)
 
 
-SHARED_EVALUATION_MODULES = {"__init__", "arguments", "claims", "plots", "registry"}
+SHARED_EVALUATION_MODULES = {"__init__", "arguments", "claims", "plots", "provenance", "registry"}
 ANALYSIS_STEPS = {"compute", "records", "page"}  # what an analysis has beside its command, by step
 
 

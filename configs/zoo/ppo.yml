@@ -90,18 +90,18 @@ SizeChangingSwimmerTrack-v1:
   normalize:
     norm_obs: true
     norm_reward: true
-    gamma: 0.99
-  policy_kwargs: dict(net_arch=[64, 64], activation_fn=nn.Tanh, log_std_init=-0.5)
+    gamma: 0.998
+  policy_kwargs: dict(net_arch=[64, 64], activation_fn=nn.Tanh, log_std_init=-0.007242)
   env_kwargs:
     task: track
     reward: speed
-  learning_rate: 0.001
-  n_steps: 64
-  batch_size: 1024
-  n_epochs: 5
-  gamma: 0.99
+  learning_rate: 0.002783
+  n_steps: 128
+  batch_size: 512
+  n_epochs: 3
+  gamma: 0.998
   gae_lambda: 0.95
-  clip_range: 0.2
+  clip_range: 0.3
   ent_coef: 0.0
   max_grad_norm: 0.5
 SizeChangingSwimmerSprint-v0:
@@ -154,17 +154,17 @@ SizeChangingSwimmerTrack-v0:
   normalize:
     norm_obs: true
     norm_reward: true
-    gamma: 0.99
-  policy_kwargs: dict(net_arch=[64, 64], activation_fn=nn.Tanh, log_std_init=-0.5)
+    gamma: 0.998
+  policy_kwargs: dict(net_arch=[64, 64], activation_fn=nn.Tanh, log_std_init=-0.007242)
   env_kwargs:
     task: track
     reward: speed
-  learning_rate: 0.001
-  n_steps: 64
-  batch_size: 1024
-  n_epochs: 5
-  gamma: 0.99
+  learning_rate: 0.002783
+  n_steps: 128
+  batch_size: 512
+  n_epochs: 3
+  gamma: 0.998
   gae_lambda: 0.95
-  clip_range: 0.2
+  clip_range: 0.3
   ent_coef: 0.0
   max_grad_norm: 0.5
