@@ -1,6 +1,7 @@
 # PPO on the sprint task (swimmer_env.tasks), consistent model: python train.py --config configs/tasks/consistent_sprint_ppo.yaml
-# Not tuned: the cruise configs' shape (native envs, normalized observations and rewards) with longer
-# rollouts and a few epochs per rollout, as feedback tasks need. evaluate.py tasks measures the runs.
+# Searched: study consistent_sprint_ppo-ppo_task (docs/sweeps/consistent_sprint_ppo-ppo_task/) found no
+# better values: its best trial (5) scored 19.07 against these values' 19.05 (trial 0), within one seed's
+# noise and at twice the updates, so these stay; they serve both models.
 algo: ppo
 env:
   id: SizeChangingSwimmer-v1

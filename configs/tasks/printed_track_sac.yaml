@@ -1,12 +1,12 @@
 # SAC on the track task (swimmer_env.tasks), printed model: python train.py --config configs/tasks/printed_track_sac.yaml
-# Not tuned: the cruise SAC configs' shape. evaluate.py tasks measures the runs.
+# Tuned: study consistent_track_sac-sac_task (docs/sweeps/consistent_track_sac-sac_task/), best trial 7, on the consistent model; its values serve both models
 algo: sac
 env:
   id: SizeChangingSwimmer-v0
   kwargs:
     task: track
     reward: speed
-n_envs: 4
+n_envs: 2
 n_timesteps: 60000
 seeds: [0, 1, 2]
 normalize:
@@ -18,11 +18,11 @@ policy_kwargs:
   net_arch: [64, 64]
   activation_fn: relu
 hyperparams:
-  learning_rate: 1.0e-3
+  learning_rate: 0.002386
   buffer_size: 60000
   learning_starts: 2000
-  batch_size: 256
-  tau: 0.01
+  batch_size: 512
+  tau: 0.005
   gamma: 0.99
   train_freq: 1
   gradient_steps: 1

@@ -1,0 +1,42 @@
+algo: ppo
+env:
+  id: SizeChangingSwimmer-v1
+  kwargs:
+    task: sprint
+    start: either
+    reward: speed
+n_timesteps: 500000
+n_envs: 32
+seeds:
+- 0
+- 1
+- 2
+normalize:
+  norm_obs: true
+  norm_reward: true
+  gamma: 0.99
+policy: MlpPolicy
+policy_kwargs:
+  net_arch:
+  - 64
+  - 64
+  activation_fn: tanh
+  log_std_init: -0.5763192761229854
+hyperparams:
+  learning_rate: 0.0018097735484806613
+  n_steps: 128
+  batch_size: 1024
+  n_epochs: 10
+  gamma: 0.995
+  gae_lambda: 0.98
+  clip_range: 0.1
+  ent_coef: 0.0
+  max_grad_norm: 0.5
+eval:
+  freq: 166666
+  episodes: 16
+  stop_every: null
+checkpoint_freq: 500000
+checkpoint_keep: 2
+vec_env: native
+wrappers: []
