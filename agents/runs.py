@@ -161,6 +161,15 @@ class TrainedRun:
         )
 
 
+def training_compute(path: str | Path) -> dict[str, float]:
+    """What training a run cost, from its train_time.txt: {"wall_clock_s", "timesteps"} (empty without it)."""
+    file = Path(path) / "train_time.txt"
+    if not file.is_file():
+        return {}
+    pairs = (line.split(":", 1) for line in file.read_text().splitlines() if ":" in line)
+    return {key.strip(): float(value) for key, value in pairs}
+
+
 def load_run(path: str | Path, model_file: str = MODEL_FILE) -> TrainedRun:
     """Load model, VecNormalize statistics (frozen) and resolved config from a run directory."""
     import pickle

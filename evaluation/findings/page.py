@@ -46,15 +46,29 @@ def summary_lines(records: list[Finding]) -> list[str]:
             f"({by_id[f'{m.name}_learned_over_cosine'].value:.3g} x the cosine); efficiency agents cut the cost of "
             f"transport to {by_id[f'{m.name}_efficient_cot'].value:.3g} of the cosine's." + _missed(records, m.name)
         )
-        tasks = [f for f in records if f.model == m.name and f.source == TASKS_SOURCE]
-        if tasks:
-            met = [f for f in tasks if f.verdict == MET]
-            missed = "; ".join(f"{f.statement} is {f.value:.3g} ({f.comparison})" for f in tasks if f.verdict != MET)
-            lines[-1] += (
-                f" Feedback tasks ([docs/tasks.md](docs/tasks.md): track, sprint, station): the learned agents meet "
-                f"{len(met)} of {len(tasks)} targets on their worst seed" + (f"; missed: {missed}." if missed else ".")
-            )
+        lines[-1] += _tasks_line(records, m.name)
     return lines
+
+
+def _tasks_line(records: list[Finding], model: str) -> str:
+    """The feedback tasks in one sentence: each learned algorithm's and MPPI's normalised score per task
+    (worst seed), and how many targets are met (the list is on the findings page)."""
+    tasks = [f for f in records if f.model == model and f.source == TASKS_SOURCE]
+    targets = [f for f in tasks if f.verdict]
+    if not targets:
+        return ""
+    scores: dict[str, list[str]] = {}
+    for f in tasks:
+        if f.id.endswith("_normalized"):
+            task, who = f.statement.removesuffix(" normalised score").split(": ")
+            scores.setdefault(task, []).append(f"{who} {f.value:.2f}")
+    per_task = "; ".join(f"{task} {', '.join(values)}" for task, values in scores.items())
+    met = sum(f.verdict == MET for f in targets)
+    return (
+        " Feedback tasks ([docs/tasks.md](docs/tasks.md)), scored from 0 (the best fixed cosine, no feedback) to 1 "
+        f"(the hindsight bound), worst learned seed: {per_task}. {met} of {len(targets)} task targets met "
+        "(listed on [docs/findings.md](docs/findings.md))."
+    )
 
 
 def _missed(records: list[Finding], model: str) -> str:

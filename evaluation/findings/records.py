@@ -19,6 +19,7 @@ from agents.gaits import GAITS
 from agents.optima import ROOT, load_optima
 from evaluation.claims import REPRODUCED
 from swimmer_env.models import models
+from swimmer_env.tasks import get_task
 
 DOCS = ROOT / "docs"
 MET, MISSED = "met", "missed"
@@ -279,7 +280,29 @@ def _task_findings() -> list[Finding]:
             _target(t["verdict"] == REPRODUCED),
         )
         for t in _load(TASKS_SOURCE)["targets"]
-    ]
+    ] + _normalized_findings()
+
+
+def _normalized_findings() -> list[Finding]:
+    """Every learned run's and MPPI's normalised score (0: the task's trivial reference, 1: its bound)."""
+    found = []
+    for n in _load(TASKS_SOURCE).get("normalized", []):
+        if n["kind"] not in ("learned", "planner"):
+            continue
+        start = "" if n["start"] == "rest" else f"_{n['start']}"
+        label = get_task(n["task"]).label + ("" if not start else f", from {n['start']}")
+        who = n["policy"].removeprefix("learned_").upper()
+        found.append(
+            Finding(
+                f"task_{n['model']}_{n['task']}{start}_{n['policy']}_normalized",
+                n["model"],
+                f"{label}: {who} normalised score",
+                n["normalized"],
+                "",
+                TASKS_SOURCE,
+            )
+        )
+    return found
 
 
 def findings() -> list[Finding]:

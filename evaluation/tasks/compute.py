@@ -21,7 +21,7 @@ import numpy as np
 from scipy.stats import trim_mean
 
 from agents.planning import best_sequence, run_mppi
-from agents.runs import load_run
+from agents.runs import load_run, training_compute
 from agents.task_policies import BASELINES, Baseline, SequenceGait
 from swimmer_env.core import SwimmerCore
 from swimmer_env.models import get_model
@@ -247,6 +247,7 @@ def learned(run_dirs: list[Path], model: str, task: str, start: str) -> PolicySc
         "seconds_per_step": per_step,
         **measured[worst][1],
         "seed_episode_scores": every,
+        "training": [training_compute(path) for path in run_dirs],  # each seed's wall clock and steps
         "iqm": float(trim_mean(np.ravel(every), 0.25)),  # rliable's interquartile mean over seeds x episodes
     }
     return PolicyScore(f"learned_{algo}", "learned", scores, details)

@@ -91,15 +91,35 @@ def _table(task: str, results: list[PolicyScore]) -> list[str]:
         d = r.details
         params = {k: v for k, v in d.items() if k in ("amplitude", "kp", "ki", "kd", "samples", "horizon")}
         per_seed = ", ".join(cell(s) for s in r.scores) if len(r.scores) > 1 else ""
+        if "iqm" in d:
+            per_seed += f" (IQM {cell(d['iqm'])})"
         shown = ", ".join(f"{k} {cell(v)}" for k, v in params.items())
         if "seconds_per_step" in d:
             shown += (", " if shown else "") + f"{1e3 * d['seconds_per_step']:.3g} ms per step"
+        shown += _training(d.get("training", []))
         acts = f"{cell(d.get('mean_abs_action', float('nan')))} | {cell(d.get('share_at_bounds', float('nan')))}"
         measures = "".join(f"{cell(d.get(name, float('nan')))} | " for name in extra)
         lines.append(
             f"| {r.name} | {r.kind} | {cell(r.worst)} | {cell(norm[r.name])} | {per_seed} | {acts} | {measures}{shown} |"
         )
     return lines
+
+
+def normalized_records(entry: dict[str, Any], results: list[PolicyScore]) -> list[dict[str, Any]]:
+    """Each policy's normalised score for one (model, task, start) (a learned one's worst seed), as
+    docs/tasks.json holds them for the findings."""
+    norm = normalized(entry["task"], results)
+    where = {key: entry[key] for key in ("model", "task", "start")}
+    return [{**where, "policy": r.name, "kind": r.kind, "normalized": norm[r.name]} for r in results]
+
+
+def _training(runs: list[dict[str, float]]) -> str:
+    """A learned entry's training compute: its steps and the median wall clock over its seeds."""
+    done = [r for r in runs if "wall_clock_s" in r]
+    if not done:
+        return ""
+    steps = np.median([r["timesteps"] for r in done])
+    return f"; trained {steps / 1e6:.3g} M steps in {np.median([r['wall_clock_s'] for r in done]):.0f} s (median of {len(done)})"
 
 
 def _bound_lines(results: list[PolicyScore]) -> list[str]:
@@ -128,9 +148,11 @@ def _provenance(report: dict[str, Any]) -> str:
 def write(report: dict[str, Any], docs: Path, command: str) -> list[Claim]:
     all_claims: list[Claim] = []
     targets: list[dict[str, Any]] = []
+    scores: list[dict[str, Any]] = []
     sections: list[str] = []
     for entry in report["entries"]:
         results = [PolicyScore(**r) for r in entry["results"]]
+        scores += normalized_records(entry, results)
         found = claims(entry["model"], entry["task"], entry["start"], results)
         all_claims += [c for c, _ in found]
         targets += [target_record(entry["model"], c, v) for c, v in found]
@@ -166,7 +188,7 @@ def write(report: dict[str, Any], docs: Path, command: str) -> list[Claim]:
         *[t.page_note + "\n" for t in TASKS.values() if t.page_note and t.baselines],
     ]
     (docs / "tasks.md").write_text("\n".join(lines) + "\n")
-    report = {**report, "targets": targets}
+    report = {**report, "targets": targets, "normalized": scores}
     (docs / "tasks.json").write_text(json.dumps(report, indent=2, default=_plain) + "\n")
     return all_claims
 
