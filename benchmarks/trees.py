@@ -5,18 +5,20 @@ from __future__ import annotations
 
 import contextlib
 import subprocess
+import sys
 import tempfile
 from collections.abc import Iterator
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from evaluation.provenance import head_commit  # noqa: E402
 
 
 def commit_label(tree: Path) -> str:
     """The tree's commit, with "+changes" when its tracked files differ from it (taken when the run starts)."""
-    head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=tree, capture_output=True, text=True).stdout
-    dirty = subprocess.run(["git", "diff", "--quiet", "HEAD", "--"], cwd=tree).returncode != 0
-    return head.strip() + ("+changes" if dirty else "")
+    return head_commit(tree)
 
 
 @contextlib.contextmanager
