@@ -89,7 +89,7 @@ def _table(task: str, results: list[PolicyScore]) -> list[str]:
     ]
     for r in results:
         d = r.details
-        params = {k: v for k, v in d.items() if k in ("amplitude", "kp", "ki", "kd", "samples", "horizon")}
+        params = {k: v for k, v in d.items() if k in ("amplitude", "kp", "ki", "kd", "samples", "horizon", "temperature", "noise")}
         per_seed = ", ".join(cell(s) for s in r.scores) if len(r.scores) > 1 else ""
         if "iqm" in d:
             per_seed += f" (IQM {cell(d['iqm'])})"
@@ -120,6 +120,28 @@ def _training(runs: list[dict[str, float]]) -> str:
         return ""
     steps = np.median([r["timesteps"] for r in done])
     return f"; trained {steps / 1e6:.3g} M steps in {np.median([r['wall_clock_s'] for r in done]):.0f} s (median of {len(done)})"
+
+
+def _acting_lines(task: str, results: list[PolicyScore]) -> list[str]:
+    """How the learned policies act against the first feedback baseline and the bound: the mean |psi| and the
+    share of steps at +-psi_max (a learned entry's worst seed)."""
+    named = _by_name(results)
+    learned = [r for r in results if r.kind == "learned"]
+    if not learned:
+        return []
+    feedback = get_task(task).baselines[1:2]
+    others = [named[n] for n in (*feedback, "mppi") if n in named] + [r for r in results if r.kind == "bound"]
+
+    def acts(r: PolicyScore) -> str:
+        d = r.details
+        return f"{r.name} {cell(d['mean_abs_action'])} and {100 * d['share_at_bounds']:.0f} %"
+
+    return [
+        "How they act (mean abs(psi) / psi_max, and the share of steps at +-psi_max): "
+        + "; ".join(acts(r) for r in learned + others)
+        + ".",
+        "",
+    ]
 
 
 def _bound_lines(results: list[PolicyScore]) -> list[str]:
@@ -159,6 +181,7 @@ def write(report: dict[str, Any], docs: Path, command: str) -> list[Claim]:
         task = TASKS[entry["task"]]
         start = "" if entry["start"] == "rest" else f", from the {entry['start']} start"
         sections += [f"### {task.label}, {entry['model']} model{start}", "", *_table(entry["task"], results), ""]
+        sections += _acting_lines(entry["task"], results)
         sections += _bound_lines(results)
     lines = [
         "# Tasks where feedback matters",
