@@ -89,7 +89,11 @@ def _table(task: str, results: list[PolicyScore]) -> list[str]:
     ]
     for r in results:
         d = r.details
-        params = {k: v for k, v in d.items() if k in ("amplitude", "kp", "ki", "kd", "samples", "horizon", "temperature", "noise")}
+        params = {
+            k: v
+            for k, v in d.items()
+            if k in ("amplitude", "kp", "ki", "kd", "samples", "horizon", "temperature", "noise")
+        }
         per_seed = ", ".join(cell(s) for s in r.scores) if len(r.scores) > 1 else ""
         if "iqm" in d:
             per_seed += f" (IQM {cell(d['iqm'])})"
