@@ -28,6 +28,11 @@ def is_valid(status: np.ndarray) -> np.ndarray:
     return np.asarray(status) == kernel.STATUS_VALID
 
 
+def termination_reasons() -> list[str]:
+    """Every ``termination_reason`` a swimmer can end with (the kernel's statuses but the valid one)."""
+    return [name for status, name in kernel.STATUS_NAMES.items() if status != kernel.STATUS_VALID]
+
+
 def status_name(status: int) -> str:
     """The ``termination_reason`` of a kernel status: "valid", "below_min_minor_axis", ..."""
     return kernel.STATUS_NAMES[int(status)]

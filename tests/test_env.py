@@ -1,6 +1,7 @@
 import math
 import subprocess
 import sys
+from pathlib import Path
 
 import gymnasium as gym
 import numpy as np
@@ -250,3 +251,24 @@ def test_default_energy_weight_is_what_its_derivation_gives():
     assert swimmer_env.DEFAULT_ENERGY_COST_WEIGHT == pytest.approx(module.derived_weight(), rel=0.01)
     for model in models():  # each registered weight is what the derivation gives for its model
         assert model.energy_cost_weight == pytest.approx(module.derived_weight(model.name), rel=0.01)
+
+
+def test_the_env_reference_names_everything_the_env_has():
+    """docs/env.md's tables come from swimmer_env.env_reference: every constructor argument (the vehicle's
+    fields are the parameter table's), public attribute and reset option is there, and nothing else."""
+    import inspect
+
+    from swimmer_env import env_reference
+    from swimmer_env.core import RESET_OPTIONS
+    from swimmer_env.env import SizeChangingSwimmerEnv
+
+    signature = set(inspect.signature(SizeChangingSwimmerEnv.__init__).parameters) - {"self", "param_overrides"}
+    assert set(env_reference.ARGUMENTS) == signature
+    env = gym.make("SizeChangingSwimmer-v0").unwrapped
+    public = {k for k in vars(env) if not k.startswith("_")}
+    properties = {k for k, v in vars(SizeChangingSwimmerEnv).items() if isinstance(v, property)}
+    assert set(env_reference.ATTRIBUTES) == public | properties
+    assert set(env_reference.RESET_OPTION_DOCS) == set(RESET_OPTIONS)
+    text = (Path(__file__).resolve().parents[1] / "docs" / "env.md").read_text()
+    assert env_reference.arguments_markdown(SizeChangingSwimmerEnv) in text
+    assert env_reference.termination_reasons_markdown() in text

@@ -64,9 +64,14 @@ def _tasks_line(records: list[Finding], model: str) -> str:
             scores.setdefault(task, []).append(f"{who} {f.value:.2f}")
     per_task = "; ".join(f"{task} {', '.join(values)}" for task, values in scores.items())
     met = sum(f.verdict == MET for f in targets)
+    scored = (
+        " scored from 0 (the best fixed cosine, no feedback) to 1 (the hindsight bound), worst learned seed: "
+        f"{per_task}."
+        if per_task
+        else ""
+    )
     return (
-        " Feedback tasks ([docs/tasks.md](docs/tasks.md)), scored from 0 (the best fixed cosine, no feedback) to 1 "
-        f"(the hindsight bound), worst learned seed: {per_task}. {met} of {len(targets)} task targets met "
+        f" Feedback tasks ([docs/tasks.md](docs/tasks.md)):{scored} {met} of {len(targets)} task targets met "
         "(listed on [docs/findings.md](docs/findings.md))."
     )
 

@@ -16,7 +16,8 @@ from evaluation.claims import TARGET_WORDS
 from evaluation.findings.page import summary_lines
 from evaluation.findings.records import Finding
 from evaluation.performance.records import cold_start_claims, performance_claims
-from swimmer_env import env_ids
+from swimmer_env import env_ids, env_reference
+from swimmer_env.env import SizeChangingSwimmerEnv
 from swimmer_env.models import models
 from swimmer_env.parameter_table import markdown_rows
 from swimmer_env.quantities import info_keys_markdown
@@ -114,6 +115,10 @@ SECTIONS: dict[str, Callable[[], str]] = {
     "performance": performance_summary,
     "findings": findings_section,
     "clients": clients_table,
+    "arguments": lambda: env_reference.arguments_markdown(SizeChangingSwimmerEnv),
+    "attributes": env_reference.attributes_markdown,
+    "reset-options": env_reference.reset_options_markdown,
+    "termination-reasons": env_reference.termination_reasons_markdown,
 }
 
 
