@@ -114,6 +114,7 @@ class Baseline:
 
     name: str
     label: str  # for tables and plots, never a key
+    description: str = ""  # in words, for the glossary
     kind: str = "baseline"
     make: Callable[..., Any] | None = None
     grid: dict[str, tuple] = field(default_factory=dict)
@@ -129,18 +130,53 @@ BASELINES: dict[str, Baseline] = {
         Baseline(
             "fixed_cosine",
             "the best fixed-amplitude cosine at omega_n",
+            "the cosine at omega_n at one amplitude, the best on the tuning episodes, with no feedback: the tasks' "
+            "trivial reference (normalised score 0)",
             make=lambda dt, amplitude: CosinePolicy(amplitude=amplitude, dt=dt),
             grid=FIXED_AMPLITUDES,
             uses_start=True,
         ),
-        Baseline("pi_cosine", "PI cosine", make=lambda dt, kp, ki: PICosine(kp, ki, dt), grid=PI_GAINS),
-        Baseline("pi_bang_bang", "PI bang-bang", make=lambda dt, kp, ki: PIBangBang(kp, ki, dt), grid=PI_GAINS),
-        Baseline("escape", "escape (psi = 0)", make=lambda dt: ZeroPolicy(), uses_start=True),
-        Baseline("cosine", "cosine at omega_n", make=lambda dt: CosinePolicy(dt=dt), uses_start=True),
-        Baseline("open_loop_bound", "best open-loop pulse", kind="bound", uses_start=True),
+        Baseline(
+            "pi_cosine",
+            "PI cosine",
+            "the cosine at omega_n whose amplitude a PI controller sets from the speed error (track)",
+            make=lambda dt, kp, ki: PICosine(kp, ki, dt),
+            grid=PI_GAINS,
+        ),
+        Baseline(
+            "pi_bang_bang",
+            "PI bang-bang",
+            "a square wave at omega_n whose duty cycle a PI controller sets from the speed error (track)",
+            make=lambda dt, kp, ki: PIBangBang(kp, ki, dt),
+            grid=PI_GAINS,
+        ),
+        Baseline(
+            "escape",
+            "escape (psi = 0)",
+            "no excitation: the inflated body empties through the nozzle on its own (sprint)",
+            make=lambda dt: ZeroPolicy(),
+            uses_start=True,
+        ),
+        Baseline(
+            "cosine",
+            "cosine at omega_n",
+            "the paper's cosine at full amplitude (sprint)",
+            make=lambda dt: CosinePolicy(dt=dt),
+            uses_start=True,
+        ),
+        Baseline(
+            "open_loop_bound",
+            "best open-loop pulse",
+            "the sequence of held actions over the whole sprint that "
+            "the batched cross-entropy optimizer finds; the sprint's bound (normalised score 1)",
+            kind="bound",
+            uses_start=True,
+        ),
         Baseline(
             "station_pi",
             "PI cosine on the position error",
+            "the cosine at omega_n whose amplitude a PID law sets from the position error; its integral learns the "
+            "thrust the unobserved current asks for (station)",
             make=lambda dt, kp, ki, kd: StationPI(kp, ki, dt, kd),
             grid=STATION_GAINS,
         ),

@@ -40,3 +40,25 @@ def test_a_value_beside_its_threshold_prints_on_its_own_side():
     assert beside(0.7184, 0.7) == "0.7184"  # four digits where they suffice
     assert above("x", "s", "r", 0.97999, 0.98).value == "0.97999"
     assert below("x", "s", "r", 1.1027, 1.1).value == "1.103"
+
+
+# terms the README and the findings use in their prose and tables (the bold ones are found on the pages)
+FRONT_PAGE_TERMS = ("MPPI", "PI cosine", "best open-loop pulse", "from the inflated start", "open-loop Fourier",
+                    "speed agent", "efficiency agent", "covers", "tracking error", "compute per step", "omega_n",
+                    "L omega_n", "f_n", "design generalist", "normalised score", "hindsight bound", "IQM",
+                    "worst seed", "COT", "eta", "station keeping", "sprint", "speed tracking")  # fmt: skip
+
+
+def test_every_term_the_front_pages_use_is_in_the_glossary():
+    import re
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    findings_page = (root / "docs" / "findings.md").read_text()
+    body, glossary = findings_page.split("## Glossary", 1)
+    defined = " | ".join(re.findall(r"\*\*(.+?)\*\*", glossary))
+    used = set(FRONT_PAGE_TERMS)
+    for text in ((root / "README.md").read_text(), body):
+        used |= {t for t in re.findall(r"\*\*(.+?)\*\*", text) if not t.endswith(":")}
+    missing = sorted(t for t in used if t not in defined)
+    assert not missing, f"terms the README or the findings use that the glossary lacks: {missing}"

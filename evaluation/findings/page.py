@@ -9,6 +9,7 @@ import math
 from pathlib import Path
 
 from agents.gaits import GAITS
+from agents.task_policies import BASELINES as TASK_BASELINES
 from evaluation.findings.records import (
     COMPARE,
     DOCS,
@@ -19,6 +20,7 @@ from evaluation.findings.records import (
     findings,
 )
 from swimmer_env.models import models
+from swimmer_env.tasks import TASKS
 
 
 def _cell(f: Finding) -> str:
@@ -83,31 +85,70 @@ def _missed(records: list[Finding], model: str) -> str:
     return " Missed: " + "; ".join(f"{f.statement} is {f.value:.3g} ({f.comparison})" for f in missed) + "."
 
 
+# the terms the pages use that no registry holds, defined once (the gaits, the task baselines, the tasks and
+# the models define theirs in their registries)
+TERMS = {
+    "omega_n": "the natural frequency of the body's deformation mode, sqrt(k_s / m_b): the wall's spring against "
+    "its mass. Each model's time unit is 1 / omega_n",
+    "L omega_n": "the unit of speed: body lengths per time unit (times the model's omega_n in rad/s: body lengths "
+    "per second)",
+    "f / f_n": "a gait's frequency over the natural frequency of the deformation mode, omega_n / 2 pi",
+    "stroke": "(amplitude of b) half the swing of b over the steady window, in L",
+    "eta": "P_tow / P_in, where P_tow = (1/2) C_D pi b0^2 abs(u) u^2 is the drag power at the resting size b0 (the "
+    "inertial part of towing averages to zero over a cycle) and P_in the mean input power psi bdot. Under the "
+    "printed model eta can exceed 1 (the printed equations create energy, docs/energy.md)",
+    "COT": "(cost of transport) the mean positive input power (psi bdot)^+ over the mean speed: energy per body length",
+    "direct optimum, best direct speed": "the fastest open-loop gait the direct optimizer found for a vehicle "
+    "(`docs/direct_optima.json`, `python evaluate.py optima`), over the Fourier, piecewise-constant and phased "
+    "bang-bang families",
+    "PPO, SAC": "the two reinforcement-learning algorithms trained here (Stable-Baselines3): Proximal Policy "
+    "Optimization and Soft Actor-Critic",
+    "speed agent, efficiency agent": 'a policy trained on the cruise task with `reward="speed"` (swim fast) or '
+    '`reward="efficiency"` (fast at a low energy cost)',
+    "worst seed": "the project's targets are judged on the worst of a group's training seeds",
+    "IQM": "the interquartile mean (rliable's): the mean of the middle half of the scores over seeds x episodes",
+    "front, covers": "a Pareto front of speed against COT; the learned front covers the cosine's when every cosine "
+    "point is matched or beaten in both by some learned point",
+    "design generalist": "one policy trained over randomised vehicles (`design_ranges`) and measured across them",
+    "MPPI": "model-predictive path integral control: at every control step it runs sampled action sequences on the "
+    "model over a horizon and averages them, weighted by exp(return / temperature); it knows the model and the "
+    "vehicle's state but not what is to come (the command ahead, the current, which it estimates from the last "
+    "step); its horizon, temperature and noise are tuned on tuning episodes",
+    "hindsight bound": "an estimate of the best any controller could do on an episode knowing all of it in advance "
+    "(the command profile, the current): MPPI with that preview and a long horizon; for the sprint the best "
+    "open-loop pulse",
+    "normalised score": "a task score mapped so that 0 is the best fixed-amplitude cosine at omega_n (no feedback) "
+    "and 1 the hindsight bound (D4RL's normalisation)",
+    "compute per step": "the wall time one vehicle's controller takes per control step: a learned policy's "
+    "normalisation and forward pass, MPPI's planning",
+    "from the inflated start": "episodes started at b = b0 sqrt(3.5), the paper's 3.5 times the resting internal "
+    "mass (the default start is rest, b = b0)",
+    "success rate, arrival": "station keeping: the share of episodes inside the band at every step of the last 8 "
+    "periods; the arrival is the first step inside the band",
+}
+
+
 def glossary_lines() -> list[str]:
-    """The terms the pages use, defined once (gaits from the gait registry, time units from the models)."""
+    """The terms the pages use, defined once: the gaits, the task baselines and the tasks from their
+    registries, the time units from the models, the rest from TERMS."""
     printed, consistent = (m for m in models() if m.name in COMPARE)
     shorter = consistent.natural_frequency_rad_s / printed.natural_frequency_rad_s
     return [
         "## Glossary",
         "",
+        *(f"- **{g.label}** (`{k}`, a gait): {g.description}." for k, g in GAITS.items()),
+        *(f"- **{b.label}** (`{k}`, a task baseline): {b.description}." for k, b in TASK_BASELINES.items()),
         *(
-            f"- **{GAITS[k].label}** (`{k}`): {GAITS[k].description}."
-            for k in ("cosine", "bangbang", "phased_bangbang")
+            f'- **{t.label}** (`task="{k}"`): {t.description}; scored by its **{t.score_name}** '
+            f"({'higher' if t.higher_is_better else 'lower'} is better; docs/tasks.md)."
+            for k, t in TASKS.items()
+            if t.baselines
         ),
-        "- **direct optimum, best direct speed**: the fastest open-loop gait the direct optimizer found for a vehicle "
-        "(`docs/direct_optima.json`, `python evaluate.py optima`), over the Fourier, piecewise-constant and phased "
-        "bang-bang families.",
-        "- **f / f_n**: a gait's frequency over the natural frequency of the deformation mode, omega_n / 2 pi.",
-        "- **stroke** (amplitude of b): half the swing of b over the steady window, in L.",
-        "- **eta**: P_tow / P_in, where P_tow = (1/2) C_D pi b0^2 abs(u) u^2 is the drag power at the resting size "
-        "b0 (the inertial part of towing averages to zero over a cycle) and P_in the mean input power psi bdot. "
-        "Under the printed model eta can exceed 1 (the printed equations create energy, docs/energy.md).",
-        "- **COT** (cost of transport): the mean positive input power (psi bdot)^+ over the mean speed: energy per "
-        "body length.",
-        "- **worst seed**: the project's targets are judged on the worst of a group's training seeds.",
+        *(f"- **{term}**: {meaning}." for term, meaning in TERMS.items()),
         *(
-            f"- **time unit of the {m.label} model**: 1/{m.natural_frequency_rad_s:g} s (its emptying time is 1 s); "
-            f"speeds in L omega_n times {m.natural_frequency_rad_s:g} are body lengths per second."
+            f"- **{m.label}** (`{m.name}`, `{m.env_id}`): a physics model; its time unit is "
+            f"1/{m.natural_frequency_rad_s:g} s (its emptying time is 1 s); speeds in L omega_n times "
+            f"{m.natural_frequency_rad_s:g} are body lengths per second."
             for m in (printed, consistent)
         ),
         f"- The consistent calibration's time unit is {shorter:.2f} x shorter than the printed one: for the same "
