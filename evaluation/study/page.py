@@ -112,6 +112,10 @@ def report_study(storage: str, name: str, out: Path, top: int = 10) -> dict:
         "best_value": complete[0].value if complete else None,
         "importances": importances,
     }
+    first = trials[0] if trials else None  # a sweep's first trial is the config as given (train.py sweep)
+    if first is not None and first.state.name == "COMPLETE":
+        summary["first_trial_value"] = first.value
+    summary["trials"] = len(trials)
     if complete:
         _best_config(out, complete[0])
         summary["best_trial"] = complete[0].number

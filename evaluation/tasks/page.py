@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import yaml
 
 from evaluation.claims import Claim, above, below, cell, targets_table
 from evaluation.tasks.compute import EVAL_SEEDS, MPPI_SEEDS, PolicyScore, bound_violations, normalized
@@ -164,6 +165,53 @@ def _bound_lines(results: list[PolicyScore]) -> list[str]:
     ]
 
 
+SWEEPS = Path(__file__).resolve().parents[2] / "docs" / "sweeps"
+CONFIGS = Path(__file__).resolve().parents[2] / "configs" / "tasks"
+SEARCH_MODEL = "consistent"  # the model each (task, algorithm) search ran on; its values serve both
+
+
+def _applied(config: dict[str, Any], params: dict[str, Any]) -> bool:
+    """Whether a config holds a study's best values (to the 4 digits the configs keep)."""
+    for key, value in params.items():
+        held: Any = config
+        for part in key.split("."):
+            held = held.get(part) if isinstance(held, dict) else None
+        same = held == value or (
+            isinstance(value, float) and isinstance(held, float) and f"{held:.4g}" == f"{value:.4g}"
+        )
+        if not same:
+            return False
+    return True
+
+
+def config_search_lines(algos: tuple[str, ...] = ("ppo", "sac")) -> list[str]:
+    """How each (task, algorithm)'s config was chosen, from its study's record (docs/sweeps/) and the config:
+    the trials, the config as given (the first trial) against the best, and whether the best was applied."""
+    lines = [
+        "| task | algorithm | study | trials | the config as given | best | applied |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for name, task in TASKS.items():
+        for algo in algos if task.baselines else ():
+            study = f"{SEARCH_MODEL}_{name}_{algo}-{algo}_task"
+            record = SWEEPS / study / "study.json"
+            if not record.is_file():
+                lines.append(f"| {task.label} | {algo.upper()} | none (not searched) | | | | |")
+                continue
+            summary = json.loads(record.read_text())
+            configs = {
+                p.stem.split("_")[0]: yaml.safe_load(p.read_text()) for p in CONFIGS.glob(f"*_{name}_{algo}.yaml")
+            }
+            holding = sorted(m for m, c in configs.items() if _applied(c, summary.get("best_params", {})))
+            applied = f"yes: {', '.join(holding)}" if holding else "no: the config as given kept"
+            lines.append(
+                f"| {task.label} | {algo.upper()} | [{study}](sweeps/{study}/trials.md) | {summary['trials']} | "
+                f"{cell(summary.get('first_trial_value', float('nan')))} | {cell(summary['best_value'])} "
+                f"(trial {summary['best_trial']}) | {applied} |"
+            )
+    return lines
+
+
 def _provenance(report: dict[str, Any]) -> str:
     line = f"Measured at commit {report.get('commit', 'unknown')}"
     if "references_commit" in report:
@@ -207,6 +255,15 @@ def write(report: dict[str, Any], docs: Path, command: str) -> list[Claim]:
         "## Targets",
         "",
         targets_table(all_claims) if all_claims else "No learned runs were found, so no target is judged.",
+        "",
+        "## How the learned configs were chosen",
+        "",
+        "One Optuna study per (task, algorithm) on the consistent model, its values applied to both models where "
+        "they beat the config as given (`bash scripts/sweep_tasks.sh TASK ALGO`, `configs/search/*_task.yaml`): "
+        "each trial trains the config's first seed and is scored by its mean return on its evaluation episodes "
+        "(seeds 10000 and up, never the held-out episodes below); the first trial is the config as given.",
+        "",
+        *config_search_lines(),
         "",
         "## Scores",
         "",
