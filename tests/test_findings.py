@@ -19,7 +19,8 @@ def test_the_findings_are_current_and_every_target_has_a_computed_verdict():
         assert (ROOT / f.source).is_file(), f.source
         assert f.verdict in ("", MET, MISSED)
         assert (f.verdict == "") == (f.comparison == ""), f.id
-    assert len(summary_lines(records)) == 2  # one line per model with committed results
+    summary = summary_lines(records)  # per model with committed results: a paragraph and a table of its gaits
+    assert sum(line.startswith("**") for line in summary) == 2 and sum("| gait |" in line for line in summary) == 2
 
 
 def test_a_verdict_follows_its_numbers():

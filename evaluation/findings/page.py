@@ -29,26 +29,70 @@ def _cell(f: Finding) -> str:
 
 
 def summary_lines(records: list[Finding]) -> list[str]:
-    """The answer in words with its numbers, one line per model (the README's Findings section)."""
+    """The answer in plain words, per model: a paragraph, a table of the gaits against the cosine, the tasks
+    in a sentence (the README's Findings section; the missed targets are listed on the findings page)."""
     by_id = {f.id: f for f in records}
     lines = []
     for m in models():
         if m.name not in COMPARE:
             continue
-        fastest, beaten = by_id[f"{m.name}_fastest"], by_id[f"{m.name}_cosine_is_beaten"]
-        frequency = by_id.get(f"{m.name}_fastest_frequency")
-        at = f" at {frequency.value:.2f} f_n" if frequency else ""
-        lines.append(
-            f"- **{m.label}** (`{m.env_id}`, 1 time unit = 1/{m.natural_frequency_rad_s:g} s): the resonant cosine "
-            f"{'is not' if beaten.verdict == MET else 'is'} the fastest gait; {fastest.statement.split(': ')[1]}{at} "
-            f"swims {fastest.value:.4g} L omega_n, {beaten.value:.3g} x the cosine at omega_n "
-            f"({by_id[f'{m.name}_cosine_speed'].value:.4g}), whose speed peaks at "
-            f"{by_id[f'{m.name}_cosine_peak'].value:g} f_n. Learned speed agents reach "
-            f"{by_id[f'{m.name}_learned_over_optimum'].value:.3g} of that optimum on their worst seed "
-            f"({by_id[f'{m.name}_learned_over_cosine'].value:.3g} x the cosine); efficiency agents cut the cost of "
-            f"transport to {by_id[f'{m.name}_efficient_cot'].value:.3g} of the cosine's." + _missed(records, m.name)
-        )
-        lines[-1] += _tasks_line(records, m.name)
+        lines += [_paragraph(by_id, records, m), "", *gait_table(m.name, by_id), ""]
+    return lines[:-1]
+
+
+def _paragraph(by_id: dict[str, Finding], records: list[Finding], m) -> str:
+    name = m.name
+    fastest, beaten = by_id[f"{name}_fastest"], by_id[f"{name}_cosine_is_beaten"]
+    frequency = by_id.get(f"{name}_fastest_frequency")
+    at = f" at {frequency.value:.2f} times that frequency" if frequency else ""
+    optimum, over_cosine = by_id[f"{name}_learned_over_optimum"].value, by_id[f"{name}_learned_over_cosine"].value
+    over_bangbang = by_id[f"{name}_learned_over_bangbang"].value
+    cot, efficient_speed = by_id[f"{name}_efficient_cot"].value, by_id[f"{name}_efficient_speed"].value
+    verdict = "is not" if beaten.verdict == MET else "is"
+    short = "so they do not beat the open-loop optimum" if optimum < 1 else "beyond the open-loop optimum"
+    slower = (
+        f"; and the slowest one's worst seed is slower than plain bang-bang ({over_bangbang:.3g} x)"
+        if over_bangbang < 1
+        else ""
+    )
+    missed = sum(f.verdict == MISSED for f in records if f.model == name and f.source != TASKS_SOURCE)
+    return (
+        f"**{m.label}** (`{m.env_id}`): the paper's gait, the cosine push at the shell's natural frequency "
+        f"omega_n, {verdict} the fastest. A fixed open-loop pattern the direct optimizer found "
+        f"({fastest.statement.split(': ')[1]}{at}) swims {beaten.value:.3g} x as fast. Learned speed agents swim "
+        f"{over_cosine:.3g} x as fast as the cosine on their worst seed, {optimum:.3g} of that optimum, {short}"
+        f"{slower}. Learned efficiency agents spend at most {cot:.2g} of the cosine's energy per body length "
+        f"(their costliest seed), and the slowest of them swims {efficient_speed:.2g} of its speed. "
+        + (f"{missed} of the benchmark's targets are missed" if missed else "Every benchmark target is met")
+        + " (the table on [docs/findings.md](docs/findings.md))."
+        + _tasks_line(records, name)
+    )
+
+
+def gait_table(model: str, by_id: dict[str, Finding]) -> list[str]:
+    """Speed and cost of transport of the gaits that answer the question, against the cosine at omega_n:
+    the baselines, the direct optimum (its speed), the slowest speed agent's and the costliest efficiency
+    agent's worst seeds (docs/.../compare.json)."""
+    policies = json.loads((DOCS.parent / COMPARE[model]).read_text())["policies"]
+    named = {p["name"]: p for p in policies}
+    cosine = named[GAITS["cosine"].label]
+    rows = [(GAITS[k].label, named[GAITS[k].label]["mean_speed"], named[GAITS[k].label]["cost_of_transport"])
+            for k in ("cosine", "bangbang")]  # fmt: skip
+    rows.append((f"the direct optimum ({by_id[f'{model}_fastest'].statement.split(': ')[1]})",
+                 by_id[f"{model}_fastest"].value, float("nan")))  # fmt: skip
+    for kind, pick in (("speed", min), ("efficiency", max)):
+        seeds = [(s, c, p["name"]) for p in policies if p["kind"] == "learned" and kind in p["name"]
+                 for s, c in zip(p["mean_speed_per_seed"], p["cost_of_transport_per_seed"], strict=True)]  # fmt: skip
+        chosen = pick(seeds, key=lambda t: t[0] if kind == "speed" else t[1])
+        worst = "slowest" if kind == "speed" else "costliest"
+        rows.append((f"learned {kind} agent, its {worst} seed ({chosen[2]})", chosen[0], chosen[1]))
+    lines = [
+        "| gait | speed (L omega_n) | x the cosine | cost of transport | x the cosine's |",
+        "|---|---|---|---|---|",
+    ]
+    for label, speed, cot in rows:
+        cot_cells = f"{cot:.3g} | {cot / cosine['cost_of_transport']:.3g}" if math.isfinite(cot) else "- | -"
+        lines.append(f"| {label} | {speed:.4g} | {speed / cosine['mean_speed']:.3g} | {cot_cells} |")
     return lines
 
 
