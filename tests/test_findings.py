@@ -63,3 +63,39 @@ def test_every_term_the_front_pages_use_is_in_the_glossary():
         used |= {t for t in re.findall(r"\*\*(.+?)\*\*", text) if not t.endswith(":")}
     missing = sorted(t for t in used if t not in defined)
     assert not missing, f"terms the README or the findings use that the glossary lacks: {missing}"
+
+
+MODEL_NAMES = ("printed", "consistent")
+
+
+def _claims_in(node, model: str, found: list) -> None:
+    """Every claim record (id, statement, verdict) under ``node``, with the model it belongs to."""
+    if isinstance(node, dict):
+        model = node["model"] if isinstance(node.get("model"), str) else model
+        if {"id", "statement", "verdict"} <= set(node):
+            found.append((model, node["id"], node["verdict"]))
+        for key, value in node.items():  # a model's section: {"printed": ..., "consistent": ...}
+            _claims_in(value, key if key in MODEL_NAMES else model, found)
+    elif isinstance(node, list):
+        for value in node:
+            _claims_in(value, model, found)
+
+
+def test_no_two_pages_give_one_claim_different_verdicts():
+    """Where two records judge the same claim (one id, one model), their verdicts agree: one is generated from
+    the other's record, or both from one."""
+    import json
+    from collections import defaultdict
+    from pathlib import Path
+
+    docs = Path(__file__).resolve().parents[1] / "docs"
+    verdicts = defaultdict(set)
+    for path in docs.rglob("*.json"):
+        found: list = []
+        default = "consistent" if "consistent" in path.relative_to(docs).parts[:1] else ""
+        _claims_in(json.loads(path.read_text()), default, found)
+        for model, claim, verdict in found:
+            if verdict:
+                verdicts[(model, claim)].add(verdict)
+    differing = {key: v for key, v in verdicts.items() if len(v) > 1}
+    assert not differing, f"claims with two verdicts: {differing}"

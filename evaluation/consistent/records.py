@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from evaluation.claims import Claim, above, below, largest_at
+from evaluation.findings.records import SPEED_OVER_COSINE
 from evaluation.pareto.compute import family_label
 
 MIN_SPEED_FRACTION = 0.5  # efficiency agents must keep at least half the cosine's speed
@@ -22,30 +23,36 @@ def _load(path: Path) -> Any:
     return json.loads(path.read_text())
 
 
-# the same rule as the reproduction's "fastest at omega_n" (largest within half the grid step), on another run
-CADENCE_NOTE = (
-    "the env's held cosine from rest on the pareto's grid; the reproduction judges the paper's continuous cosine "
-    "from the inflated start on its own grid by the same rule (docs/reproduction/reproduction.md)"
-)
+# the reproduction judges the paper's continuous cosine from the inflated start; the env's held cosine from rest
+# on the pareto's grid, by the same rule (largest within half the grid step), is another run of the same claim
+CADENCE_NOTE = "the env's held cosine from rest, on the pareto's grid"
 
 
-def _cosine_questions(pareto: dict[str, Any]) -> list[Claim]:
-    """Full-amplitude cosines: is omega_n the fastest, is it the cheapest per distance?"""
+def _reproduction_claim(root: Path, claim_id: str) -> dict[str, Any]:
+    """The consistent model's claim ``claim_id`` as the reproduction judged it (docs/reproduction/)."""
+    record = _load(root.parent / "reproduction" / "reproduction.json")
+    return next(c for c in record["models"]["consistent"]["claims"] if c["id"] == claim_id)
+
+
+def _cosine_questions(pareto: dict[str, Any], root: Path) -> list[Claim]:
+    """Full-amplitude cosines: is omega_n the fastest (the reproduction's verdict: one verdict per claim, the
+    held cosine's own peak in the note), is it the cheapest per distance?"""
     full = [r for r in pareto["families"]["cosine"] if r["amplitude"] == 1.0]
     ratios = [r["frequency_ratio"] for r in full]
     half_step = 0.5 * min(b - a for a, b in itertools.pairwise(sorted(ratios)))
     cost = [-r["cost_of_transport"] if _finite(r["cost_of_transport"]) else math.nan for r in full]
+    held = largest_at("cosine_fastest_held", "", "", ratios, [r["mean_speed"] for r in full], 1.0, half_step,
+                      "omega/omega_n")  # fmt: skip
+    judged = _reproduction_claim(root, "fastest")
     return [
-        largest_at(
-            "cosine_fastest",
-            "fastest full-amplitude cosine at omega_n",
+        Claim(
+            "fastest",
+            "fastest cosine at omega_n",
             "the paper: fastest at omega_n",
-            ratios,
-            [r["mean_speed"] for r in full],
-            1.0,
-            half_step,
-            "omega/omega_n",
-            CADENCE_NOTE,
+            judged["comparison"] + " (the reproduction's)",
+            judged["value"],
+            judged["verdict"],
+            f"the reproduction's verdict (docs/reproduction/reproduction.md); {CADENCE_NOTE}: {held.value}",
         ),
         largest_at(
             "cosine_cheapest",
@@ -77,9 +84,9 @@ def _speed_targets(compare: dict[str, Any], best_direct: float) -> list[Claim]:
         above(
             f"{p['name']}_faster_than_cosine",
             f"{p['name']}: slowest seed / cosine at omega_n",
-            "> 1 (every speed agent)",
+            f">= {SPEED_OVER_COSINE:g} (the benchmark's target, as docs/findings.md judges it)",
             min(p["mean_speed_per_seed"]) / cosine["mean_speed"],
-            1.0,
+            SPEED_OVER_COSINE - 1e-12,
         )
         for p in speed
     ]
@@ -175,7 +182,7 @@ def consistent_claims(root: Path) -> tuple[list[Claim], dict[str, Any]]:
         0.5,
     )
     claims = (
-        _cosine_questions(pareto)
+        _cosine_questions(pareto, root)
         + _speed_targets(compare, best_direct)
         + _efficiency_targets(compare)
         + [front]

@@ -52,7 +52,7 @@ def _header(result: dict[str, Any], claims: dict[str, list[Claim]]) -> list[str]
         "continuous psi(t); no coefficient was adjusted), for the printed model and the energy-consistent",
         f"variant (docs/energy.md). Dimensional figures use L = {printed['body_length_m']} m and each model's own",
         f"calibration of the time unit (emptying time = 1 s; {frequencies}).",
-        "Each verdict is computed from the comparison in its row (`evaluation/reproduce_claims.py`).",
+        "Each verdict is computed from the comparison in its row (`evaluation/reproduce/records.py`).",
         "",
         claims_side_by_side(claims),
     ]
