@@ -50,10 +50,13 @@ def main(db: str, configs: list[str]) -> int:
             set_key(lines, key, value)
             if key == "hyperparams.gamma":
                 set_key(lines, "normalize.gamma", value)
-        lines = _without_untuned_note([ln for ln in lines if not ln.startswith("# Tuned:")])
+        lines = _without_untuned_note([ln for ln in lines if not ln.startswith(("# Tuned:", "# Searched:"))])
         first_body = next(i for i, ln in enumerate(lines) if not ln.startswith("#"))
-        lines.insert(first_body, f"# Tuned: study {name} (docs/sweeps/{name}/), best trial {best.number}, on the "
-                                 "consistent model; its values serve both models")  # fmt: skip
+        if best.number == 0:  # the config as given won
+            note = f"# Searched: study {name} (docs/sweeps/{name}/) found nothing better than these values (trial 0)"
+        else:
+            note = f"# Tuned: study {name} (docs/sweeps/{name}/), best trial {best.number}, on the consistent model"
+        lines.insert(first_body, note + "; they serve both models")
         path.write_text("\n".join(lines) + "\n")
         print(f"{path}: trial {best.number} {best.params}")
     return 0

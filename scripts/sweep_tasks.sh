@@ -12,7 +12,7 @@ steps="$(python3 -c "import yaml,sys; print(yaml.safe_load(open(sys.argv[1]))['n
 if [ "$algo" = ppo ]; then
   trials=10; episodes=16; freq=$((steps / 3))
 else
-  trials=6; episodes=8; freq=20000
+  trials=${TRIALS:-6}; episodes=8; freq=20000
 fi
 OMP_NUM_THREADS=1 exec "${PYTHON:-.venv/bin/python}" train.py sweep --config "$config" \
   --search "configs/search/${algo}_task.yaml" --trials "$trials" \
