@@ -248,6 +248,7 @@ def learned(run_dirs: list[Path], model: str, task: str, start: str) -> PolicySc
         **measured[worst][1],
         "seed_episode_scores": every,
         "training": [training_compute(path) for path in run_dirs],  # each seed's wall clock and steps
+        "seed_actions": [{k: m[1][k] for k in ("mean_abs_action", "share_at_bounds")} for m in measured],
         "iqm": float(trim_mean(np.ravel(every), 0.25)),  # rliable's interquartile mean over seeds x episodes
     }
     return PolicyScore(f"learned_{algo}", "learned", scores, details)

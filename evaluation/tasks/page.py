@@ -127,6 +127,31 @@ def _training(runs: list[dict[str, float]]) -> str:
     return f"; trained {steps / 1e6:.3g} M steps in {np.median([r['wall_clock_s'] for r in done]):.0f} s (median of {len(done)})"
 
 
+OUTLIER = 0.5  # a seed this much worse than the median of its siblings (relative to the median) is named
+
+
+def _outlier_lines(task: str, learned: list[PolicyScore]) -> list[str]:
+    """The seeds that score far from their siblings, each with how it acts against them, not hidden."""
+    lines = []
+    sign = 1.0 if get_task(task).higher_is_better else -1.0
+    for r in learned:
+        median = float(np.median(r.scores))
+        actions = r.details.get("seed_actions", [])
+        for k, value in enumerate(r.scores):
+            worse = sign * (median - value) / abs(median) if median else 0.0
+            if worse <= OUTLIER or len(actions) != len(r.scores):
+                continue
+            others = [a for j, a in enumerate(actions) if j != k]
+            typical = {key: float(np.median([a[key] for a in others])) for key in actions[k]}
+            lines.append(
+                f"An outlier: {r.name}'s {Path(r.details['runs'][k]).name} scores {cell(value)} against its siblings' "
+                f"median {cell(median)}; it acts with mean abs(psi) {cell(actions[k]['mean_abs_action'])} and "
+                f"{100 * actions[k]['share_at_bounds']:.0f} % of steps at the bounds, the others "
+                f"{cell(typical['mean_abs_action'])} and {100 * typical['share_at_bounds']:.0f} %."
+            )
+    return [*lines, ""] if lines else []
+
+
 def _acting_lines(task: str, results: list[PolicyScore]) -> list[str]:
     """How the learned policies act against the first feedback baseline and the bound: the mean |psi| and the
     share of steps at +-psi_max (a learned entry's worst seed)."""
@@ -142,6 +167,7 @@ def _acting_lines(task: str, results: list[PolicyScore]) -> list[str]:
         return f"{r.name} {cell(d['mean_abs_action'])} and {100 * d['share_at_bounds']:.0f} %"
 
     return [
+        *_outlier_lines(task, learned),
         "How they act (mean abs(psi) / psi_max, and the share of steps at +-psi_max): "
         + "; ".join(acts(r) for r in learned + others)
         + ".",
