@@ -70,6 +70,17 @@ class Gait:
         return (actions if batched else actions[0]), (steps + 1 if self.uses_time else state)
 
 
+class HeldPolicy(Gait):
+    """psi = level psi_max from the first step on, held: the simplest open-loop input (a step). Under the
+    printed model the step rings the shell, and the ring keeps swimming (docs/findings.md)."""
+
+    def __init__(self, level: float = 1.0) -> None:
+        self.level = float(level)
+
+    def actions(self, swimmers: Swimmers) -> np.ndarray:
+        return np.full(len(swimmers.time), self.level)
+
+
 class ZeroPolicy(Gait):
     """psi = 0: no excitation (the swimmer only relaxes from its start state)."""
 

@@ -12,7 +12,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-from .baselines import BangBangPolicy, CosinePolicy, FourierGait, PiecewiseGait, ZeroPolicy
+from .baselines import BangBangPolicy, CosinePolicy, FourierGait, HeldPolicy, PiecewiseGait, ZeroPolicy
 
 
 @dataclass(frozen=True)
@@ -45,6 +45,17 @@ GAITS: dict[str, GaitEntry] = {
     entry.name: entry
     for entry in (
         GaitEntry("zero", "zero", ZeroPolicy, (), "psi = 0: the vehicle coasts", baseline=True),
+        GaitEntry(
+            "held",
+            "held step",
+            HeldPolicy,
+            ("level",),
+            "psi = +psi_max from the first step on, held: the simplest open-loop input. Under the printed model "
+            "the step rings the shell and the ring keeps swimming (its quadratic damping is tiny at small "
+            "amplitude, and the printed thrust does not drain the ring's energy); under the consistent model it "
+            "rings down",
+            baseline=True,
+        ),
         GaitEntry(
             "cosine",
             "cosine at omega_n",

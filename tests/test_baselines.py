@@ -5,7 +5,7 @@ import gymnasium as gym
 import numpy as np
 import pytest
 
-from agents.baselines import BangBangPolicy, CosinePolicy, FourierGait, PiecewiseGait, ZeroPolicy
+from agents.baselines import BangBangPolicy, CosinePolicy, FourierGait, HeldPolicy, PiecewiseGait, ZeroPolicy
 from swimmer_env import SwimmerParams
 from swimmer_env.metrics import measure
 from swimmer_env.runner import Swimmers, run_gait
@@ -95,16 +95,38 @@ def _env_episode(policy, seed: int, steps: int, **env_kwargs):
     return np.array(rows), infos
 
 
-@pytest.mark.parametrize("gait", ["cosine", "bangbang", "zero"])
+@pytest.mark.parametrize("gait", ["cosine", "bangbang", "held", "zero"])
 def test_runner_equals_the_env_driven_by_predict(gait):
     """Each gait is written once: its batched ``actions`` in the runner and its SB3 ``predict`` in the
     env give the same episode (to float32 rounding of the action)."""
-    policy = {"cosine": CosinePolicy(1.3, 0.8), "bangbang": BangBangPolicy(), "zero": ZeroPolicy()}[gait]
+    policy = {
+        "cosine": CosinePolicy(1.3, 0.8),
+        "bangbang": BangBangPolicy(),
+        "held": HeldPolicy(),
+        "zero": ZeroPolicy(),
+    }[gait]
     run = run_gait(policy, SwimmerParams(), [5], 64, record="all")
     obs, infos = _env_episode(policy, 5, 64)
     np.testing.assert_allclose(run["b"][:, 0], obs[:, 1], rtol=1e-6)
     np.testing.assert_allclose(run["psi"][:, 0], [i["psi"] for i in infos], atol=FLOAT32_PSI)
     np.testing.assert_allclose(run["x"][:, 0], [i["x"] for i in infos], rtol=1e-5, atol=1e-9)
+
+
+def test_the_held_step_rings_on_under_the_printed_model_and_down_under_the_consistent_one():
+    """One step of the action to +1, then held: the printed model's ring keeps swimming at about 0.8 of the
+    cosine (its thrust does not drain the ring's energy), the consistent model's rings down; the first
+    periods match the solve_ivp reference of the same held input."""
+    from swimmer_env.reference import reference_solve
+
+    for model, lower, upper in (("printed", 0.7, 0.9), ("consistent", 0.0, 0.15)):
+        params = SwimmerParams(model=model)
+        run = run_gait(HeldPolicy(), params, [0], 16 * 32, record="all")
+        cosine = run_gait(CosinePolicy(), params, [0], 16 * 32, record="all")["u"][-64:, 0].mean()
+        assert lower < run["u"][-64:, 0].mean() / cosine < upper, model
+        noise_free = run_gait(HeldPolicy(), params, [0], 32, record="all", noise=0.0)
+        y, _ = reference_solve(params, np.array([0.0, 0.0, params.b0, 0.0]), (0.0, 32 * noise_free.dt),
+                               psi=lambda t, p=params: p.psi_max)  # fmt: skip
+        np.testing.assert_allclose([noise_free["x"][-1, 0], noise_free["u"][-1, 0]], y[:2], rtol=1e-5, atol=1e-7)
 
 
 def test_runner_with_steps_per_period_other_than_16():

@@ -86,7 +86,7 @@ def test_a_third_model_runs_through_every_analysis_with_no_other_edit(tmp_path):
 
 
 def test_gaits_are_named_by_key_and_labels_are_only_labels():
-    assert set(BASELINES) == {"zero", "cosine", "bangbang"}
+    assert set(BASELINES) == {"zero", "held", "cosine", "bangbang"}
     assert set(DIRECT_FAMILIES) == {"phased_bangbang", "fourier", "piecewise"}
     assert len({g.label for g in GAITS.values()}) == len(GAITS)  # labels tell gaits apart, keys name them
     assert get_gait("cosine").make(frequency_ratio=1.5).frequency_ratio == 1.5

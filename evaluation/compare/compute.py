@@ -81,11 +81,12 @@ def cosine_sweep(vehicle: Vehicle, seed: int) -> tuple[float, list[dict[str, flo
 
 def baselines(vehicle: Vehicle, seeds: list[int]) -> tuple[list[PolicyResult], list[dict[str, float]]]:
     ratio, sweep = cosine_sweep(vehicle, seeds[0])
-    cosine, bangbang, zero = (GAITS[name] for name in ("cosine", "bangbang", "zero"))
+    cosine, bangbang, held, zero = (GAITS[name] for name in ("cosine", "bangbang", "held", "zero"))
     gaits = [
         (cosine.label, cosine.make(frequency_ratio=1.0), {"frequency_ratio": 1.0}),
         (f"best cosine (ratio {ratio:.1f})", cosine.make(frequency_ratio=ratio), {"frequency_ratio": ratio}),
         (bangbang.label, bangbang.make(), {}),
+        (held.label, held.make(level=1.0), {"level": 1.0}),
         (zero.label, zero.make(), {}),
     ]
     results = []

@@ -56,12 +56,20 @@ def _paragraph(by_id: dict[str, Finding], records: list[Finding], m) -> str:
         else ""
     )
     missed = sum(f.verdict == MISSED for f in records if f.model == name and f.source != TASKS_SOURCE)
+    held = by_id.get(f"{name}_held_over_cosine")
+    nothing = (
+        f" Doing almost nothing, a held step of psi, {'already ' if held.value > 0.5 else ''}swims "
+        f"{held.value:.2g} of the cosine's speed"
+        + (": the step rings the shell, and the ring swims on (the glossary's held step)." if held.value > 0.5 else ".")
+        if held is not None
+        else ""
+    )
     return (
         f"**{m.label}** (`{m.env_id}`): the paper's gait, the cosine push at the shell's natural frequency "
         f"omega_n, {verdict} the fastest. A fixed open-loop pattern the direct optimizer found "
         f"({fastest.statement.split(': ')[1]}{at}) swims {beaten.value:.3g} x as fast. Learned speed agents swim "
         f"{over_cosine:.3g} x as fast as the cosine on their worst seed, {optimum:.3g} of that optimum, {short}"
-        f"{slower}. Learned efficiency agents spend at most {cot:.2g} of the cosine's energy per body length "
+        f"{slower}.{nothing} Learned efficiency agents spend at most {cot:.2g} of the cosine's energy per body length "
         f"(their costliest seed), and the slowest of them swims {efficient_speed:.2g} of its speed. "
         + (f"{missed} of the benchmark's targets are missed" if missed else "Every benchmark target is met")
         + " (the table on [docs/findings.md](docs/findings.md))."
@@ -77,7 +85,7 @@ def gait_table(model: str, by_id: dict[str, Finding]) -> list[str]:
     named = {p["name"]: p for p in policies}
     cosine = named[GAITS["cosine"].label]
     rows = [(GAITS[k].label, named[GAITS[k].label]["mean_speed"], named[GAITS[k].label]["cost_of_transport"])
-            for k in ("cosine", "bangbang")]  # fmt: skip
+            for k in ("cosine", "bangbang", "held") if GAITS[k].label in named]  # fmt: skip
     rows.append((f"the direct optimum ({by_id[f'{model}_fastest'].statement.split(': ')[1]})",
                  by_id[f"{model}_fastest"].value, float("nan")))  # fmt: skip
     for kind, pick in (("speed", min), ("efficiency", max)):

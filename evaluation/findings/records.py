@@ -196,9 +196,21 @@ def _front(model: str) -> list[Finding]:
     ]
 
 
+def _held(model: str) -> list[Finding]:
+    """The held step (psi = +psi_max from the first step on) against the cosine at omega_n: what doing almost
+    nothing swims (compare's baselines)."""
+    baselines, _, _ = _policies(model)
+    held, cosine = baselines.get(GAITS["held"].label), baselines[GAITS["cosine"].label]
+    if held is None:
+        return []
+    ratio = held["mean_speed"] / cosine["mean_speed"]
+    return [Finding(f"{model}_held_over_cosine", model, "the held step over the cosine at omega_n", ratio, "x",
+                    COMPARE[model])]  # fmt: skip
+
+
 def _model_findings(model: str) -> list[Finding]:
     fastest = _fastest_gait(model)
-    found = [*fastest, *_cosine_sweep(model), *_learned(model, fastest[0].value), *_front(model)]
+    found = [*fastest, *_cosine_sweep(model), *_learned(model, fastest[0].value), *_front(model), *_held(model)]
     cosine = next(f for f in found if f.id == f"{model}_cosine_speed").value
     beaten = fastest[0].value > cosine
     found.append(
