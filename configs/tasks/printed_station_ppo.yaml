@@ -1,32 +1,31 @@
 # PPO on the station-keeping task (swimmer_env.tasks), printed model: python train.py --config configs/tasks/printed_station_ppo.yaml
-# Not tuned: the cruise configs' shape (native envs, normalized observations and rewards) with longer
-# rollouts and a few epochs per rollout, as feedback tasks need. evaluate.py tasks measures the runs.
+# Tuned: study consistent_station_ppo-ppo_task (docs/sweeps/consistent_station_ppo-ppo_task/), best trial 1, on the consistent model; they serve both models
 algo: ppo
 env:
   id: SizeChangingSwimmer-v0
   kwargs:
     task: station
     reward: speed
-n_envs: 64
+n_envs: 32
 n_timesteps: 4000000
 seeds: [0, 1, 2, 3, 4]
 normalize:
   norm_obs: true
   norm_reward: true
-  gamma: 0.995
+  gamma: 0.99
 policy: MlpPolicy
 policy_kwargs:
   net_arch: [64, 64]
   activation_fn: tanh
-  log_std_init: -0.5
+  log_std_init: -1.064
 hyperparams:
-  learning_rate: 1.0e-3
-  n_steps: 64
-  batch_size: 1024
-  n_epochs: 5
-  gamma: 0.995
-  gae_lambda: 0.95
-  clip_range: 0.2
+  learning_rate: 0.0007689
+  n_steps: 128
+  batch_size: 2048
+  n_epochs: 10
+  gamma: 0.99
+  gae_lambda: 0.9
+  clip_range: 0.3
   ent_coef: 0.0
   max_grad_norm: 0.5
 eval:

@@ -1,5 +1,5 @@
 # SAC on the station-keeping task (swimmer_env.tasks), printed model: python train.py --config configs/tasks/printed_station_sac.yaml
-# Not tuned: the cruise SAC configs' shape. evaluate.py tasks measures the runs.
+# Searched: study consistent_station_sac-sac_task (docs/sweeps/consistent_station_sac-sac_task/) found nothing better than these values (trial 0); they serve both models
 algo: sac
 env:
   id: SizeChangingSwimmer-v0
@@ -18,7 +18,7 @@ policy_kwargs:
   net_arch: [64, 64]
   activation_fn: relu
 hyperparams:
-  learning_rate: 1.0e-3
+  learning_rate: 0.001
   buffer_size: 60000
   learning_starts: 2000
   batch_size: 256

@@ -210,11 +210,19 @@ def _applied(config: dict[str, Any], params: dict[str, Any]) -> bool:
     return True
 
 
+def _run_trials(summary: dict[str, Any]) -> str:
+    """The trials a study ran (completed and pruned), and how many it was asked for where it stopped short."""
+    states = summary.get("states", {})
+    ran = states.get("COMPLETE", 0) + states.get("PRUNED", 0)
+    asked = summary.get("trials", ran)
+    return f"{ran}" + (f" of {asked} (stopped for time)" if asked > ran else "")
+
+
 def config_search_lines(algos: tuple[str, ...] = ("ppo", "sac")) -> list[str]:
     """How each (task, algorithm)'s config was chosen, from its study's record (docs/sweeps/) and the config:
     the trials, the config as given (the first trial) against the best, and whether the best was applied."""
     lines = [
-        "| task | algorithm | study | trials | the config as given | best | applied |",
+        "| task | algorithm | study | trials run | the config as given (trial 0) | best | best applied to |",
         "|---|---|---|---|---|---|---|",
     ]
     for name, task in TASKS.items():
@@ -230,8 +238,13 @@ def config_search_lines(algos: tuple[str, ...] = ("ppo", "sac")) -> list[str]:
             }
             holding = sorted(m for m, c in configs.items() if _applied(c, summary.get("best_params", {})))
             applied = f"yes: {', '.join(holding)}" if holding else "no: the config as given kept"
+            if summary.get("best_trial") == 0:
+                applied = "the config as given is the best"
+            states = summary.get("states", {})
+            if states.get("COMPLETE", 0) + states.get("PRUNED", 0) <= 1:
+                applied = "none: only the config as given ran"
             lines.append(
-                f"| {task.label} | {algo.upper()} | [{study}](sweeps/{study}/trials.md) | {summary['trials']} | "
+                f"| {task.label} | {algo.upper()} | [{study}](sweeps/{study}/trials.md) | {_run_trials(summary)} | "
                 f"{cell(summary.get('first_trial_value', float('nan')))} | {cell(summary['best_value'])} "
                 f"(trial {summary['best_trial']}) | {applied} |"
             )
