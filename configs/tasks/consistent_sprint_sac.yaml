@@ -1,5 +1,5 @@
 # SAC on the sprint task (swimmer_env.tasks), consistent model: python train.py --config configs/tasks/consistent_sprint_sac.yaml
-# Searched: study consistent_sprint_sac-sac_task (docs/sweeps/consistent_sprint_sac-sac_task/) found nothing better than these values (trial 0); they serve both models
+# Not tuned: its study (consistent_sprint_sac-sac_task, docs/sweeps/) was stopped for time after its first trial, the config as given
 algo: sac
 env:
   id: SizeChangingSwimmer-v1

@@ -1,5 +1,5 @@
 # SAC on the station-keeping task (swimmer_env.tasks), consistent model: python train.py --config configs/tasks/consistent_station_sac.yaml
-# Searched: study consistent_station_sac-sac_task (docs/sweeps/consistent_station_sac-sac_task/) found nothing better than these values (trial 0); they serve both models
+# Searched: study consistent_station_sac-sac_task (docs/sweeps/), stopped for time after 3 of 6 trials, found nothing better than these values (trial 0)
 algo: sac
 env:
   id: SizeChangingSwimmer-v1
