@@ -263,7 +263,12 @@ def test_evaluate_tasks_writes_its_page(tmp_path):
     assert evaluate.main(["tasks", "--model", "printed", "--no-plots", "--trained", str(tmp_path), "--out", str(again),
                           "--reuse", str(tmp_path / "tasks.json")]) == 0  # fmt: skip
     second = json.loads((again / "tasks.json").read_text())
-    assert second["entries"] == first["entries"] and second["references_commit"] == first["commit"]
+
+    def kept(report):  # all but MPPI's compute per step, which --reuse times again beside the learned runs'
+        return [[{**r, "details": {k: v for k, v in r["details"].items() if k != "seconds_per_step"}}
+                 for r in e["results"]] for e in report["entries"]]  # fmt: skip
+
+    assert kept(second) == kept(first) and second["references_commit"] == first["commit"]
     assert "reused with `--reuse`" in (again / "tasks.md").read_text()
 
 

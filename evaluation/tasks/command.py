@@ -24,6 +24,7 @@ from evaluation.tasks.compute import (
     hindsight_bound,
     learned,
     mppi,
+    mppi_seconds_per_step,
     run_policy,
 )
 from evaluation.tasks.page import plot_file, write
@@ -67,7 +68,13 @@ def _reused(report: dict[str, Any] | None, model: str, task: str, start: str) ->
 def measure_entry(
     model: str, task: str, start: str, trained: Path, quick: bool, reuse: dict[str, Any] | None = None
 ) -> dict[str, Any]:
-    results = _reused(reuse, model, task, start) or measure_references(model, task, start, quick)
+    results = _reused(reuse, model, task, start)
+    if results is None:
+        results = measure_references(model, task, start, quick)
+    else:  # MPPI's compute per step timed again, in the same run as the learned policies' (a fair ratio)
+        for r in results:
+            if r.kind == "planner":
+                r.details["seconds_per_step"] = mppi_seconds_per_step(model, task, start, r.details)
     for paths in _runs(trained, model, task).values():
         entry = learned(paths, model, task, start)
         if entry is not None:

@@ -159,6 +159,15 @@ def tune_mppi(model: str, task: str, start: str, search: dict[str, tuple] = MPPI
     return {"options": best, "trials": trials, "seeds": MPPI_TUNE_SEEDS}
 
 
+PLANNER_OPTIONS = ("horizon", "samples", "temperature", "noise")
+
+
+def mppi_seconds_per_step(model: str, task: str, start: str, options: dict[str, Any]) -> float:
+    """MPPI's compute per control step for one vehicle: one episode alone, 32 steps."""
+    chosen = {k: v for k, v in options.items() if k in PLANNER_OPTIONS}
+    return run_mppi(SwimmerParams(model=model), task, MPPI_SEEDS[:1], 32, start, **chosen).seconds_per_step
+
+
 def mppi(model: str, task: str, start: str, tune: bool = True, **options: Any) -> PolicyScore:
     """MPPI on the MPPI episodes, its horizon, temperature and noise tuned on the tuning episodes
     (:func:`tune_mppi`) unless ``options`` or ``tune=False`` set them; its compute per control step timed on
@@ -167,11 +176,11 @@ def mppi(model: str, task: str, start: str, tune: bool = True, **options: Any) -
     options = {"horizon": get_task(task).planning_horizon, **(tuning["options"] if tuning else {}), **options}
     params = SwimmerParams(model=model)
     result = run_mppi(params, task, MPPI_SEEDS, task_steps(task, model), start, **options)
-    alone = run_mppi(params, task, MPPI_SEEDS[:1], 32, start, **options)
+    alone_seconds = mppi_seconds_per_step(model, task, start, options)
     value, measured = _summary(task, model, result.records)
     details = {
         "task": task,
-        "seconds_per_step": alone.seconds_per_step,
+        "seconds_per_step": alone_seconds,
         "swimmer_steps_per_step": result.swimmer_steps_per_step,
         "episodes": len(MPPI_SEEDS),
         **options,

@@ -12,7 +12,7 @@ import numpy as np
 import yaml
 
 from evaluation.claims import Claim, above, below, cell, targets_table
-from evaluation.tasks.compute import EVAL_SEEDS, MPPI_SEEDS, PolicyScore, bound_violations, normalized
+from evaluation.tasks.compute import EVAL_SEEDS, MPPI_SEEDS, MPPI_TUNE_SEEDS, PolicyScore, bound_violations, normalized
 from swimmer_env.tasks import TASKS, TaskTarget, get_task
 
 COMPUTE_FRACTION = 1 / 20  # the learned policy's compute per control step, at most this fraction of MPPI's
@@ -290,6 +290,13 @@ def write(report: dict[str, Any], docs: Path, command: str) -> list[Claim]:
         "profile, the current): MPPI with that preview, or for the sprint, whose episodes hold nothing to",
         "preview, the best open-loop pulse the batched optimizer finds. The bound's search and a check with",
         "more search are given under each table.",
+        "",
+        "MPPI (the planner baseline) knows the model and the vehicle's state but not what is to come: under",
+        "station keeping it estimates the current as its mean over the last control step and holds that",
+        "estimate over its horizon, and it adds a terminal cost for the drift past its horizon",
+        "(`StationTask.terminal_reward`). Its horizon, temperature and noise are chosen per task and model by a",
+        f"coordinate search on {len(MPPI_TUNE_SEEDS)} tuning episodes (`MPPI_SEARCH` in `evaluation/tasks/compute.py`;",
+        "the points tried are in tasks.json); its samples stay at 256.",
         "",
         "## Targets",
         "",
