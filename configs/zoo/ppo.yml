@@ -63,24 +63,24 @@ SizeChangingSwimmerSprint-v1:
   ent_coef: 0.0
   max_grad_norm: 0.5
 SizeChangingSwimmerStation-v1:
-  n_envs: 64
+  n_envs: 32
   n_timesteps: 4000000.0
   policy: MlpPolicy
   normalize:
     norm_obs: true
     norm_reward: true
-    gamma: 0.995
-  policy_kwargs: dict(net_arch=[64, 64], activation_fn=nn.Tanh, log_std_init=-0.5)
+    gamma: 0.99
+  policy_kwargs: dict(net_arch=[64, 64], activation_fn=nn.Tanh, log_std_init=-1.064)
   env_kwargs:
     task: station
     reward: speed
-  learning_rate: 0.001
-  n_steps: 64
-  batch_size: 1024
-  n_epochs: 5
-  gamma: 0.995
-  gae_lambda: 0.95
-  clip_range: 0.2
+  learning_rate: 0.0007689
+  n_steps: 128
+  batch_size: 2048
+  n_epochs: 10
+  gamma: 0.99
+  gae_lambda: 0.9
+  clip_range: 0.3
   ent_coef: 0.0
   max_grad_norm: 0.5
 SizeChangingSwimmerTrack-v1:
@@ -127,24 +127,24 @@ SizeChangingSwimmerSprint-v0:
   ent_coef: 0.0
   max_grad_norm: 0.5
 SizeChangingSwimmerStation-v0:
-  n_envs: 64
+  n_envs: 32
   n_timesteps: 4000000.0
   policy: MlpPolicy
   normalize:
     norm_obs: true
     norm_reward: true
-    gamma: 0.995
-  policy_kwargs: dict(net_arch=[64, 64], activation_fn=nn.Tanh, log_std_init=-0.5)
+    gamma: 0.99
+  policy_kwargs: dict(net_arch=[64, 64], activation_fn=nn.Tanh, log_std_init=-1.064)
   env_kwargs:
     task: station
     reward: speed
-  learning_rate: 0.001
-  n_steps: 64
-  batch_size: 1024
-  n_epochs: 5
-  gamma: 0.995
-  gae_lambda: 0.95
-  clip_range: 0.2
+  learning_rate: 0.0007689
+  n_steps: 128
+  batch_size: 2048
+  n_epochs: 10
+  gamma: 0.99
+  gae_lambda: 0.9
+  clip_range: 0.3
   ent_coef: 0.0
   max_grad_norm: 0.5
 SizeChangingSwimmerTrack-v0:
