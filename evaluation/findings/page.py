@@ -119,8 +119,8 @@ def _tasks_line(records: list[Finding], model: str) -> str:
     per_task = "; ".join(f"{task} {', '.join(values)}" for task, values in scores.items())
     met = sum(f.verdict == MET for f in targets)
     scored = (
-        " scored from 0 (the best fixed cosine, no feedback) to 1 (the hindsight bound), worst learned seed: "
-        f"{per_task}."
+        " normalised scores, from 0 (the best fixed cosine, no feedback) to 1 (the hindsight bound), of MPPI and "
+        f"of each learned algorithm's worst seed: {per_task}."
         if per_task
         else ""
     )
