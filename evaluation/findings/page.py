@@ -6,10 +6,12 @@ from __future__ import annotations
 
 import json
 import math
+import re
 from pathlib import Path
 
 from agents.gaits import GAITS
 from agents.task_policies import BASELINES as TASK_BASELINES
+from evaluation.claims import beside
 from evaluation.findings.records import (
     COMPARE,
     DOCS,
@@ -23,8 +25,16 @@ from swimmer_env.models import models
 from swimmer_env.tasks import TASKS
 
 
+def _threshold(comparison: str) -> float | None:
+    """The number a finding's comparison judges by (">= 1.3" -> 1.3), if it has one."""
+    found = re.search(r"[-+]?\d+(?:\.\d+)?(?:e[-+]?\d+)?", comparison)
+    return float(found.group()) if found else None
+
+
 def _cell(f: Finding) -> str:
-    value = f"{f.value:.4g}" if math.isfinite(f.value) else "-"
+    """The value with the digits to fall on its side of the threshold it is judged by, and the verdict."""
+    bound = _threshold(f.comparison) if f.verdict else None
+    value = (f"{f.value:.4g}" if bound is None else beside(f.value, bound)) if math.isfinite(f.value) else "-"
     return f"{value} {f.unit}" + (f" ({f.comparison}: {f.verdict})" if f.verdict else "")
 
 
