@@ -19,3 +19,19 @@ def head_commit(tree: Path = ROOT) -> str:
     if head.returncode != 0:
         return "unknown"
     return head.stdout.strip() + ("+changes" if changed else "")
+
+
+def changed_since(commit: str, paths: list[str], tree: Path = ROOT) -> list[str] | None:
+    """The commits after ``commit`` (its hash, "+changes" dropped) that touched ``paths``: the code a record
+    measured has moved on where this is not empty. None where git cannot tell (no checkout, an unknown or
+    shallow-cut commit)."""
+    base = commit.split("+")[0].split()[0] if commit else ""
+    try:
+        known = subprocess.run(["git", "cat-file", "-e", f"{base}^{{commit}}"], cwd=tree, capture_output=True)
+        if not base or known.returncode != 0:
+            return None
+        log = subprocess.run(["git", "log", "--format=%h", f"{base}..HEAD", "--", *paths], cwd=tree,
+                             capture_output=True, text=True)  # fmt: skip
+    except OSError:
+        return None
+    return log.stdout.split() if log.returncode == 0 else None

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import subprocess
 from pathlib import Path
 
 from evaluation.findings.page import page, summary_lines
@@ -99,3 +100,31 @@ def test_no_two_pages_give_one_claim_different_verdicts():
                 verdicts[(model, claim)].add(verdict)
     differing = {key: v for key, v in verdicts.items() if len(v) > 1}
     assert not differing, f"claims with two verdicts: {differing}"
+
+
+# the committed records that name the commit they measured, and the code each measures
+MEASURED_CODE = {
+    "docs/tasks.json": ["swimmer_env/tasks.py", "swimmer_env/integrate.py", "agents/planning.py",
+                        "agents/task_policies.py", "evaluation/tasks/compute.py"],
+}  # fmt: skip
+
+
+def test_a_record_older_than_the_code_it_measures_is_flagged():
+    """A warning names each committed record whose commit is older than the last change to the code it
+    measures (regenerate it); the check itself is tested on a commit that is certainly older."""
+    import json
+    import warnings
+    from pathlib import Path
+
+    from evaluation.provenance import changed_since
+
+    root = Path(__file__).resolve().parents[1]
+    for record, code in MEASURED_CODE.items():
+        commit = json.loads((root / record).read_text()).get("commit", "")
+        moved = changed_since(commit, code)
+        if moved:
+            warnings.warn(f"{record} measured {commit}; its code changed since in {moved}", stacklevel=1)
+    first = subprocess.run(["git", "rev-list", "--max-parents=0", "HEAD"], cwd=root, capture_output=True, text=True)
+    if first.returncode == 0 and first.stdout.strip():
+        assert changed_since(first.stdout.split()[0][:9], ["swimmer_env/tasks.py"])  # the code moved since the root
+    assert changed_since("not-a-commit", ["swimmer_env"]) is None
