@@ -69,12 +69,14 @@ def performance_summary() -> str:
     scaling = json.loads((docs / "scaling.json").read_text())
     cold = json.loads((docs / "cold_start.json").read_text())
     rows = [
-        "| target (x: a multiple of Pendulum-v1 measured in the same process) | judged by | measured | verdict |",
+        "| target (each ratio measured in one process, against what the target names) | judged by | measured | verdict |",
         "|---|---|---|---|",
     ]
     printed_cold = [c for c in cold_start_claims(cold) if c.id.endswith("_printed")]  # both: docs/performance.md
     for c in performance_claims(regression, scaling) + printed_cold:
-        rows.append(f"| {c.statement} | {c.comparison} | {c.value} | {TARGET_WORDS.get(c.verdict, c.verdict)} |")
+        rows.append(
+            f"| {c.statement}: {c.reference} | {c.comparison} | {c.value} | {TARGET_WORDS.get(c.verdict, c.verdict)} |"
+        )
     return "\n".join(rows)
 
 
