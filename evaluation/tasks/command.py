@@ -132,6 +132,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--out", type=Path, default=Path("docs"))
     parser.add_argument("--model", choices=model_names(), help="one physics model (default: every one)")
+    parser.add_argument("--task", choices=sorted({t for t, _ in TASK_STARTS}), help="one task (default: every one)")
     parser.add_argument("--quick", action="store_true", help="a small MPPI and open-loop optimizer, for tests")
     parser.add_argument("--no-plots", action="store_true")
     parser.add_argument(
@@ -146,7 +147,10 @@ def run(args: argparse.Namespace) -> int:
     commit = head_commit()  # the code that measures, read before anything runs
     reuse = json.loads(args.reuse.read_text()) if args.reuse else None
     entries = [
-        measure_entry(m, task, start, args.trained, args.quick, reuse) for m in models for task, start in TASK_STARTS
+        measure_entry(m, task, start, args.trained, args.quick, reuse)
+        for m in models
+        for task, start in TASK_STARTS
+        if args.task in (None, task)
     ]
     report = {"command": args.command_line, "commit": commit, "entries": entries}
     if reuse is not None:  # the baselines, MPPI and the bounds were measured then
