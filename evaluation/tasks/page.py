@@ -175,18 +175,23 @@ def _acting_lines(task: str, results: list[PolicyScore]) -> list[str]:
     ]
 
 
-def _bound_lines(results: list[PolicyScore]) -> list[str]:
-    """How the hindsight bound was searched, and what more search gave on its first episodes."""
+def _bound_lines(task: str, results: list[PolicyScore]) -> list[str]:
+    """How the hindsight bound was searched, and what more search gave on its first episodes: in the score's
+    own units and on the normalised scale (the span from the trivial reference to the bound)."""
     bound = next((r for r in results if r.name == "hindsight_bound"), None)
     if bound is None:
         return []
     d, check = bound.details, bound.details["check"]
     change = (check["score"] - check["score_with_the_search"]) / abs(check["score_with_the_search"])
+    trivial = _by_name(results)[get_task(task).baselines[0]].worst
+    sign = 1.0 if get_task(task).higher_is_better else -1.0
+    gain = sign * (check["score"] - check["score_with_the_search"]) / abs(bound.worst - trivial)
     return [
         f"The hindsight bound is an estimate: MPPI that knows the whole episode in advance, {d['samples']} "
         f"sampled sequences over a {d['horizon']}-step horizon at every step. With {check['samples']} samples and "
         f"a {check['horizon']}-step horizon on the first {check['episodes']} episodes it scores "
-        f"{cell(check['score'])} against {cell(check['score_with_the_search'])} ({100 * change:+.2g} %).",
+        f"{cell(check['score'])} against {cell(check['score_with_the_search'])} ({100 * change:+.2g} %; "
+        f"{gain:+.3f} on the normalised scale, where more search {'helps' if gain > 0 else 'does not help'}).",
         "",
     ]
 
@@ -302,7 +307,7 @@ def write(report: dict[str, Any], docs: Path, command: str) -> list[Claim]:
         start = "" if entry["start"] == "rest" else f", from the {entry['start']} start"
         sections += [f"### {task.label}, {entry['model']} model{start}", "", *_table(entry["task"], results), ""]
         sections += _acting_lines(entry["task"], results)
-        sections += _bound_lines(results)
+        sections += _bound_lines(entry["task"], results)
     lines = [
         *_intro_lines(report, command),
         "## Targets",
