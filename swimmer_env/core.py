@@ -333,8 +333,9 @@ class SwimmerCore:
         start: str = "rest",
         **param_overrides: Any,
     ) -> None:
-        """``start``: the start state where reset options name none (``START_CHOICES``); ``control_interval`` (for analyses, not the env) replaces 2 pi / omega_n / steps_per_period;
-        ``design_ranges`` and ``observe_design``: ``swimmer_env.design``; ``info_level``: what the kernel
+        """``start``: the start state where reset options name none (``START_CHOICES``); ``control_interval``
+        (for analyses, not the env) replaces 2 pi / omega_n / steps_per_period; ``design_ranges`` and
+        ``observe_design``: ``swimmer_env.design``; ``info_level``: what the kernel
         integrates and ``info`` gives (``quantities.INFO_LEVELS``); ``task``: a key of
         ``swimmer_env.tasks.TASKS``."""
         info_level_index(info_level)  # a one-line error for an unknown level
