@@ -148,6 +148,17 @@ class Checkpoints(BaseCallback):
         return True
 
 
+def clear_checkpoints(run_dir: Path) -> int:
+    """Remove a run folder's checkpoints before a fresh (not resumed) run trains into it: left over from an
+    earlier run, they would outrank the new run's (the newest by step count is kept, and resumed from).
+    Returns how many files went."""
+    directory = Path(run_dir) / CHECKPOINTS
+    stale = [p for p in directory.iterdir() if p.is_file()] if directory.is_dir() else []
+    for path in stale:
+        path.unlink()
+    return len(stale)
+
+
 def checkpoint_steps(run_dir: Path) -> list[int]:
     """The step counts of the run's checkpoints, oldest first."""
     directory = Path(run_dir) / CHECKPOINTS

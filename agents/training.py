@@ -9,7 +9,16 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from .checkpoints import FINAL_NAMES, Checkpoints, ResumeState, newest_state, save_model, write_state, write_text
+from .checkpoints import (
+    FINAL_NAMES,
+    Checkpoints,
+    ResumeState,
+    clear_checkpoints,
+    newest_state,
+    save_model,
+    write_state,
+    write_text,
+)
 from .config import ACTIVATIONS, Experiment, algorithm_class, parse_schedule
 from .runs import MODEL_FILE, make_vec_env_from_config, save_config
 from .solve import STOP_FILE, describe, stop_callback
@@ -129,6 +138,7 @@ def _start(config: Experiment, run_dir: Path, seed: int, total_timesteps: int, r
         print(state.describe())
     else:
         config = config.with_seed(seed, total_timesteps)
+        clear_checkpoints(run_dir)  # a fresh run: an earlier run's checkpoints must not outrank its own
     save_config(config, run_dir / "config.yaml")
     # a resumed run's environments draw on from another point of the seed stream
     env_seed = seed if state is None else seed + state.timesteps

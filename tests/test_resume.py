@@ -127,3 +127,17 @@ def test_a_truncated_model_and_a_finished_run_are_one_line_answers(tmp_path):
     with pytest.raises(ValueError, match="not a complete"):
         load_run(run)
     json.dumps(read_state(run))  # no state file in a committed run: None
+
+
+def test_a_fresh_run_into_an_old_folder_does_not_keep_the_old_runs_checkpoints(tmp_path):
+    """Checkpoints keep the highest step counts, and --resume takes the newest: an earlier run's checkpoints
+    left in a folder would outrank a fresh run's, so a fresh run clears them first."""
+    from agents.checkpoints import clear_checkpoints
+
+    old = tmp_path / CHECKPOINTS
+    old.mkdir()
+    for name in ("model_4000256_steps.zip", "model_vecnormalize_4000256_steps.pkl"):
+        (old / name).write_bytes(b"an earlier run")
+    assert checkpoint_steps(tmp_path) == [4000256]
+    assert clear_checkpoints(tmp_path) == 2 and checkpoint_steps(tmp_path) == []
+    assert clear_checkpoints(tmp_path / "nothing here") == 0
