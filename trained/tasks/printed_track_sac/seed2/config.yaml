@@ -1,0 +1,40 @@
+algo: sac
+env:
+  id: SizeChangingSwimmer-v0
+  kwargs:
+    task: track
+    reward: speed
+n_timesteps: 60000
+n_envs: 2
+seeds:
+- 2
+- 0
+- 1
+normalize:
+  norm_obs: true
+  norm_reward: true
+  gamma: 0.99
+policy: MlpPolicy
+policy_kwargs:
+  net_arch:
+  - 64
+  - 64
+  activation_fn: relu
+hyperparams:
+  learning_rate: 0.002386
+  buffer_size: 60000
+  learning_starts: 2000
+  batch_size: 512
+  tau: 0.005
+  gamma: 0.99
+  train_freq: 1
+  gradient_steps: 1
+  ent_coef: auto
+eval:
+  freq: 10000000
+  episodes: 1
+  stop_every: null
+checkpoint_freq: 500000
+checkpoint_keep: 2
+vec_env: native
+wrappers: []
