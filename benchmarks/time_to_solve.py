@@ -28,6 +28,8 @@ from typing import Any
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from evaluation.provenance import head_commit  # noqa: E402
+
 WARM_UP = """
 import numpy as np
 from swimmer_env.vector import SwimmerVecEnv
@@ -225,6 +227,7 @@ def main(argv: list[str] | None = None) -> int:
     )
     args = parser.parse_args(argv)
     seeds = [int(s) for s in args.seeds.split(",")]
+    commit = head_commit()  # the code measured, read before anything runs
     warm_numba()  # compile into the cache once
     with tempfile.TemporaryDirectory() as cold:
         compile_s = warm_numba(cold) - warm_numba()
@@ -234,6 +237,7 @@ def main(argv: list[str] | None = None) -> int:
     torch_s = min(torch_import() for _ in range(3))
     print(f"a process that only imports torch: {torch_s:.2f} s")
     report: dict[str, Any] = {
+        "commit": commit,
         "stop_at": args.stop_at,
         "numba_compile_s": compile_s,
         "import_floor_s": floor,

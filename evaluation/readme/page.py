@@ -80,6 +80,25 @@ def performance_summary() -> str:
     return "\n".join(rows)
 
 
+def time_to_solve_section() -> str:
+    """The time-to-solve figures from their record (docs/time_to_solve/time_to_solve.json) with its commit."""
+    record = json.loads((README.parent / "docs" / "time_to_solve" / "time_to_solve.json").read_text())
+    medians = {c["config"]: c["median_s"] for c in record["configs"]}
+    reference = next(iter(medians))
+    others = "; ".join(
+        f"`{name}` {median:.1f} s ({medians[reference] / median:.1f} x)"
+        for name, median in medians.items()
+        if name != reference
+    )
+    return (
+        f"Time to solve (`python benchmarks/time_to_solve.py`, [docs/time_to_solve.md](docs/time_to_solve.md)): the "
+        f"whole-process time of `train.py --stop-at {record['stop_at']:g}`, median of seeds "
+        f"{', '.join(str(s) for s in record['configs'][0]['seeds'])}, against `{reference}` "
+        f"({medians[reference]:.1f} s) in the same run: {others}. A process that only imports torch takes "
+        f"{record['torch_import_s']:.2f} s. Measured at {record.get('commit', 'an unrecorded commit')}."
+    )
+
+
 def findings_section() -> str:
     """The README's answer in words, from docs/findings.json (the committed records)."""
     records = [Finding(**r) for r in json.loads((README.parent / "docs" / "findings.json").read_text())]
@@ -116,6 +135,7 @@ SECTIONS: dict[str, Callable[[], str]] = {
     "tasks": tasks_table,
     "performance": performance_summary,
     "findings": findings_section,
+    "time-to-solve": time_to_solve_section,
     "clients": clients_table,
     "arguments": lambda: env_reference.arguments_markdown(SizeChangingSwimmerEnv),
     "attributes": env_reference.attributes_markdown,
