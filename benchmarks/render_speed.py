@@ -8,6 +8,7 @@ inflated start), and the ratio.
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 import time
 from pathlib import Path
@@ -16,6 +17,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from evaluation.provenance import head_commit
 from swimmer_env.params import SwimmerParams
 from swimmer_env.render import SwimmerRenderer
 
@@ -105,13 +107,19 @@ def frames_per_second(renderer, states) -> float:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--frames", type=int, default=200)
+    parser.add_argument("--json", type=Path, help="write the figures and the commit measured here")
     args = parser.parse_args(argv)
+    commit = head_commit()  # the code measured, read before anything runs
     states = _states(args.frames)
     new = frames_per_second(SwimmerRenderer(SwimmerParams()), states)
     old = frames_per_second(MatplotlibRenderer(SwimmerParams()), states)
     print(f"Pillow renderer:     {new:8.1f} frames/s")
     print(f"matplotlib renderer: {old:8.1f} frames/s")
     print(f"ratio: {new / old:.1f}")
+    if args.json:
+        record = {"commit": commit, "command": "python benchmarks/render_speed.py" + (" --json " + str(args.json)),
+                  "frames": args.frames, "pillow_fps": new, "matplotlib_fps": old, "ratio": new / old}  # fmt: skip
+        args.json.write_text(json.dumps(record, indent=2) + "\n")
     return 0
 
 

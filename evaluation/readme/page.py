@@ -99,6 +99,16 @@ def time_to_solve_section() -> str:
     )
 
 
+def render_speed_section() -> str:
+    """The renderer's speed-up from its record (docs/performance_log/render_speed.json) with its commit."""
+    record = json.loads((README.parent / "docs" / "performance_log" / "render_speed.json").read_text())
+    return (
+        f"`{record['command']}` times the Pillow renderer against the matplotlib renderer it replaced on the same "
+        f"{record['frames']} states: {record['pillow_fps']:.0f} against {record['matplotlib_fps']:.0f} frames per "
+        f"second, {record['ratio']:.1f} x. Measured at {record['commit']}."
+    )
+
+
 def findings_section() -> str:
     """The README's answer in words, from docs/findings.json (the committed records)."""
     records = [Finding(**r) for r in json.loads((README.parent / "docs" / "findings.json").read_text())]
@@ -136,6 +146,7 @@ SECTIONS: dict[str, Callable[[], str]] = {
     "performance": performance_summary,
     "findings": findings_section,
     "time-to-solve": time_to_solve_section,
+    "render-speed": render_speed_section,
     "clients": clients_table,
     "arguments": lambda: env_reference.arguments_markdown(SizeChangingSwimmerEnv),
     "attributes": env_reference.attributes_markdown,
