@@ -168,6 +168,9 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
       pace (sinusoids of 16, 27 and 44 periods, 0.02 x the cosine speed each; they were 8, 13 and 21 and
       0.05, faster than the vehicle's speed can follow).
     * Both: the ``start`` argument and the ``"either"`` start added (the default, ``"rest"``, unchanged).
+    * Both: station's reward decays outside the band as dm_control's reciprocal sigmoid (0.1 a margin out, then
+      as 1 / distance) in place of a Gaussian (below 1e-8 three margins out, where 2 of 5 PPO seeds learned
+      nothing); its scores (position error, success, arrival) are unchanged.
     * Both: an unknown constructor keyword raises ``TypeError`` in Python's own words ("got an unexpected
       keyword argument"), which TorchRL's ``GymEnv`` relies on to drop ``frameskip``.
     """

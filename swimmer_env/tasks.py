@@ -297,8 +297,9 @@ class StationTask(Task):
         "and error_mean, its exponential moving average over MEMORY_PERIODS natural periods"
     )
     reward_doc = (
-        "dm_control's tolerance: 1 while |position_error| <= BAND (L), decaying as a Gaussian outside it to 0.1 "
-        "at MARGIN beyond; passing through the mark scores little"
+        "dm_control's tolerance: 1 while |position_error| <= BAND (L), decaying outside it as its reciprocal "
+        "sigmoid, to 0.1 at MARGIN beyond and as 1 / distance further out (a Gaussian's tail left a vehicle a few "
+        "L away without a gradient to learn from); passing through the mark scores little"
     )
     episode_end_doc = "truncated after 32 natural periods (512 steps at 16 per period)"
     horizon_periods = 32.0
@@ -327,6 +328,7 @@ class StationTask(Task):
     # benchmarks/station_band.py), so a held station scores 1 at every step
     BAND = 0.25
     MARGIN = 1.0
+    VALUE_AT_MARGIN = 0.1
     SUCCESS_PERIODS = 8.0  # success: inside the band at every step of the episode's last 8 periods
     DISTANCE_BOUND = 1.0e4  # |position_error| stays below the strongest current times the horizon: a finite box
     RATE_BOUND = 1.0e3  # |error_rate| <= the model's max_speed (467 at the defaults) plus the current
@@ -410,7 +412,7 @@ class StationTask(Task):
         t_end = (self.steps + 1) * self.dt
         error = x - self.displacement(t_end) - self.mark
         outside = np.maximum(np.abs(error) - self.BAND, 0.0) / self.MARGIN
-        return np.exp(np.log(0.1) * outside * outside)
+        return 1.0 / (outside * (1.0 / self.VALUE_AT_MARGIN - 1.0) + 1.0)  # dm_control's "reciprocal" sigmoid
 
     def info(self, x: np.ndarray) -> dict[str, np.ndarray]:
         return {"position_error": self.position_error(x), "current": self.current()}

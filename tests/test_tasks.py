@@ -134,7 +134,8 @@ def test_station_reward_is_one_in_the_band_and_decays_outside():
     carried = task.displacement(np.full(3, task.dt))
     error = np.array([0.0, StationTask.BAND + StationTask.MARGIN, -StationTask.BAND - 3 * StationTask.MARGIN])
     reward = task.task_reward(np.zeros(3), carried + task.mark + error)
-    assert reward[0] == 1.0 and reward[1] == pytest.approx(0.1) and reward[2] < 1e-8
+    # 1 inside the band, 0.1 a margin beyond it, then as 1 / distance: 1 / (3 x 9 + 1) three margins out
+    assert reward[0] == 1.0 and reward[1] == pytest.approx(0.1) and reward[2] == pytest.approx(1 / 28)
     records = {"position_error": np.array([[-2.0, 1.0], [-1.0, 0.1], *([[0.1, 2.0]] * 200)])}
     np.testing.assert_allclose(StationTask.score(records), [0.1, (0.1 + 2.0 * 200) / 201])  # from arrival
     assert StationTask.score_details(records)["success_rate"] == 0.5

@@ -7,7 +7,7 @@ env:
     task: station
     reward: speed
 n_envs: 32
-n_timesteps: 4000000
+n_timesteps: 6000000  # the learning curves still rose at 4 M
 seeds: [0, 1, 2, 3, 4]
 normalize:
   norm_obs: true
@@ -26,7 +26,7 @@ hyperparams:
   gamma: 0.99
   gae_lambda: 0.9
   clip_range: 0.3
-  ent_coef: 0.0
+  ent_coef: 0.01  # at 0 (and 0.003), 2 of 5 seeds collapsed to a held psi on the hull and never swam
   max_grad_norm: 0.5
 eval:
   freq: 10000000

@@ -7,7 +7,7 @@ env:
     task: station
     reward: speed
 n_envs: 4
-n_timesteps: 60000
+n_timesteps: 200000  # at 60 k the learning curves had only begun to rise
 seeds: [0, 1, 2]
 normalize:
   norm_obs: true
@@ -19,7 +19,7 @@ policy_kwargs:
   activation_fn: relu
 hyperparams:
   learning_rate: 0.001
-  buffer_size: 60000
+  buffer_size: 200000
   learning_starts: 2000
   batch_size: 256
   tau: 0.01

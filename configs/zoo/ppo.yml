@@ -64,7 +64,7 @@ SizeChangingSwimmerSprint-v1:
   max_grad_norm: 0.5
 SizeChangingSwimmerStation-v1:
   n_envs: 32
-  n_timesteps: 4000000.0
+  n_timesteps: 6000000.0
   policy: MlpPolicy
   normalize:
     norm_obs: true
@@ -81,7 +81,7 @@ SizeChangingSwimmerStation-v1:
   gamma: 0.99
   gae_lambda: 0.9
   clip_range: 0.3
-  ent_coef: 0.0
+  ent_coef: 0.01
   max_grad_norm: 0.5
 SizeChangingSwimmerTrack-v1:
   n_envs: 64
@@ -128,7 +128,7 @@ SizeChangingSwimmerSprint-v0:
   max_grad_norm: 0.5
 SizeChangingSwimmerStation-v0:
   n_envs: 32
-  n_timesteps: 4000000.0
+  n_timesteps: 6000000.0
   policy: MlpPolicy
   normalize:
     norm_obs: true
@@ -145,7 +145,7 @@ SizeChangingSwimmerStation-v0:
   gamma: 0.99
   gae_lambda: 0.9
   clip_range: 0.3
-  ent_coef: 0.0
+  ent_coef: 0.01
   max_grad_norm: 0.5
 SizeChangingSwimmerTrack-v0:
   n_envs: 64
