@@ -283,3 +283,17 @@ def test_the_task_evaluation_names_no_task():
         text = path.read_text()
         for name in TASKS:
             assert f'"{name}"' not in text and f"'{name}'" not in text, f"{path.name} names the task {name!r}"
+
+
+def test_the_page_names_what_a_config_set_after_its_search():
+    from evaluation.tasks.page import changed_after_search
+
+    best = {"env": {"id": "SizeChangingSwimmer-v1"}, "n_timesteps": 4_000_000, "eval": {"freq": 20000},
+            "hyperparams": {"learning_rate": 0.0007689055, "ent_coef": 0.0}}  # fmt: skip
+    config = {"env": {"id": "SizeChangingSwimmer-v0"}, "n_timesteps": 6_000_000, "eval": {"freq": 10**7},
+              "hyperparams": {"learning_rate": 0.0007689, "ent_coef": 0.01}}  # fmt: skip
+    # the model, the evaluation's schedule and a float kept to 4 digits are not changes
+    assert changed_after_search(config, best) == [
+        "`hyperparams.ent_coef` 0.0 -> 0.01",
+        "`n_timesteps` 4000000 -> 6000000",
+    ]

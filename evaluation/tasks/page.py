@@ -207,12 +207,36 @@ def _applied(config: dict[str, Any], params: dict[str, Any]) -> bool:
         held: Any = config
         for part in key.split("."):
             held = held.get(part) if isinstance(held, dict) else None
-        same = held == value or (
-            isinstance(value, float) and isinstance(held, float) and f"{held:.4g}" == f"{value:.4g}"
-        )
-        if not same:
+        if not _same(held, value):
             return False
     return True
+
+
+def _same(held: Any, value: Any) -> bool:
+    """Equal, floats to the 4 digits the configs keep."""
+    return held == value or (isinstance(value, float) and isinstance(held, float) and f"{held:.4g}" == f"{value:.4g}")
+
+
+TRAINING_KEYS = ("n_timesteps", "n_envs", "hyperparams", "policy_kwargs", "env")  # what a search can set
+
+
+def _flat(config: dict[str, Any], prefix: str = "") -> dict[str, Any]:
+    flat = {}
+    for key, value in config.items():
+        name = f"{prefix}{key}"
+        flat.update(_flat(value, name + ".") if isinstance(value, dict) else {name: value})
+    return flat
+
+
+def changed_after_search(config: dict[str, Any], best: dict[str, Any]) -> list[str]:
+    """The training settings where a config differs from its study's best trial (docs/sweeps/*/best_config.yaml):
+    what was set after the search, each as "key: best -> now"."""
+    now = _flat({k: config[k] for k in TRAINING_KEYS if k in config})
+    then = _flat({k: best[k] for k in TRAINING_KEYS if k in best})
+    now.pop("env.id", None)  # the model: one search serves both
+    return [
+        f"`{key}` {then.get(key)} -> {value}" for key, value in sorted(now.items()) if not _same(value, then.get(key))
+    ]
 
 
 def _run_trials(summary: dict[str, Any]) -> str:
@@ -230,6 +254,7 @@ def config_search_lines(algos: tuple[str, ...] = ("ppo", "sac")) -> list[str]:
         "| task | algorithm | study | trials run | the config as given (trial 0) | best | best applied to |",
         "|---|---|---|---|---|---|---|",
     ]
+    after: list[str] = []
     for name, task in TASKS.items():
         for algo in algos if task.baselines else ():
             study = f"{SEARCH_MODEL}_{name}_{algo}-{algo}_task"
@@ -253,7 +278,12 @@ def config_search_lines(algos: tuple[str, ...] = ("ppo", "sac")) -> list[str]:
                 f"{cell(summary.get('first_trial_value', float('nan')))} | {cell(summary['best_value'])} "
                 f"(trial {summary['best_trial']}) | {applied} |"
             )
-    return lines
+            best = yaml.safe_load((SWEEPS / study / "best_config.yaml").read_text())
+            for model in holding if summary.get("best_trial") != 0 else sorted(configs):
+                if changed := changed_after_search(configs[model], best):
+                    after.append(f"- {task.label}, {algo.upper()}, {model}: {'; '.join(changed)}")
+    notes = ["", "Set after the search (the best trial's values -> the config's; its comments say why):", *after]
+    return lines + (notes if after else [])
 
 
 def _provenance(report: dict[str, Any]) -> str:
