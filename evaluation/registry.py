@@ -28,7 +28,7 @@ ANALYSES: tuple[Analysis, ...] = (
     Analysis("design", "docs/design.md: the design generalist and the co-design, from their records"),
     Analysis("robustness", "policies under sensor noise, actuator delay and a size sensor only"),
     Analysis("video", "runs and baselines swimming the same episode in stacked lanes (GIF or MP4)"),
-    Analysis("tasks", "track, sprint and stop: baselines, MPPI, the open-loop bound, learned runs"),
+    Analysis("tasks", "the feedback tasks (swimmer_env.tasks): baselines, tuned MPPI, hindsight bounds, learned runs"),
     Analysis("time_to_solve", "docs/time_to_solve.md from its committed records"),
     Analysis("performance", "docs/performance.md from what the benchmarks recorded"),
     Analysis("study", "report an Optuna study (train.py sweep / seeds)"),

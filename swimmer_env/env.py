@@ -88,8 +88,9 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
     With `task="track"`, `"sprint"` or `"station"` (`swimmer_env.tasks`) the task's term replaces the forward
     speed (track: -|u_step - u_cmd|; sprint: the speed over a 2-period horizon; station: 1 inside a band
     around the mark, decaying outside)
-    and the observation gains the task's components (u_cmd; time_left; position_error and ground_speed); sprint
-    and station truncate at their own horizon (32 and 512 steps).
+    and the observation gains the task's components (track: u_cmd; sprint: time_left;
+    station: position_error, error_rate, error_mean); sprint and station truncate at their own horizon (32
+    and 512 steps).
 
     Both terms are in `info` (`reward_forward`, `reward_energy`) whichever reward is used. `info` holds
     what `info_level` asks for and the kernel integrates only that: `"minimal"` (t, x, psi, the input,

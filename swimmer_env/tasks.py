@@ -86,6 +86,10 @@ class Task:
     targets: ClassVar[tuple[TaskTarget, ...]] = ()  # besides every task's: MPPI's score, 1/20 of its compute
     plot: ClassVar[TaskPlot | None] = None
     page_note: ClassVar[str] = ""  # what docs/tasks.md says of it below the tables
+    # the hindsight bound's search (MPPI with preview: samples, look-ahead in planning horizons) and the larger
+    # search it is checked against on the first episodes (evaluation/tasks)
+    bound_search: ClassVar[dict[str, int]] = {"samples": 256, "horizon_factor": 2}
+    bound_check: ClassVar[dict[str, int]] = {"samples": 512, "horizon_factor": 3}
 
     def __init__(self, num_swimmers: int, model: str, steps_per_period: int, dt: float) -> None:
         self.num_swimmers = num_swimmers
@@ -334,6 +338,10 @@ class StationTask(Task):
     RATE_BOUND = 1.0e3  # |error_rate| <= the model's max_speed (467 at the defaults) plus the current
     MEMORY_PERIODS = 4.0  # error_mean's time constant
     TERMINAL_PERIODS = 2.0  # the drift a planner's terminal cost looks ahead to
+    # at 256 samples and 64 steps the check (512, 96) improved the first 2 episodes by 36-37 % and learned
+    # policies beat the bound on 6 (v0) and 36 (v1) of their episodes
+    bound_search: ClassVar[dict[str, int]] = {"samples": 512, "horizon_factor": 3}
+    bound_check: ClassVar[dict[str, int]] = {"samples": 1024, "horizon_factor": 4}
     plot = TaskPlot("position_error", "position error (L)", "station keeping against a current", band=BAND,
                     ylim=(-4.0, 2.0))  # fmt: skip
     page_note = (

@@ -161,6 +161,15 @@ def test_a_planner_without_preview_holds_the_current_it_measured_over_the_last_s
     assert abs(measured - task.current()[1]) < 0.01 * task.current()[1]  # a step's mean: close to U_c(t)
 
 
+def test_the_env_docstring_names_every_task_observation_component():
+    """The env's docstring (Gymnasium's page) lists each task's observation components by name."""
+    from swimmer_env.env import SizeChangingSwimmerEnv
+
+    doc = " ".join(SizeChangingSwimmerEnv.__doc__.split())
+    missing = [n for task in TASKS.values() for n in task.observation_names if n not in doc]
+    assert not missing, f"the env docstring does not name {missing}"
+
+
 def test_every_task_has_an_env_id_of_its_own():
     """One id per (model, task) from the two registries: the task set, the model's keywords, the task's own
     episode; a script that takes only an id (CleanRL, rl_zoo3) runs every task."""

@@ -66,8 +66,9 @@ def _reused(report: dict[str, Any] | None, model: str, task: str, start: str) ->
 
 
 def measure_entry(
-    model: str, task: str, start: str, trained: Path, quick: bool, reuse: dict[str, Any] | None = None
-) -> dict[str, Any]:
+    model: str, task: str, start: str, trained: Path, quick: bool, reuse: dict[str, Any] | None = None,
+    remeasure: tuple[str, ...] = (), commit: str = "unknown",
+) -> dict[str, Any]:  # fmt: skip
     results = _reused(reuse, model, task, start)
     if results is None:
         results = measure_references(model, task, start, quick)
@@ -75,6 +76,10 @@ def measure_entry(
         for r in results:
             if r.kind == "planner":
                 r.details["seconds_per_step"] = mppi_seconds_per_step(model, task, start, r.details)
+        if "hindsight_bound" in remeasure and get_task(task).previews:  # the bound searched again, as it is now
+            results = [r for r in results if r.name != "hindsight_bound"]
+            results.append(hindsight_bound(model, task, start, quick))
+            results[-1].details["measured_at"] = commit  # not the reused references' commit
     for paths in _runs(trained, model, task).values():
         entry = learned(paths, model, task, start)
         if entry is not None:
@@ -140,6 +145,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         type=Path,
         help="a tasks.json whose baselines, MPPI and bounds to keep (only the learned runs are measured again)",
     )
+    parser.add_argument(
+        "--remeasure",
+        choices=("hindsight_bound",),
+        action="append",
+        default=[],
+        help="with --reuse: measure this reference again (e.g. after its search changed); repeatable",
+    )
 
 
 def run(args: argparse.Namespace) -> int:
@@ -147,7 +159,7 @@ def run(args: argparse.Namespace) -> int:
     commit = head_commit()  # the code that measures, read before anything runs
     reuse = json.loads(args.reuse.read_text()) if args.reuse else None
     entries = [
-        measure_entry(m, task, start, args.trained, args.quick, reuse)
+        measure_entry(m, task, start, args.trained, args.quick, reuse, tuple(args.remeasure), commit)
         for m in models
         for task, start in TASK_STARTS
         if args.task in (None, task)

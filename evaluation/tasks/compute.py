@@ -190,10 +190,8 @@ def mppi(model: str, task: str, start: str, tune: bool = True, **options: Any) -
     return PolicyScore("mppi", "planner", [value], details)
 
 
-# the bound's search: MPPI that knows everything to come, over twice the task's look-ahead; the check runs the
-# first BOUND_CHECK_EPISODES episodes again with twice the samples and three times the look-ahead
-BOUND_SEARCH = {"samples": 256, "horizon_factor": 2}
-BOUND_CHECK = {"samples": 512, "horizon_factor": 3}
+# the bound's search: MPPI that knows everything to come, sized by the task's bound_search; the check runs the
+# first BOUND_CHECK_EPISODES episodes again with the larger search of its bound_check
 BOUND_CHECK_EPISODES = 2
 
 
@@ -210,10 +208,10 @@ def hindsight_bound(model: str, task: str, start: str, quick: bool = False) -> P
     """An estimate of the best any controller can do on each evaluation episode: MPPI with the whole
     episode known in advance (the command profile, the current) and a long horizon; ``check`` records how
     much more search (twice the samples, a longer horizon, on the first episodes) changed it."""
-    found = _preview_mppi(model, task, start, EVAL_SEEDS, BOUND_SEARCH, quick)
+    found = _preview_mppi(model, task, start, EVAL_SEEDS, get_task(task).bound_search, quick)
     value, measured = _summary(task, model, found["records"])
     seeds = EVAL_SEEDS[:BOUND_CHECK_EPISODES]
-    more = _preview_mppi(model, task, start, seeds, BOUND_CHECK, quick)
+    more = _preview_mppi(model, task, start, seeds, get_task(task).bound_check, quick)
     check = {
         "episodes": len(seeds),
         "samples": more["samples"],

@@ -288,9 +288,16 @@ def config_search_lines(algos: tuple[str, ...] = ("ppo", "sac")) -> list[str]:
 
 def _provenance(report: dict[str, Any]) -> str:
     line = f"Measured at commit {report.get('commit', 'unknown')}"
-    if "references_commit" in report:
-        return line + f"; the baselines, MPPI and the bounds at {report['references_commit']} (reused with `--reuse`)."
-    return line + "."
+    if "references_commit" not in report:
+        return line + "."
+    again = sorted(
+        {(e["task"], r["details"]["measured_at"]) for e in report["entries"] for r in e["results"]
+         if "measured_at" in r.get("details", {})}
+    )  # fmt: skip
+    later = "".join(f"; the hindsight bound of {TASKS[t].label} searched again at {c}" for t, c in again)
+    return (
+        line + f"; the baselines, MPPI and the bounds at {report['references_commit']} (reused with `--reuse`){later}."
+    )
 
 
 def _intro_lines(report: dict[str, Any], command: str) -> list[str]:
