@@ -163,8 +163,10 @@ PLANNER_OPTIONS = ("horizon", "samples", "temperature", "noise")
 
 
 def mppi_seconds_per_step(model: str, task: str, start: str, options: dict[str, Any]) -> float:
-    """MPPI's compute per control step for one vehicle: one episode alone, 32 steps."""
+    """MPPI's compute per control step for one vehicle: one episode alone, 32 steps, after 2 steps of warm-up
+    (a kernel that compiles or loads from numba's cache on its first call is not a control step's cost)."""
     chosen = {k: v for k, v in options.items() if k in PLANNER_OPTIONS}
+    run_mppi(SwimmerParams(model=model), task, MPPI_SEEDS[:1], 2, start, **chosen)
     return run_mppi(SwimmerParams(model=model), task, MPPI_SEEDS[:1], 32, start, **chosen).seconds_per_step
 
 

@@ -4,7 +4,7 @@ env:
   kwargs:
     task: station
     reward: speed
-n_timesteps: 4000000
+n_timesteps: 6000000
 n_envs: 32
 seeds:
 - 4
@@ -31,7 +31,7 @@ hyperparams:
   gamma: 0.99
   gae_lambda: 0.9
   clip_range: 0.3
-  ent_coef: 0.0
+  ent_coef: 0.01
   max_grad_norm: 0.5
 eval:
   freq: 10000000

@@ -4,7 +4,7 @@ env:
   kwargs:
     task: station
     reward: speed
-n_timesteps: 60000
+n_timesteps: 200000
 n_envs: 4
 seeds:
 - 1
@@ -22,7 +22,7 @@ policy_kwargs:
   activation_fn: relu
 hyperparams:
   learning_rate: 0.001
-  buffer_size: 60000
+  buffer_size: 200000
   learning_starts: 2000
   batch_size: 256
   tau: 0.01
