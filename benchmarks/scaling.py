@@ -26,6 +26,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from measure import single_env
 
 import swimmer_env  # noqa: F401
+from evaluation.provenance import head_commit
 
 
 def memory_per_swimmer(n: int) -> float:
@@ -58,6 +59,7 @@ def main() -> int:
     parser.add_argument("--sizes", default="1,16,256,4096,65536")
     parser.add_argument("--json", type=Path)
     args = parser.parse_args()
+    commit = head_commit()  # the code measured, read before anything runs
     sizes = [int(s) for s in args.sizes.split(",")]
     pendulum = single_env("Pendulum-v1", args.seconds)
     rows = []
@@ -70,7 +72,8 @@ def main() -> int:
         rows.append({"n": n, "ns_per_swimmer_step": ns, "x_pendulum": 1e9 / ns / pendulum, "bytes_per_swimmer": memory})
         print(f"| {n} | {ns:,.0f} | {1e9 / ns:,.0f} | {1e9 / ns / pendulum:.2f} | {memory:,.0f} |")
     if args.json:
-        args.json.write_text(json.dumps({"pendulum_steps_per_s": pendulum, "rows": rows}, indent=2))
+        record = {"commit": commit, "pendulum_steps_per_s": pendulum, "rows": rows}
+        args.json.write_text(json.dumps(record, indent=2))
     return 0
 
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import subprocess
 from pathlib import Path
+from typing import Any
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -35,3 +36,67 @@ def changed_since(commit: str, paths: list[str], tree: Path = ROOT) -> list[str]
     except OSError:
         return None
     return log.stdout.split() if log.returncode == 0 else None
+
+
+# the step path a speed record measures: the kernel and what runs around it each step
+ENGINE = ["swimmer_env/dynamics.py", "swimmer_env/integrate.py", "swimmer_env/batch.py", "swimmer_env/core.py",
+          "swimmer_env/vector.py", "swimmer_env/env.py"]  # fmt: skip
+
+# The committed records that name the commit they measured: each with the code it measures (a test warns
+# where that code changed after the record's commit: regenerate it) and the command that regenerates it.
+MEASURED_RECORDS: dict[str, dict[str, Any]] = {
+    "docs/tasks.json": {
+        "command": "python evaluate.py tasks --out docs",
+        "code": ["swimmer_env/tasks.py", "swimmer_env/integrate.py", "agents/planning.py",
+                 "agents/task_policies.py", "evaluation/tasks/compute.py"],
+    },
+    "docs/time_to_solve/time_to_solve.json": {
+        "command": "python benchmarks/time_to_solve.py configs/ppo_speed_fast.yaml configs/sac_speed_fast.yaml",
+        "code": [*ENGINE, "agents/training.py", "agents/solve.py", "train.py", "configs/ppo_speed_fast.yaml",
+                 "configs/sac_speed_fast.yaml"],
+    },
+    "docs/regression.json": {
+        "command": "python benchmarks/regression.py --base 7c2847a --rounds 3 --json docs/regression.json",
+        "code": ENGINE,
+    },
+    "docs/scaling.json": {
+        "command": "python benchmarks/scaling.py --json docs/scaling.json",
+        "code": ENGINE,
+    },
+    "docs/cold_start.json": {
+        "command": "python benchmarks/cold_start.py --rounds 3 --json docs/cold_start.json",
+        "code": [*ENGINE, "swimmer_env/__init__.py", "swimmer_env/compile_notice.py"],
+    },
+    "docs/performance_log/render_speed.json": {
+        "command": "python benchmarks/render_speed.py --json docs/performance_log/render_speed.json",
+        "code": ["swimmer_env/render.py"],
+    },
+    "docs/performance_log/main_job.json": {
+        "command": "python benchmarks/main_job.py --json docs/performance_log/main_job.json",
+        "code": [*ENGINE, "agents/training.py", "agents/solve.py", "train.py", "evaluate.py", "evaluation/compare",
+                 "configs/ppo_speed_fast.yaml", "configs/consistent_ppo_speed_fast.yaml"],
+    },
+    "docs/performance_log/suite_duration.json": {
+        "command": "python benchmarks/suite_duration.py --json docs/performance_log/suite_duration.json",
+        "code": ["tests", "pyproject.toml"],
+    },
+}  # fmt: skip
+
+
+def record_commit(record: dict[str, Any]) -> str:
+    """The commit a record measured: its ``commit``, or for the benchmarks that compare two trees the current
+    one (``current``, or ``trees["current"]``); "" where it names none."""
+    trees = record.get("trees", {})
+    return str(record.get("commit") or record.get("current") or (trees.get("current") if trees else "") or "")
+
+
+def stale_records(root: Path = ROOT) -> dict[str, list[str]]:
+    """Each record of MEASURED_RECORDS whose code changed after the commit it names: the commits since."""
+    import json
+
+    stale = {}
+    for record, entry in MEASURED_RECORDS.items():
+        moved = changed_since(record_commit(json.loads((root / record).read_text())), entry["code"], root)
+        if moved:
+            stale[record] = moved
+    return stale

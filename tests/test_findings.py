@@ -102,13 +102,6 @@ def test_no_two_pages_give_one_claim_different_verdicts():
     assert not differing, f"claims with two verdicts: {differing}"
 
 
-# the committed records that name the commit they measured, and the code each measures
-MEASURED_CODE = {
-    "docs/tasks.json": ["swimmer_env/tasks.py", "swimmer_env/integrate.py", "agents/planning.py",
-                        "agents/task_policies.py", "evaluation/tasks/compute.py"],
-}  # fmt: skip
-
-
 def test_a_record_older_than_the_code_it_measures_is_flagged():
     """A warning names each committed record whose commit is older than the last change to the code it
     measures (regenerate it); the check itself is tested on a commit that is certainly older."""
@@ -116,14 +109,15 @@ def test_a_record_older_than_the_code_it_measures_is_flagged():
     import warnings
     from pathlib import Path
 
-    from evaluation.provenance import changed_since
+    from evaluation.provenance import MEASURED_RECORDS, changed_since, record_commit, stale_records
 
     root = Path(__file__).resolve().parents[1]
-    for record, code in MEASURED_CODE.items():
-        commit = json.loads((root / record).read_text()).get("commit", "")
-        moved = changed_since(commit, code)
-        if moved:
-            warnings.warn(f"{record} measured {commit}; its code changed since in {moved}", stacklevel=1)
+    for record, entry in MEASURED_RECORDS.items():
+        assert record_commit(json.loads((root / record).read_text())), f"{record} names no commit"
+        assert all((root / path).exists() for path in entry["code"]), f"{record} names code that is not there"
+    for record, moved in stale_records(root).items():
+        warnings.warn(f"{record}: its code changed since its commit in {moved}: {MEASURED_RECORDS[record]['command']}",
+                      stacklevel=1)  # fmt: skip
     first = subprocess.run(["git", "rev-list", "--max-parents=0", "HEAD"], cwd=root, capture_output=True, text=True)
     if first.returncode == 0 and first.stdout.strip():
         assert changed_since(first.stdout.split()[0][:9], ["swimmer_env/tasks.py"])  # the code moved since the root

@@ -224,7 +224,7 @@ def performance_claims(regression: dict[str, Any], scaling: dict[str, Any]) -> l
 COLD_STARTS = {"printed": "SizeChangingSwimmer-v0", "consistent": "SizeChangingSwimmer-v1"}
 
 
-def _first_step(cold: dict[str, Any], key: str, cache: str, tree: str = "current") -> float:
+def first_step_seconds(cold: dict[str, Any], key: str, cache: str, tree: str = "current") -> float:
     entry = cold["results"].get(tree, {}).get(key)
     return float("nan") if entry is None else float(entry[cache]["first_step_s"])
 
@@ -233,7 +233,7 @@ def cold_start_claims(cold: dict[str, Any]) -> list[Claim]:
     """The first-step targets of each model, from benchmarks/cold_start.py's record (docs/cold_start.json)."""
     claims = []
     for model, env_id in COLD_STARTS.items():
-        single = _first_step(cold, f"{model}/single", "cold")
+        single = first_step_seconds(cold, f"{model}/single", "cold")
         claims += [
             below(
                 f"cold_single_{model}",
@@ -242,7 +242,7 @@ def cold_start_claims(cold: dict[str, Any]) -> list[Claim]:
                 single,
                 10 + 1e-12,
                 "s",
-                note=f"{_first_step(cold, f'{model}/single', 'cold', 'base'):.1f} s at {cold['trees'].get('base')}"
+                note=f"{first_step_seconds(cold, f'{model}/single', 'cold', 'base'):.1f} s at {cold['trees'].get('base')}"
                 if "base" in cold["results"]
                 else "",
             ),
@@ -258,7 +258,7 @@ def cold_start_claims(cold: dict[str, Any]) -> list[Claim]:
                 f"cold_vector_{model}",
                 f"{env_id}: make_vec (512 swimmers, the parallel kernel), first step beyond the single env's, empty cache",
                 "<= 10 s more",
-                _first_step(cold, f"{model}/make_vec", "cold") - single,
+                first_step_seconds(cold, f"{model}/make_vec", "cold") - single,
                 10 + 1e-12,
                 "s",
             ),
@@ -266,7 +266,7 @@ def cold_start_claims(cold: dict[str, Any]) -> list[Claim]:
                 f"warm_single_{model}",
                 f"{env_id}: import, make, reset and first step, warm compile cache",
                 "<= 0.5 s",
-                _first_step(cold, f"{model}/single", "warm"),
+                first_step_seconds(cold, f"{model}/single", "warm"),
                 0.5 + 1e-12,
                 "s",
             ),

@@ -15,7 +15,8 @@ from agents.gaits import GAITS
 from evaluation.claims import TARGET_WORDS
 from evaluation.findings.page import summary_lines
 from evaluation.findings.records import Finding
-from evaluation.performance.records import cold_start_claims, performance_claims
+from evaluation.performance.records import cold_start_claims, first_step_seconds, performance_claims
+from evaluation.provenance import record_commit
 from swimmer_env import env_ids, env_reference
 from swimmer_env.env import SizeChangingSwimmerEnv
 from swimmer_env.models import models
@@ -77,7 +78,11 @@ def performance_summary() -> str:
         rows.append(
             f"| {c.statement}: {c.reference} | {c.comparison} | {c.value} | {TARGET_WORDS.get(c.verdict, c.verdict)} |"
         )
-    return "\n".join(rows)
+    sources = ", ".join(
+        f"`docs/{name}.json` at {record_commit(record) or 'an unrecorded commit'}"
+        for name, record in (("regression", regression), ("scaling", scaling), ("cold_start", cold))
+    )
+    return "\n".join([*rows, "", f"Measured by the benchmarks above; the records: {sources}."])
 
 
 def time_to_solve_section() -> str:
@@ -99,13 +104,51 @@ def time_to_solve_section() -> str:
     )
 
 
+def _record(name: str) -> dict:
+    return json.loads((README.parent / "docs" / "performance_log" / name).read_text())
+
+
 def render_speed_section() -> str:
     """The renderer's speed-up from its record (docs/performance_log/render_speed.json) with its commit."""
-    record = json.loads((README.parent / "docs" / "performance_log" / "render_speed.json").read_text())
+    record = _record("render_speed.json")
     return (
         f"`{record['command']}` times the Pillow renderer against the matplotlib renderer it replaced on the same "
         f"{record['frames']} states: {record['pillow_fps']:.0f} against {record['matplotlib_fps']:.0f} frames per "
         f"second, {record['ratio']:.1f} x. Measured at {record['commit']}."
+    )
+
+
+def first_step_section() -> str:
+    """The quickstart's first step, cold and warm, from docs/cold_start.json with its commit."""
+    cold = json.loads((README.parent / "docs" / "cold_start.json").read_text())
+    first = {cache: first_step_seconds(cold, "printed/single", cache) for cache in ("cold", "warm")}
+    return (
+        f"The first `step` of a fresh install compiles the physics kernel, announced on stderr: {first['cold']:.1f} s "
+        f"from the import to the first step with an empty compile cache, {first['warm']:.2f} s once numba's cache "
+        f"holds it (`SizeChangingSwimmer-v0`, `docs/cold_start.json` at {record_commit(cold)}; "
+        "[docs/performance.md](docs/performance.md#the-first-step-cold-and-warm-compile-cache))."
+    )
+
+
+def timings_section() -> str:
+    """The main job's and the suites' durations from their records (docs/performance_log/main_job.json,
+    suite_duration.json), each with its commit and the machine's core count."""
+    job, suite = _record("main_job.json"), _record("suite_duration.json")
+    full = suite.get("full_cold")
+    counts = {k: re.sub(r"(, \d+ warnings?)? in [\d.]+s$", "", v["summary"]) for k, v in suite.items()
+              if isinstance(v, dict)}  # fmt: skip
+    full_words = (
+        f"The test suite (the README's command) takes {full['seconds']:.0f} s with an empty compile cache, as CI "
+        f"meets it ({counts['full_cold']}); "
+        if full
+        else "The full suite was not timed in the record; "
+    )
+    return (
+        f"On the project's {job['cpus']}-core machine the main job takes {job['warm_median_s']:.0f} s after the "
+        f"set-up with numba's compile cache warm, and {job['cold_median_s']:.0f} s on its first run, which "
+        f"compiles the kernels (`python benchmarks/main_job.py`, at {job['commit']}). {full_words}the edit-test "
+        f"loop {suite['fast_warm']['seconds']:.0f} s warm and {suite['fast_cold']['seconds']:.0f} s when it "
+        f"compiles ({counts['fast_warm']}; `python benchmarks/suite_duration.py`, at {suite['commit']})."
     )
 
 
@@ -147,6 +190,8 @@ SECTIONS: dict[str, Callable[[], str]] = {
     "findings": findings_section,
     "time-to-solve": time_to_solve_section,
     "render-speed": render_speed_section,
+    "timings": timings_section,
+    "first-step": first_step_section,
     "clients": clients_table,
     "arguments": lambda: env_reference.arguments_markdown(SizeChangingSwimmerEnv),
     "attributes": env_reference.attributes_markdown,
