@@ -135,11 +135,11 @@ def timings_section() -> str:
     suite_duration.json), each with its commit and the machine's core count."""
     job, suite = _record("main_job.json"), _record("suite_duration.json")
     full = suite.get("full_cold")
-    counts = {k: re.sub(r"(, \d+ warnings?)? in [\d.]+s$", "", v["summary"]) for k, v in suite.items()
+    counts = {k: re.sub(r"(, \d+ warnings?)? in [\d.]+s( \(\d+:\d+:\d+\))?$", "", v["summary"]) for k, v in suite.items()
               if isinstance(v, dict)}  # fmt: skip
     full_words = (
-        f"The test suite (the README's command) takes {full['seconds']:.0f} s with an empty compile cache, as CI "
-        f"meets it ({counts['full_cold']}); "
+        f"The test suite (the README's command) takes {full['seconds']:.0f} s with an empty compile cache, as on a "
+        f"fresh clone ({counts['full_cold']}); "
         if full
         else "The full suite was not timed in the record; "
     )
