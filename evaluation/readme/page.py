@@ -63,12 +63,14 @@ def tasks_table() -> str:
     return "\n".join(rows)
 
 
+def _record(path: str) -> dict:
+    """A committed record, by its path under docs/."""
+    return json.loads((README.parent / "docs" / path).read_text())
+
+
 def performance_summary() -> str:
     """The performance targets' verdicts from docs/regression.json, docs/scaling.json and docs/cold_start.json."""
-    docs = README.parent / "docs"
-    regression = json.loads((docs / "regression.json").read_text())
-    scaling = json.loads((docs / "scaling.json").read_text())
-    cold = json.loads((docs / "cold_start.json").read_text())
+    regression, scaling, cold = _record("regression.json"), _record("scaling.json"), _record("cold_start.json")
     rows = [
         "| target (each ratio measured in one process, against what the target names) | judged by | measured | verdict |",
         "|---|---|---|---|",
@@ -87,7 +89,7 @@ def performance_summary() -> str:
 
 def time_to_solve_section() -> str:
     """The time-to-solve figures from their record (docs/time_to_solve/time_to_solve.json) with its commit."""
-    record = json.loads((README.parent / "docs" / "time_to_solve" / "time_to_solve.json").read_text())
+    record = _record("time_to_solve/time_to_solve.json")
     medians = {c["config"]: c["median_s"] for c in record["configs"]}
     reference = next(iter(medians))
     others = "; ".join(
@@ -100,27 +102,23 @@ def time_to_solve_section() -> str:
         f"whole-process time of `train.py --stop-at {record['stop_at']:g}`, median of seeds "
         f"{', '.join(str(s) for s in record['configs'][0]['seeds'])}, against `{reference}` "
         f"({medians[reference]:.1f} s) in the same run: {others}. A process that only imports torch takes "
-        f"{record['torch_import_s']:.2f} s. Measured at {record.get('commit', 'an unrecorded commit')}."
+        f"{record['torch_import_s']:.2f} s. Measured at {record_commit(record) or 'an unrecorded commit'}."
     )
-
-
-def _record(name: str) -> dict:
-    return json.loads((README.parent / "docs" / "performance_log" / name).read_text())
 
 
 def render_speed_section() -> str:
     """The renderer's speed-up from its record (docs/performance_log/render_speed.json) with its commit."""
-    record = _record("render_speed.json")
+    record = _record("performance_log/render_speed.json")
     return (
         f"`{record['command']}` times the Pillow renderer against the matplotlib renderer it replaced on the same "
         f"{record['frames']} states: {record['pillow_fps']:.0f} against {record['matplotlib_fps']:.0f} frames per "
-        f"second, {record['ratio']:.1f} x. Measured at {record['commit']}."
+        f"second, {record['ratio']:.1f} x. Measured at {record_commit(record)}."
     )
 
 
 def first_step_section() -> str:
     """The quickstart's first step, cold and warm, from docs/cold_start.json with its commit."""
-    cold = json.loads((README.parent / "docs" / "cold_start.json").read_text())
+    cold = _record("cold_start.json")
     first = {cache: first_step_seconds(cold, "printed/single", cache) for cache in ("cold", "warm")}
     return (
         f"The first `step` of a fresh install compiles the physics kernel, announced on stderr: {first['cold']:.1f} s "
@@ -133,7 +131,7 @@ def first_step_section() -> str:
 def timings_section() -> str:
     """The main job's and the suites' durations from their records (docs/performance_log/main_job.json,
     suite_duration.json), each with its commit and the machine's core count."""
-    job, suite = _record("main_job.json"), _record("suite_duration.json")
+    job, suite = _record("performance_log/main_job.json"), _record("performance_log/suite_duration.json")
     full = suite.get("full_cold")
     counts = {k: re.sub(r"(, \d+ warnings?)? in [\d.]+s( \(\d+:\d+:\d+\))?$", "", v["summary"]) for k, v in suite.items()
               if isinstance(v, dict)}  # fmt: skip
@@ -154,7 +152,7 @@ def timings_section() -> str:
 
 def findings_section() -> str:
     """The README's answer in words, from docs/findings.json (the committed records)."""
-    records = [Finding(**r) for r in json.loads((README.parent / "docs" / "findings.json").read_text())]
+    records = [Finding(**r) for r in _record("findings.json")]
     return "\n".join(
         [
             *summary_lines(records),
