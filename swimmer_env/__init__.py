@@ -19,7 +19,7 @@ from gymnasium.envs.registration import register, registry
 from .env import DEFAULT_ENERGY_COST_WEIGHT, DEFAULT_MAX_EPISODE_STEPS, SizeChangingSwimmerEnv
 from .models import PhysicsModel, get_model, models
 from .params import SwimmerParams
-from .tasks import DEFAULT_TASK, task_env_id, task_names, task_steps
+from .tasks import DEFAULT_TASK, get_task, task_env_id, task_names, task_steps
 
 __all__ = [
     "DEFAULT_ENERGY_COST_WEIGHT",
@@ -57,6 +57,8 @@ def register_envs() -> None:
         if env_id in registry:
             continue
         kwargs = env_spec_kwargs(model) | ({} if task == DEFAULT_TASK else {"task": task})
+        if get_task(task).starts[0] != "rest":  # the sprint's ids start mid-stroke
+            kwargs["start"] = get_task(task).starts[0]
         register(
             id=env_id,
             entry_point="swimmer_env.env:SizeChangingSwimmerEnv",

@@ -17,7 +17,9 @@ from .params import SwimmerParams
 from .quantities import MEAN_COLUMN
 
 START_STATES = ("rest", "inflated")
-START_CHOICES = (*START_STATES, "either")  # "either": rest or inflated, drawn at each reset with equal odds
+# "either": rest or inflated, drawn at each reset with equal odds; "stroke": mid-stroke, the state a cosine of
+# random amplitude reaches from rest after a random time (``swimmer_env.core.STROKE_START``)
+START_CHOICES = (*START_STATES, "either", "stroke")
 DEFAULT_RESET_NOISE = 1e-3
 STATE_FIELDS = ("x", "u", "b", "bdot")  # a swimmer's state, in this order wherever it is one array
 _STATE_COLUMN = {"x": kernel.X, "u": kernel.U, "b": kernel.B, "bdot": kernel.BDOT}

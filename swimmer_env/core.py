@@ -52,6 +52,10 @@ def default_energy_cost_weight(params: SwimmerParams) -> float:
 
 
 RESET_OPTIONS = ("start", "noise", "params")
+# the "stroke" start: from rest (with its noise), the paper's cosine at omega_n, psi = A psi_max cos(omega_n t)
+# with A uniform in AMPLITUDE, for a time uniform in PERIODS natural periods (whole control steps), then x and t
+# set to 0: a state some gait reaches, different at every reset (the sprint's, so that no one pulse is its answer)
+STROKE_START = {"amplitude": (0.0, 1.0), "periods": (1.0, 3.0)}
 
 
 # --- checks -------------------------------------------------------------------------------------
@@ -413,9 +417,29 @@ class SwimmerCore:
             inflated = uniform_draws(rng, idx, 1)[:, 0] < 0.5
             self.batch.reset(idx[~inflated], rng, start="rest", noise=noise)
             self.batch.reset(idx[inflated], rng, start="inflated", noise=noise)
+        elif start == "stroke":
+            self._stroke_start(idx, rng, noise)
         else:
             self.batch.reset(indices, rng, start=start, noise=noise)
         self.task.reset(np.arange(self.num_swimmers)[indices], rng)  # after the start: its draws come next
+
+    def _stroke_start(self, idx: np.ndarray, rng, noise: float) -> None:
+        """The "stroke" start (STROKE_START): two draws (amplitude, duration) first, then the rest start's; the
+        other swimmers of the batch are left as they are."""
+        draws = uniform_draws(rng, idx, 2)
+        (a_low, a_high), (p_low, p_high) = STROKE_START["amplitude"], STROKE_START["periods"]
+        amplitude = a_low + (a_high - a_low) * draws[:, 0]
+        steps = np.floor((p_low + (p_high - p_low) * draws[:, 1]) * self.steps_per_period).astype(np.int64)
+        self.batch.reset(idx, rng, start="rest", noise=noise)
+        omega = np.array([self.params[i].natural_frequency for i in idx])
+        excitation = np.zeros((self.num_swimmers, 4))
+        excitation[idx, 1], excitation[idx, 2] = amplitude * self.batch.psi_max[idx], omega
+        for k in range(int(steps.max(initial=0))):
+            skip = np.ones(self.num_swimmers, dtype=bool)
+            skip[idx[steps > k]] = False
+            self.batch.step_excitation(excitation, skip)
+        self.batch.x[idx] = 0.0  # the sprint's distance counts from here
+        self.batch.time[idx] = 0.0
 
     def _draw_designs(self, idx: np.ndarray, rng, exact: Any) -> None:
         """Each swimmer's vehicle: ``exact`` fields as given, the other randomised ones drawn from its

@@ -101,9 +101,11 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
     ## Starting State
 
     `options={"start": "rest"}` (default): b = b0, u = bdot = 0; `"inflated"`: b = b0 sqrt(3.5), the
-    paper's 3.5 times the resting internal mass; `"either"`: one of the two, drawn at the reset with equal
+    paper's 3.5 times the resting internal mass; `"stroke"`: mid-stroke, from rest the cosine psi = A psi_max
+    cos(omega_n t) with A ~ U(0, 1) for U(1, 3) natural periods (whole steps), then x = t = 0 (the sprint
+    ids' default); `"either"`: rest or inflated, drawn at the reset with equal
     odds (one uniform draw before the noise). The `start` argument sets the start where the options name
-    none (default `"rest"`), so that a vector env trains from both (the sprint's agents do). Seeded noise is added: b += noise U(0, 1),
+    none (default `"rest"`; the sprint ids `"stroke"`). Seeded noise is added: b += noise U(0, 1),
     u and bdot += noise U(-1, 1), with `options={"noise": ...}` (default 1e-3, at most 0.01). With
     `design_ranges` the vehicle is drawn first (or set by `options={"params": {...}}`); `info["design"]`
     holds it.
@@ -143,7 +145,7 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
     | `design_ranges`      | `None`           | randomise these fields at every reset (`swimmer_env.design`)   |
     | `observe_design`     | `False`          | append the randomised fields, scaled to [-1, 1], to the obs    |
     | `task`               | `"cruise"`       | a task of `swimmer_env.tasks`: `"cruise"`, `"track"`, `"sprint"`, `"station"` |
-    | `start`              | `"rest"`         | the start state where reset options name none: `"rest"`, `"inflated"`, `"either"` |
+    | `start`              | `"rest"`         | the start state where reset options name none: `"rest"`, `"inflated"`, `"either"`, `"stroke"` |
     | `info_level`         | `"forces"`       | what the kernel integrates and `info` holds: `"minimal"` (rewards, powers), `"forces"` (+ forces), `"audit"` (+ the energy audit) |
     | `render_mode`        | `None`           | `"rgb_array"`                                                  |
 
@@ -174,6 +176,13 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
       nothing); its scores (position error, success, arrival) are unchanged.
     * Both: an unknown constructor keyword raises ``TypeError`` in Python's own words ("got an unexpected
       keyword argument"), which TorchRL's ``GymEnv`` relies on to drop ``frameskip``.
+    * Task revisions (``Task.revision``; ``swimmer_env.benchmark`` refuses references of another revision).
+      Sprint revision 2: the ``"stroke"`` start added (a cosine of random amplitude run from rest for 1 to 3
+      periods, then x and t set to 0) and made the sprint ids' default, so that each episode starts from its
+      own state (from rest all evaluation episodes had one answer); ``options={"start": "rest"}`` reproduces
+      revision 1's episodes. Station revision 2: its score, the mean position error, counts every step of the
+      episode (revision 1 counted from the first step inside the band, which hid a slow arrival); its reward
+      is unchanged.
     """
 
     metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array"], "render_fps": DEFAULT_STEPS_PER_PERIOD}

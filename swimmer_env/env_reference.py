@@ -27,7 +27,7 @@ ARGUMENTS = {
     "observe_design": "append the randomised fields, scaled to [-1, 1] over their ranges, to the observation",
     "info_level": 'what the kernel integrates and `info` holds: `"minimal"`, `"forces"` or `"audit"` (Rewards, above)',
     "task": "a task of `swimmer_env.tasks`: " + ", ".join(f'`"{name}"`' for name in TASKS) + " (Tasks, above)",
-    "start": 'the start state where reset options name none: `"rest"`, `"inflated"` or `"either"` (Starting State)',
+    "start": 'the start state where reset options name none: `"rest"`, `"inflated"`, `"either"` or `"stroke"` (Starting State)',
 }
 
 ATTRIBUTES = {
@@ -51,7 +51,7 @@ ATTRIBUTES = {
 }
 
 RESET_OPTION_DOCS = {
-    "start": '`"rest"`, `"inflated"` or `"either"` (default: the `start` argument)',
+    "start": '`"rest"`, `"inflated"`, `"either"` or `"stroke"` (default: the `start` argument)',
     "noise": "the start state's noise, in [0, 0.01] (default 1e-3)",
     "params": "exact values for fields of `design_ranges` this episode, inside their ranges",
 }

@@ -36,8 +36,8 @@ DEFAULT_TASK = "cruise"
 @dataclass(frozen=True)
 class TaskTarget:
     """A target ``evaluate.py tasks`` judges a learned policy by (on its worst seed): its score over the score
-    of the policy named ``reference`` (``kind="ratio"``), or its score detail named ``reference``
-    (``kind="detail"``), at least (``above``) or at most ``threshold``."""
+    of the policy named ``reference`` (``kind="ratio"``; ``"best_known"``: the references' best known), or its
+    score detail named ``reference`` (``kind="detail"``), at least (``above``) or at most ``threshold``."""
 
     key: str  # the claim id's suffix
     statement: str
@@ -82,7 +82,11 @@ class Task:
     baselines: ClassVar[tuple[str, ...]] = ()
     score_detail_names: ClassVar[tuple[str, ...]] = ()  # the keys of score_details
     previews: ClassVar[bool] = False  # an episode holds something to know in advance (the hindsight bound's)
-    starts: ClassVar[tuple[str, ...]] = ("rest",)  # the starts it is measured from
+    starts: ClassVar[tuple[str, ...]] = ("rest",)  # the starts it is measured from, the first its ids' default
+    # the task's revision: raised with every change to its dynamics, reward or score, so that a benchmark
+    # reference measured under another revision is refused (swimmer_env.benchmark); its env ids' Version History
+    # says what each revision changed
+    revision: ClassVar[int] = 1
     targets: ClassVar[tuple[TaskTarget, ...]] = ()  # besides every task's: MPPI's score, 1/20 of its compute
     plot: ClassVar[TaskPlot | None] = None
     page_note: ClassVar[str] = ""  # what docs/tasks.md says of it below the tables
@@ -251,7 +255,7 @@ class TrackTask(Task):
 class SprintTask(Task):
     name = "sprint"
     label = "sprint"
-    description = "the largest distance in 2 natural periods, from rest or from the inflated start"
+    description = "the largest distance in 2 natural periods from a mid-stroke state drawn at reset"
     observation_names = ("time_left",)
     observation_doc = "time_left, the fraction of the horizon still to go (1 at the reset, 0 at its end)"
     reward_doc = "the mean forward speed over the step (the return is the distance over dt)"
@@ -259,19 +263,12 @@ class SprintTask(Task):
     horizon_periods = 2.0
     planning_horizon = 32  # the whole sprint
     baselines = ("fixed_cosine", "escape", "cosine", "open_loop_bound")
-    starts = ("rest", "inflated")
-    targets = (
-        TaskTarget(
-            "vs_bound",
-            "learned distance / the best open-loop pulse",
-            "open_loop_bound",
-            0.98,
-            above=True,
-            note_above_one="the learned policy beats the best sequence the optimizer found, so that sequence is "
-            "a lower bound on the open-loop optimum, not the optimum",
-        ),
-    )
-    plot = TaskPlot("x", "distance x (L)", "a sprint from rest")
+    # revision 2: its ids start mid-stroke ("stroke", drawn at reset; swimmer_env.core.STROKE_START), so that
+    # each episode is its own problem; from rest (revision 1's only start) all 16 evaluation episodes had one answer
+    starts = ("stroke", "rest")
+    revision = 2
+    targets = (TaskTarget("vs_best", "learned distance / the best known", "best_known", 0.98, above=True),)
+    plot = TaskPlot("x", "distance x (L)", "a sprint from a mid-stroke start")
 
     def observe(self, x: np.ndarray) -> np.ndarray:
         return (1.0 - self.steps / self.horizon)[:, None].astype(np.float32)
@@ -307,8 +304,11 @@ class StationTask(Task):
     )
     episode_end_doc = "truncated after 32 natural periods (512 steps at 16 per period)"
     horizon_periods = 32.0
-    score_name = "position error after arrival (L)"
+    score_name = "mean position error (L)"
     higher_is_better = False
+    # revision 2: the score counts every step (revision 1 counted from the first step inside the band, so a
+    # policy that arrived late was scored on what was left)
+    revision = 2
     planning_horizon = 32  # two periods: enough to see the coast to the mark
     baselines = ("fixed_cosine", "station_pi")
     previews = True  # the current
@@ -433,13 +433,8 @@ class StationTask(Task):
 
     @classmethod
     def score(cls, records: dict[str, np.ndarray]) -> np.ndarray:
-        """The mean |position_error| from the arrival (the first step inside the band) to the end; with no
-        arrival, over the whole episode."""
-        error = np.abs(records["position_error"])
-        arrival = cls._arrival(records["position_error"])
-        rows = np.arange(len(error))[:, None]
-        after = (rows >= np.where(arrival < len(error), arrival, 0)[None, :]).astype(float)
-        return (error * after).sum(axis=0) / after.sum(axis=0)
+        """The mean |position_error| over every step of the episode: a slow arrival costs what it costs."""
+        return np.abs(records["position_error"]).mean(axis=0)
 
     @classmethod
     def score_details(cls, records: dict[str, np.ndarray]) -> dict[str, float]:

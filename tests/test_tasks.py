@@ -137,7 +137,8 @@ def test_station_reward_is_one_in_the_band_and_decays_outside():
     # 1 inside the band, 0.1 a margin beyond it, then as 1 / distance: 1 / (3 x 9 + 1) three margins out
     assert reward[0] == 1.0 and reward[1] == pytest.approx(0.1) and reward[2] == pytest.approx(1 / 28)
     records = {"position_error": np.array([[-2.0, 1.0], [-1.0, 0.1], *([[0.1, 2.0]] * 200)])}
-    np.testing.assert_allclose(StationTask.score(records), [0.1, (0.1 + 2.0 * 200) / 201])  # from arrival
+    # revision 2: every step counts (revision 1 counted from the arrival, the first step inside the band)
+    np.testing.assert_allclose(StationTask.score(records), [(2.0 + 1.0 + 0.1 * 200) / 202, (1.0 + 0.1 + 2.0 * 200) / 202])
     assert StationTask.score_details(records)["success_rate"] == 0.5
 
 
@@ -221,65 +222,43 @@ def test_cosine_speed_is_the_resonant_cosines_steady_speed(model):
     assert float(metrics.mean_speed[0]) == pytest.approx(model.cosine_speed, rel=0.01)
 
 
-def test_the_committed_task_verdicts_are_computed_from_the_committed_scores():
+def test_the_committed_task_verdicts_are_computed_from_the_committed_reports():
     import json
     from pathlib import Path
 
-    from evaluation.tasks.compute import PolicyScore
+    from evaluation.leaderboard.compute import read_entries
     from evaluation.tasks.page import claims, target_record
 
-    report = json.loads((Path(__file__).resolve().parents[1] / "docs" / "tasks.json").read_text())
+    root = Path(__file__).resolve().parents[1]
+    reports = read_entries(root / "docs" / "leaderboard")
+    record = json.loads((root / "docs" / "tasks.json").read_text())
     recomputed = []
-    for entry in report["entries"]:
-        results = [PolicyScore(**r) for r in entry["results"]]
-        found = claims(entry["model"], entry["task"], entry["start"], results)
-        recomputed += [target_record(entry["model"], c, v) for c, v in found]
-    assert recomputed == report["targets"] and recomputed
+    for env_id, start in sorted({(r.env_id, r.start) for r in reports}):
+        found = claims(env_id, start, [r for r in reports if (r.env_id, r.start) == (env_id, start)])
+        recomputed += [target_record(env_id, c, v) for c, v in found]
+    key = lambda t: t["id"]  # noqa: E731
+    assert sorted(recomputed, key=key) == sorted(record["targets"], key=key) and recomputed
 
 
-def test_the_bound_claim_counts_the_episodes_a_policy_wins():
-    """The bound claim's count is the number of (policy, seed, episode) scores that beat the best bound
-    estimate on that episode: 0 for a true bound, each one counted otherwise."""
-    from evaluation.tasks.compute import EVAL_SEEDS, MPPI_SEEDS, PolicyScore, bound_violations
+def test_the_best_known_claim_counts_the_episodes_a_policy_wins():
+    """The claim's count is the number of (run, episode) scores better than the episode's best known: 0 when
+    the best known is the best of them all, each one counted otherwise."""
+    from swimmer_env.benchmark.references import Reference
 
-    episodes = len(EVAL_SEEDS)
-    bound = PolicyScore("b", "bound", [1.0], {"task": "track", "episode_scores": [1.0] * episodes})
-    planner = PolicyScore("m", "planner", [2.0], {"task": "track", "episode_scores": [2.0] * len(MPPI_SEEDS)})
-    every = [[2.0] * episodes, [0.5] + [2.0] * (episodes - 1)]  # tracking error: lower is better
-    learned = PolicyScore(
-        "l", "learned", [2.0, 1.9], {"task": "track", "episode_scores": every[0], "seed_episode_scores": every}
-    )
-    assert bound_violations("track", [bound, planner]) == 0
-    assert bound_violations("track", [bound, planner, learned]) == 1
+    ends = Reference("id", "rest", "track", 1, False, np.full(4, 2.0), np.full(4, 1.0), {})
+    raw = np.array([[1.0, 1.5, 0.5, 1.0], [1.0 + 1e-12, 1.2, 1.0, 0.9]])  # tracking error: lower is better
+    assert ends.beats_best_known(raw).sum() == 2
+    np.testing.assert_allclose(ends.normalize(raw)[0], [1.0, 0.5, 1.5, 1.0])
 
 
 @pytest.mark.slow
-def test_evaluate_tasks_writes_its_page(tmp_path):
+def test_evaluate_tasks_writes_its_page_from_the_reports_and_only_where_asked(tmp_path):
     import evaluate
 
-    assert evaluate.main(["tasks", "--model", "printed", "--quick", "--no-plots", "--trained", str(tmp_path),
-                          "--out", str(tmp_path)]) == 0  # fmt: skip
+    assert evaluate.main(["tasks", "--no-plots", "--out", str(tmp_path)]) == 0
     page = (tmp_path / "tasks.md").read_text()
-    assert (
-        "beats the bound estimate" in page
-        and "pi_cosine" in page
-        and "hindsight_bound" in page
-        and "station_pi" in page
-    )
-    import json
-
-    first = json.loads((tmp_path / "tasks.json").read_text())
-    again = tmp_path / "again"
-    assert evaluate.main(["tasks", "--model", "printed", "--no-plots", "--trained", str(tmp_path), "--out", str(again),
-                          "--reuse", str(tmp_path / "tasks.json")]) == 0  # fmt: skip
-    second = json.loads((again / "tasks.json").read_text())
-
-    def kept(report):  # all but MPPI's compute per step, which --reuse times again beside the learned runs'
-        return [[{**r, "details": {k: v for k, v in r["details"].items() if k != "seconds_per_step"}}
-                 for r in e["results"]] for e in report["entries"]]  # fmt: skip
-
-    assert kept(second) == kept(first) and second["references_commit"] == first["commit"]
-    assert "reused with `--reuse`" in (again / "tasks.md").read_text()
+    assert "## How to report a score" in page and "station_pi" in page and "references-v1.json" in page
+    assert evaluate.main(["tasks", "--trained", str(tmp_path / "none"), "--out", str(tmp_path)]) == 2  # no folder
 
 
 def test_the_task_evaluation_names_no_task():
