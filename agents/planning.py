@@ -21,6 +21,7 @@ import numpy as np
 from gymnasium.utils import seeding
 
 from agents.task_policies import SequenceGait
+from swimmer_env.benchmark.episodes import env_actions
 from swimmer_env.core import SwimmerCore
 from swimmer_env.params import SwimmerParams
 from swimmer_env.runner import run_gait
@@ -35,15 +36,20 @@ def best_sequence(
     samples: int = 512,
     generations: int = 40,
     score: str = "x",
+    initial: np.ndarray | None = None,
+    spread: float = 1.0,
 ) -> tuple[np.ndarray, float]:
     """The open-loop sequence (``steps`` held actions) maximising ``score`` at the end of the run ("x": the
-    distance) by the cross-entropy method; returns (sequence, its score)."""
+    distance) by the cross-entropy method, from the episode ``seed`` starts in; returns (sequence, its score).
+    ``initial`` warm-starts it (the first mean, and a candidate) with the first spread ``spread``. Candidates
+    are the actions the env takes (float32), so the sequence replays exactly through ``gymnasium.make``."""
     rng = np.random.default_rng(seed)
-    mean, std = np.zeros(steps), np.ones(steps)
+    mean = np.zeros(steps) if initial is None else env_actions(initial)
+    std = np.full(steps, float(spread))
     best, best_score = mean.copy(), -np.inf
     dt = SwimmerCore(1, params=params).dt
     for _ in range(generations):
-        candidates = np.clip(mean + std * rng.standard_normal((samples, steps)), -1.0, 1.0)
+        candidates = env_actions(mean + std * rng.standard_normal((samples, steps)))
         candidates[0] = best
         run = run_gait(SequenceGait(candidates, dt), params, seed, steps, num_swimmers=samples, start=start,
                        record="all", info_level="minimal", task=task)  # fmt: skip
@@ -99,7 +105,7 @@ def run_mppi(
     planner = _planner_core(params, task, episodes * samples, reward)
     rng = np.random.default_rng(seed)
     plan = np.zeros((episodes, horizon))
-    names = ("x", "u", "psi", "reward", "reward_task", *plant.task.info(plant.batch.x))
+    names = ("x", "u", "psi", "action", "reward", "reward_task", *plant.task.info(plant.batch.x))
     records = {name: np.zeros((steps, episodes)) for name in names}
     started = time.perf_counter()
     for k in range(steps):
@@ -121,8 +127,9 @@ def run_mppi(
         weights = np.exp((returns - returns.max(axis=1, keepdims=True)) / (temperature * spread))
         weights /= weights.sum(axis=1, keepdims=True)
         plan = np.einsum("es,esh->eh", weights, perturbed)
-        out = plant.step_clipped(np.clip(plan[:, 0], -1, 1))
-        values = {"x": plant.batch.x, "u": plant.batch.u, "reward": out.reward, "psi": out.psi}
+        action = env_actions(plan[:, 0])  # what the env takes (float32): the episode replays exactly
+        out = plant.step_clipped(action)
+        values = {"x": plant.batch.x, "u": plant.batch.u, "reward": out.reward, "psi": out.psi, "action": action}
         values.update(out.task_info)
         for name in names:
             records[name][k] = values[name]

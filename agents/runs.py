@@ -192,3 +192,29 @@ def load_run(path: str | Path, model_file: str = MODEL_FILE) -> TrainedRun:
             var = np.asarray(vecnorm.obs_rms.var, dtype=np.float64)
         clip_obs, epsilon = float(vecnorm.clip_obs), float(vecnorm.epsilon)
     return TrainedRun(path, model, config, mean, var, clip_obs, epsilon)
+
+
+def load_policy(spec: str | Path) -> Any:
+    """A policy for ``swimmer_env.benchmark.score`` from the command line's words: ``module:function`` (an
+    importable callable, observations -> actions), a run directory, or a model.zip inside one (its
+    config.yaml and statistics beside it). One-line errors for a path or a name that is not there."""
+    import importlib
+
+    text = str(spec)
+    path = Path(text)
+    if path.suffix == ".zip":
+        if not path.is_file():
+            raise FileNotFoundError(f"{path}: no such model file")
+        return load_run(path.parent, model_file=path.name)
+    if path.is_dir():
+        return load_run(path)
+    if ":" in text and not path.exists():
+        module_name, _, attribute = text.partition(":")
+        try:
+            module = importlib.import_module(module_name)
+        except ImportError as error:
+            raise ValueError(f"policy {text!r}: cannot import module {module_name!r} ({error})") from None
+        if not hasattr(module, attribute):
+            raise ValueError(f"policy {text!r}: module {module_name!r} has no {attribute!r}")
+        return getattr(module, attribute)
+    raise FileNotFoundError(f"policy {text!r}: no such run directory or model.zip, and not module:function")

@@ -9,6 +9,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from swimmer_env.benchmark.protocol import training_seed
+
 from .checkpoints import (
     FINAL_NAMES,
     Checkpoints,
@@ -71,8 +73,9 @@ def _environments(config: Experiment, run_dir: Path, seed: int, state: ResumeSta
     and the evaluation VecEnv (frozen normalization)."""
     from stable_baselines3.common.vec_env import VecNormalize
 
-    venv = make_vec_env_from_config(config, config.n_envs, seed, str(run_dir / "monitor"))
-    eval_env = make_vec_env_from_config(config, config.eval.episodes, seed + 10_000)  # episodes side by side
+    venv = make_vec_env_from_config(config, config.n_envs, training_seed(seed, config.n_envs), str(run_dir / "monitor"))
+    eval_seed = training_seed(seed + 10_000, config.eval.episodes)  # its episodes side by side
+    eval_env = make_vec_env_from_config(config, config.eval.episodes, eval_seed)
     normalize = config.normalize
     if normalize:
         if state is not None and state.vecnormalize is not None:

@@ -6,20 +6,11 @@ import subprocess
 from pathlib import Path
 from typing import Any
 
+from swimmer_env.provenance import head_commit
+
+__all__ = ["ROOT", "changed_since", "head_commit", "record_commit", "stale_records"]
+
 ROOT = Path(__file__).resolve().parents[1]
-
-
-def head_commit(tree: Path = ROOT) -> str:
-    """The checkout's commit (short hash), with "+changes" where its tracked files differ from it; "unknown"
-    outside a git checkout. Read it when a run starts: the tree may move on while it runs."""
-    try:
-        head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=tree, capture_output=True, text=True)
-        changed = subprocess.run(["git", "diff", "--quiet", "HEAD", "--"], cwd=tree).returncode != 0
-    except OSError:
-        return "unknown"
-    if head.returncode != 0:
-        return "unknown"
-    return head.stdout.strip() + ("+changes" if changed else "")
 
 
 def changed_since(commit: str, paths: list[str], tree: Path = ROOT) -> list[str] | None:
@@ -46,9 +37,14 @@ ENGINE = ["swimmer_env/dynamics.py", "swimmer_env/integrate.py", "swimmer_env/ba
 # where that code changed after the record's commit: regenerate it) and the command that regenerates it.
 MEASURED_RECORDS: dict[str, dict[str, Any]] = {
     "docs/tasks.json": {
-        "command": "python evaluate.py tasks --out docs",
-        "code": ["swimmer_env/tasks.py", "swimmer_env/integrate.py", "agents/planning.py",
-                 "agents/task_policies.py", "evaluation/tasks/compute.py"],
+        "command": "python evaluate.py leaderboard --build docs/leaderboard --out docs && python evaluate.py tasks --out docs",
+        "code": ["swimmer_env/tasks.py", "swimmer_env/integrate.py", "swimmer_env/benchmark", "agents/planning.py",
+                 "agents/task_policies.py", "evaluation/leaderboard/compute.py"],
+    },
+    "swimmer_env/benchmark/data/references-v1.json": {
+        "command": "python evaluate.py references --write",
+        "code": ["swimmer_env/tasks.py", "swimmer_env/integrate.py", "swimmer_env/benchmark/episodes.py",
+                 "agents/planning.py", "agents/task_policies.py", "evaluation/references"],
     },
     "docs/time_to_solve/time_to_solve.json": {
         "command": "python benchmarks/time_to_solve.py configs/ppo_speed_fast.yaml configs/sac_speed_fast.yaml",
@@ -85,9 +81,11 @@ MEASURED_RECORDS: dict[str, dict[str, Any]] = {
 
 def record_commit(record: dict[str, Any]) -> str:
     """The commit a record measured: its ``commit``, or for the benchmarks that compare two trees the current
-    one (``current``, or ``trees["current"]``); "" where it names none."""
+    one (``current``, or ``trees["current"]``), for a references file ``made["commit"]``; "" where it names none."""
     trees = record.get("trees", {})
-    return str(record.get("commit") or record.get("current") or (trees.get("current") if trees else "") or "")
+    made = record.get("made", {})  # a references file: the commit its newest entries were measured at
+    return str(record.get("commit") or record.get("current") or (trees.get("current") if trees else "")
+               or made.get("commit") or "")  # fmt: skip
 
 
 def stale_records(root: Path = ROOT) -> dict[str, list[str]]:
