@@ -301,7 +301,7 @@ def _normalized_findings() -> list[Finding]:
     for n in _load(TASKS_SOURCE).get("normalized", []):
         if n["kind"] not in ("learned", "planner"):
             continue
-        start = "" if n["start"] == "rest" else f"_{n['start']}"
+        start = "" if n["start"] == get_task(n["task"]).starts[0] else f"_{n['start']}"
         label = get_task(n["task"]).label + ("" if not start else f", from {n['start']}")
         who = n["policy"].removeprefix("learned_").upper()
         found.append(

@@ -1,6 +1,6 @@
-"""docs/tasks.md and docs/tasks.json: per task and physics model, every policy's score (learned: per seed,
-the worst one judged), the targets as claims with computed verdicts, how each policy acts, and plots of a
-tracked profile and of station keeping."""
+"""docs/tasks.md and docs/tasks.json: the benchmark's protocol, how to report a score, and per task id every
+committed policy's score report (``swimmer_env.benchmark.score``, read from the leaderboard's entries), with the
+targets as claims whose verdicts are computed from the reports and the references."""
 
 from __future__ import annotations
 
@@ -12,62 +12,81 @@ import numpy as np
 import yaml
 
 from evaluation.claims import Claim, above, below, cell, targets_table
-from evaluation.tasks.compute import EVAL_SEEDS, MPPI_SEEDS, MPPI_TUNE_SEEDS, PolicyScore, bound_violations, normalized
+from evaluation.references.command import benchmark_ids
+from swimmer_env.benchmark import EVALUATION_SEEDS, TUNING_SEEDS, Report, reference
+from swimmer_env.benchmark.protocol import STUDY_SEED_BASE, benchmark_id
+from swimmer_env.benchmark.references import load_references, references_file
+from swimmer_env.core import STROKE_START
+from swimmer_env.models import get_model
 from swimmer_env.tasks import TASKS, TaskTarget, get_task
 
-COMPUTE_FRACTION = 1 / 20  # the learned policy's compute per control step, at most this fraction of MPPI's
+LEARNED = ("ppo", "sac")  # the learned families' report names (their runs: the committed seeds)
 
 
 def plot_file(task: str) -> str:
     return f"tasks_{task}.png"
 
 
-def target_record(model: str, claim: Claim, ratio: float) -> dict[str, Any]:
-    """A target as docs/tasks.json holds it: the claim (its value formatted) and the measured ratio."""
-    return {"model": model, **claim.as_dict(), "ratio": ratio}
+def _worst(report: Report) -> float:
+    means = report.run_means()
+    return min(means) if report.higher_is_better else max(means)
 
 
-def _by_name(results: list[PolicyScore]) -> dict[str, PolicyScore]:
-    return {r.name: r for r in results}
+def worst_normalized(report: Report) -> float:
+    """The normalised mean of a report's worst run (the one the targets judge)."""
+    means = [float(np.mean(n)) for n in report.normalized_scores]
+    return min(means)
 
 
-def claims(model: str, task: str, start: str, results: list[PolicyScore]) -> list[tuple[Claim, float]]:
-    """The targets for one (model, task, start) and each learned algorithm, judged on its worst seed, with
-    the measured ratio."""
-    tag = f"{model}_{task}" + ("" if start == "rest" else f"_{start}")
-    who = f"{model}, {get_task(task).label}" + ("" if start == "rest" else f", from {start}")
-    count = bound_violations(task, results)
-    claim = below(f"{tag}_bound", f"{who}: episodes where a policy beats the bound estimate", "0 (a bound)", count, 1.0)
-    found: list[tuple[Claim, float]] = [(claim, count)]
-    for learned in (r for r in results if r.kind == "learned"):
-        found += _claims_of(learned, model, task, start, _by_name(results))
+def _tag(env_id: str, start: str) -> str:
+    bench = benchmark_id(env_id)
+    return f"{bench.model}_{bench.task}" + ("" if start == bench.start else f"_{start}")
+
+
+def _who(env_id: str, start: str) -> str:
+    bench = benchmark_id(env_id)
+    return f"{bench.model}, {bench.task_class.label}" + ("" if start == bench.start else f", from {start}")
+
+
+def claims(env_id: str, start: str, reports: list[Report]) -> list[tuple[Claim, float]]:
+    """The targets of one (task id, start): no committed policy above the best known, and per learned family
+    (its worst run) MPPI's normalised score and the task's own targets."""
+    above_best = sum(r.beats_best_known for r in reports)
+    found = [(below(f"{_tag(env_id, start)}_best_known", f"{_who(env_id, start)}: (run, episode) pairs above the "
+                    "best known", "0 (the best known is the best of them all)", above_best, 1.0), float(above_best))]  # fmt: skip
+    named = {r.policy: r for r in reports}
+    for family in (named[n] for n in LEARNED if n in named):
+        found += _family_claims(env_id, start, family, named)
     return found
 
 
-def _claims_of(learned: PolicyScore, model: str, task: str, start: str, named: dict) -> list[tuple[Claim, float]]:
-    algo = learned.name.removeprefix("learned_")
-    tag = f"{model}_{task}" + ("" if start == "rest" else f"_{start}") + f"_{algo}"
-    who = f"{model}, {algo.upper()}" + ("" if start == "rest" else f", from {start}")
-    out: list[tuple[Claim, float]] = []
-    planner = named.get("mppi")
-    if planner is not None:  # every task: the normalised score against MPPI's, at a twentieth of its compute
-        norm = normalized(task, list(named.values()))
-        margin = norm[learned.name] - norm["mppi"]
-        out.append((above(f"{tag}_vs_mppi", f"{who}: learned normalised score - MPPI's", ">= 0", margin, 0.0),
+def _family_claims(env_id: str, start: str, family: Report, named: dict[str, Report]) -> list[tuple[Claim, float]]:
+    tag, who = f"{_tag(env_id, start)}_{family.policy}", f"{_who(env_id, start)}, {family.policy.upper()}"
+    out = []
+    if "mppi" in named:
+        margin = worst_normalized(family) - worst_normalized(named["mppi"])
+        out.append((above(f"{tag}_vs_mppi", f"{who}: learned normalised score - MPPI's", ">= 0", margin, -1e-12),
                     margin))  # fmt: skip
-        ratio = learned.details["seconds_per_step"] / planner.details["seconds_per_step"]
-        out.append((below(f"{tag}_compute", f"{who}: learned compute per step / MPPI's", "<= 1/20", ratio,
-                          COMPUTE_FRACTION + 1e-12), ratio))  # fmt: skip
-    for target in get_task(task).targets:  # the task's own, from its registry entry
-        out.append(_target_claim(target, learned, named, tag, who))
+    for target in get_task(benchmark_id(env_id).task).targets:
+        claim = _target_claim(target, family, named, env_id, start, tag, who)
+        if claim is not None:
+            out.append(claim)
     return out
 
 
-def _target_claim(target: TaskTarget, learned: PolicyScore, named: dict, tag: str, who: str) -> tuple[Claim, float]:
+def _target_claim(target: TaskTarget, family: Report, named: dict[str, Report], env_id: str, start: str,
+                  tag: str, who: str) -> tuple[Claim, float] | None:  # fmt: skip
     if target.kind == "ratio":
-        value = learned.worst / named[target.reference].worst
+        if target.reference == "best_known":
+            base = float(np.mean(reference(env_id, start).one))
+        elif target.reference in named:
+            base = _worst(named[target.reference])
+        else:
+            return None
+        value = _worst(family) / base
     else:
-        value = learned.details[target.reference]
+        value = min(m[target.reference] for m in family.measures) if target.above else max(
+            m[target.reference] for m in family.measures)  # fmt: skip
     note = target.note_above_one if value > 1 else ""
     judge, margin = (above, -1e-12) if target.above else (below, 1e-12)
     words = f"{'>=' if target.above else '<='} {target.threshold:g}"
@@ -76,124 +95,65 @@ def _target_claim(target: TaskTarget, learned: PolicyScore, named: dict, tag: st
     return claim, value
 
 
-def _table(task: str, results: list[PolicyScore]) -> list[str]:
-    entry = get_task(task)
-    better = "higher" if entry.higher_is_better else "lower"
-    extra = entry.score_detail_names
-    norm = normalized(task, results)
+def target_record(env_id: str, claim: Claim, ratio: float) -> dict[str, Any]:
+    """A target as docs/tasks.json holds it: the claim (its value formatted) and the measured ratio."""
+    return {"model": benchmark_id(env_id).model, "env_id": env_id, **claim.as_dict(), "ratio": ratio}
+
+
+def normalized_records(env_id: str, start: str, reports: list[Report]) -> list[dict[str, Any]]:
+    """Each report's normalised score (its worst run's mean), as docs/tasks.json holds them for the findings."""
+    bench = benchmark_id(env_id)
+    where = {"model": bench.model, "task": bench.task, "start": start, "env_id": env_id}
+    out = []
+    for r in reports:
+        learned = r.policy in LEARNED
+        kind = "learned" if learned else ("planner" if r.policy == "mppi" else "baseline")
+        name = f"learned_{r.policy}" if learned else r.policy
+        out.append({**where, "policy": name, "kind": kind, "normalized": worst_normalized(r), "iqm": r.iqm})
+    return out
+
+
+def _table(env_id: str, start: str, reports: list[Report]) -> list[str]:
+    task = benchmark_id(env_id).task_class
+    extra = task.score_detail_names
+    better = "higher" if task.higher_is_better else "lower"
     lines = [
-        f"| policy | kind | {entry.score_name} ({better} is better) | normalised (0: fixed cosine, 1: bound) | "
-        "per seed | mean abs(psi) / psi_max | share of steps at +-psi_max | "
-        + "".join(f"{name.replace('_', ' ')} | " for name in extra)
-        + "parameters |",
-        "|---|---|---|---|---|---|---|" + "---|" * len(extra) + "---|",
-    ]
-    for r in results:
-        d = r.details
-        params = {
-            k: v
-            for k, v in d.items()
-            if k in ("amplitude", "kp", "ki", "kd", "samples", "horizon", "temperature", "noise")
-        }
-        per_seed = ", ".join(cell(s) for s in r.scores) if len(r.scores) > 1 else ""
-        if "iqm" in d:
-            per_seed += f" (IQM {cell(d['iqm'])})"
-        shown = ", ".join(f"{k} {cell(v)}" for k, v in params.items())
-        if "seconds_per_step" in d:
-            shown += (", " if shown else "") + f"{1e3 * d['seconds_per_step']:.3g} ms per step"
-        shown += _training(d.get("training", []))
-        acts = f"{cell(d.get('mean_abs_action', float('nan')))} | {cell(d.get('share_at_bounds', float('nan')))}"
-        measures = "".join(f"{cell(d.get(name, float('nan')))} | " for name in extra)
-        lines.append(
-            f"| {r.name} | {r.kind} | {cell(r.worst)} | {cell(norm[r.name])} | {per_seed} | {acts} | {measures}{shown} |"
-        )
+        f"| policy | runs | {task.score_name} ({better} is better), worst run | per run | normalised, worst run | "
+        "normalised IQM [95 % CI] | mean abs(psi) / psi_max | share of steps at +-psi_max | "
+        + "".join(f"{name.replace('_', ' ')} | " for name in extra) + "above the best known |",
+        "|---|---|---|---|---|---|---|---|" + "---|" * len(extra) + "---|",
+    ]  # fmt: skip
+    for r in sorted(reports, key=lambda r: -r.iqm):
+        worst = int(np.argmin([np.mean(n) for n in r.normalized_scores]))
+        per_run = ", ".join(cell(v) for v in r.run_means()) if len(r.runs) > 1 else ""
+        iqm = r.aggregates["iqm"]
+        measures = r.measures[worst]
+        cells = [f"`{r.policy}`", str(len(r.runs)), cell(_worst(r)), per_run, cell(worst_normalized(r)),
+                 f"{iqm['value']:.3f} [{iqm['low']:.3f}, {iqm['high']:.3f}]", cell(measures["mean_abs_action"]),
+                 cell(measures["share_at_bounds"]), *(cell(measures[n]) for n in extra), str(r.beats_best_known)]  # fmt: skip
+        lines.append("| " + " | ".join(cells) + " |")
     return lines
 
 
-def normalized_records(entry: dict[str, Any], results: list[PolicyScore]) -> list[dict[str, Any]]:
-    """Each policy's normalised score for one (model, task, start) (a learned one's worst seed), as
-    docs/tasks.json holds them for the findings."""
-    norm = normalized(entry["task"], results)
-    where = {key: entry[key] for key in ("model", "task", "start")}
-    return [{**where, "policy": r.name, "kind": r.kind, "normalized": norm[r.name]} for r in results]
-
-
-def _training(runs: list[dict[str, float]]) -> str:
-    """A learned entry's training compute: its steps and the median wall clock over its seeds."""
-    done = [r for r in runs if "wall_clock_s" in r]
-    if not done:
-        return ""
-    steps = np.median([r["timesteps"] for r in done])
-    return f"; trained {steps / 1e6:.3g} M steps in {np.median([r['wall_clock_s'] for r in done]):.0f} s (median of {len(done)})"
-
-
-OUTLIER = 0.5  # a seed this much worse than the median of its siblings (relative to the median) is named
-
-
-def _outlier_lines(task: str, learned: list[PolicyScore]) -> list[str]:
-    """The seeds that score far from their siblings, each with how it acts against them, not hidden."""
-    lines = []
-    sign = 1.0 if get_task(task).higher_is_better else -1.0
-    for r in learned:
-        median = float(np.median(r.scores))
-        actions = r.details.get("seed_actions", [])
-        for k, value in enumerate(r.scores):
-            worse = sign * (median - value) / abs(median) if median else 0.0
-            if worse <= OUTLIER or len(actions) != len(r.scores):
-                continue
-            others = [a for j, a in enumerate(actions) if j != k]
-            typical = {key: float(np.median([a[key] for a in others])) for key in actions[k]}
-            lines.append(
-                f"An outlier: {r.name}'s {Path(r.details['runs'][k]).name} scores {cell(value)} against its siblings' "
-                f"median {cell(median)}; it acts with mean abs(psi) {cell(actions[k]['mean_abs_action'])} and "
-                f"{100 * actions[k]['share_at_bounds']:.0f} % of steps at the bounds, the others "
-                f"{cell(typical['mean_abs_action'])} and {100 * typical['share_at_bounds']:.0f} %."
-            )
-    return [*lines, ""] if lines else []
-
-
-def _acting_lines(task: str, results: list[PolicyScore]) -> list[str]:
-    """How the learned policies act against the first feedback baseline and the bound: the mean |psi| and the
-    share of steps at +-psi_max (a learned entry's worst seed)."""
-    named = _by_name(results)
-    learned = [r for r in results if r.kind == "learned"]
-    if not learned:
-        return []
-    feedback = get_task(task).baselines[1:2]
-    others = [named[n] for n in (*feedback, "mppi") if n in named] + [r for r in results if r.kind == "bound"]
-
-    def acts(r: PolicyScore) -> str:
-        d = r.details
-        return f"{r.name} {cell(d['mean_abs_action'])} and {100 * d['share_at_bounds']:.0f} %"
-
+def _references_lines(env_id: str, start: str) -> list[str]:
+    """Where the two ends come from: the fixed cosine's amplitude, the best known's sources and search."""
+    ends = reference(env_id, start)
+    record = ends.record
+    sources: dict[str, int] = {}
+    for name in record["best_known"]["sources"]:
+        sources[name] = sources.get(name, 0) + 1
+    candidates = record["candidates"]
+    search = next((n for n, c in candidates.items() if c["kind"] == "search"), None)
+    searched = ", ".join(f"{k} {v}" for k, v in candidates[search]["parameters"].items()) if search else ""
     return [
-        *_outlier_lines(task, learned),
-        "How they act (mean abs(psi) / psi_max, and the share of steps at +-psi_max): "
-        + "; ".join(acts(r) for r in learned + others)
-        + ".",
+        f"The ends: 0 is `{record['zero']['policy']}` at {record['zero']['parameters']} (mean {cell(np.mean(ends.zero))}); "
+        f"1 is the best known (mean {cell(np.mean(ends.one))}), per episode the best of "
+        f"{len(candidates)} candidates, reached by: "
+        + ", ".join(f"{name} on {count}" for name, count in sorted(sources.items(), key=lambda kv: -kv[1]))
+        + f" of the {len(ends.one)} episodes. The search: {search} ({searched}), mean "
+        f"{cell(np.mean(candidates[search]['episode_scores']))}." if search else ".",
         "",
-    ]
-
-
-def _bound_lines(task: str, results: list[PolicyScore]) -> list[str]:
-    """How the hindsight bound was searched, and what more search gave on its first episodes: in the score's
-    own units and on the normalised scale (the span from the trivial reference to the bound)."""
-    bound = next((r for r in results if r.name == "hindsight_bound"), None)
-    if bound is None:
-        return []
-    d, check = bound.details, bound.details["check"]
-    change = (check["score"] - check["score_with_the_search"]) / abs(check["score_with_the_search"])
-    trivial = _by_name(results)[get_task(task).baselines[0]].worst
-    sign = 1.0 if get_task(task).higher_is_better else -1.0
-    gain = sign * (check["score"] - check["score_with_the_search"]) / abs(bound.worst - trivial)
-    return [
-        f"The hindsight bound is an estimate: MPPI that knows the whole episode in advance, {d['samples']} "
-        f"sampled sequences over a {d['horizon']}-step horizon at every step. With {check['samples']} samples and "
-        f"a {check['horizon']}-step horizon on the first {check['episodes']} episodes it scores "
-        f"{cell(check['score'])} against {cell(check['score_with_the_search'])} ({100 * change:+.2g} %; "
-        f"{gain:+.3f} on the normalised scale, where more search {'helps' if gain > 0 else 'does not help'}).",
-        "",
-    ]
+    ]  # fmt: skip
 
 
 SWEEPS = Path(__file__).resolve().parents[2] / "docs" / "sweeps"
@@ -286,67 +246,85 @@ def config_search_lines(algos: tuple[str, ...] = ("ppo", "sac")) -> list[str]:
     return lines + (notes if after else [])
 
 
-def _provenance(report: dict[str, Any]) -> str:
-    line = f"Measured at commit {report.get('commit', 'unknown')}"
-    if "references_commit" not in report:
-        return line + "."
-    again = sorted(
-        {(e["task"], r["details"]["measured_at"]) for e in report["entries"] for r in e["results"]
-         if "measured_at" in r.get("details", {})}
-    )  # fmt: skip
-    later = "".join(f"; the hindsight bound of {TASKS[t].label} searched again at {c}" for t, c in again)
-    return (
-        line + f"; the baselines, MPPI and the bounds at {report['references_commit']} (reused with `--reuse`){later}."
-    )
-
-
-def _intro_lines(report: dict[str, Any], command: str) -> list[str]:
-    """The page's opening: how it was made, the episodes, the normalisation and what MPPI knows."""
+def protocol_lines() -> list[str]:
+    """The protocol in words, from the code that runs it (swimmer_env.benchmark.protocol)."""
+    data = load_references()
+    revisions = ", ".join(f"{t.label} {t.revision}" for t in TASKS.values() if t.baselines)
+    (a_low, a_high), (p_low, p_high) = STROKE_START["amplitude"], STROKE_START["periods"]
     return [
-        "# Tasks where feedback matters",
+        "## Protocol",
         "",
-        f"Generated by `{command}`. Each policy is measured on the same {len(EVAL_SEEDS)} held-out episodes",
-        f"(MPPI on {len(MPPI_SEEDS)} of them), each started as `env.reset(seed=s)` for the seeds of",
-        "`evaluation/tasks/compute.py`; a learned entry's score is its worst seed. The tasks, their observations",
-        "and rewards are in [env.md](env.md) and `swimmer_env/tasks.py`.",
+        f"- **Episodes**: every policy is scored on the same {len(EVALUATION_SEEDS)} evaluation episodes, "
+        f"`env.reset(seed=s)` for s = {EVALUATION_SEEDS[0]}..{EVALUATION_SEEDS[-1]}, each run for the id's registered "
+        'number of steps from the id\'s own start (the sprint: `"stroke"`; `--start rest` reproduces the old sprint).',
+        f"- **Tuning** of baselines and MPPI uses seeds {TUNING_SEEDS[0]}..{TUNING_SEEDS[-1]}; training draws its "
+        f"episodes from its own seeds (seed + i for env i, moved 100,000 up where that would meet an evaluation seed), "
+        f"studies from {STUDY_SEED_BASE} up: no training, tuning or search path draws an evaluation seed (a test "
+        "watches every seed they draw).",
+        "- **Policy**: deterministic actions (a stochastic policy's mean), the final checkpoint of a run, every "
+        "committed training seed a run of one report; a learned family's targets judge its worst run.",
+        f'- **Sprint start** (`"stroke"`): from rest, the cosine at omega_n of amplitude U({a_low:g}, {a_high:g}) psi_max for '
+        f"U({p_low:g}, {p_high:g}) natural periods (whole control steps), then x and t set to 0; the policy observes "
+        "the state it starts in.",
+        "- **Station score**: the mean position error over every step of the episode (a slow arrival counts).",
+        f"- **References**: version {data['references_version']}, `swimmer_env/benchmark/data/{references_file().name}` "
+        f"(made at {data['made']['commit']} on {data['made']['date']}); task revisions {revisions}. Normalised per "
+        "episode: 0 the best fixed-amplitude cosine at omega_n, 1 the best known on the episode. The best known is "
+        "the best of the references' candidates on that episode (the baselines, MPPI, a search with preview or, for "
+        "the sprint, the cross-entropy optimizer per episode, every committed learned run, and for the sprint the "
+        "optimizer warm-started from the best of them); it is an estimate, not a bound. A score above 1 beats the "
+        "best known: the references are then improved in a new version, never rewritten in place.",
+        "- **Intervals**: the IQM and mean over every (run, episode) with 95 % stratified-bootstrap intervals "
+        "(rliable, seeded: the interval repeats).",
         "",
-        _provenance(report),
+        "## How to report a score",
         "",
-        "Every score is also normalised: 0 is the task's trivial reference, the best fixed-amplitude cosine at",
-        "omega_n (no feedback; its amplitude tuned on the tuning episodes), 1 is the hindsight bound, an",
-        "estimate of the best any controller could do knowing the whole episode in advance (the command",
-        "profile, the current): MPPI with that preview, or for the sprint, whose episodes hold nothing to",
-        "preview, the best open-loop pulse the batched optimizer finds. The bound's search and a check with",
-        "more search are given under each table.",
+        "```python",
+        "import numpy as np",
+        "from swimmer_env.benchmark import score",
         "",
-        "MPPI (the planner baseline) knows the model and the vehicle's state but not what is to come: under",
-        "station keeping it estimates the current as its mean over the last control step and holds that",
-        "estimate over its horizon, and it adds a terminal cost for the drift past its horizon",
-        "(`StationTask.terminal_reward`). Its horizon, temperature and noise are chosen per task and model by a",
-        f"coordinate search on {len(MPPI_TUNE_SEEDS)} tuning episodes (`MPPI_SEARCH` in `evaluation/tasks/compute.py`;",
-        "the points tried are in tasks.json); its samples stay at 256.",
+        'report = score(lambda obs: np.clip(-obs[:, 2:3], -1, 1), "SizeChangingSwimmerStation-v1", name="mine")',
+        "print(report.table())",
+        'report.write("mine-station-v1.json")',
+        "```",
+        "",
+        "A policy is any callable from a batch of observations (n, k) to a batch of actions (n, 1), an SB3 model (its "
+        "`predict`), a run directory (`agents.runs.load_run`) or a list of them (one run each). From the shell: "
+        "`python evaluate.py score mymodule:policy --env SizeChangingSwimmerStation-v1` (or a run directory or "
+        "model.zip). Cite the env id, the references version and the normalised IQM with its interval; to add an "
+        "entry to the [leaderboard](leaderboard.md), commit the report under `docs/leaderboard/<env id>/` and run "
+        "`python evaluate.py leaderboard --out docs`.",
         "",
     ]
 
 
-def write(report: dict[str, Any], docs: Path, command: str) -> list[Claim]:
+def write(reports: list[Report], docs: Path, command: str) -> list[Claim]:
     all_claims: list[Claim] = []
     targets: list[dict[str, Any]] = []
     scores: list[dict[str, Any]] = []
     sections: list[str] = []
-    for entry in report["entries"]:
-        results = [PolicyScore(**r) for r in entry["results"]]
-        scores += normalized_records(entry, results)
-        found = claims(entry["model"], entry["task"], entry["start"], results)
-        all_claims += [c for c, _ in found]
-        targets += [target_record(entry["model"], c, v) for c, v in found]
-        task = TASKS[entry["task"]]
-        start = "" if entry["start"] == "rest" else f", from the {entry['start']} start"
-        sections += [f"### {task.label}, {entry['model']} model{start}", "", *_table(entry["task"], results), ""]
-        sections += _acting_lines(entry["task"], results)
-        sections += _bound_lines(entry["task"], results)
+    for env_id in benchmark_ids():
+        default = benchmark_id(env_id).start
+        for start in sorted({r.start for r in reports if r.env_id == env_id}, key=lambda s: s != default):
+            chosen = [r for r in reports if (r.env_id, r.start) == (env_id, start)]
+            scores += normalized_records(env_id, start, chosen)
+            found = claims(env_id, start, chosen)
+            all_claims += [c for c, _ in found]
+            targets += [target_record(env_id, c, v) for c, v in found]
+            bench = benchmark_id(env_id)
+            title = f"### {env_id}: {bench.task_class.label}, {get_model(bench.model).label}"
+            sections += [title + ("" if start == default else f", from {start}"), "",
+                         *_table(env_id, start, chosen), "", *_references_lines(env_id, start)]  # fmt: skip
+    data = load_references()
     lines = [
-        *_intro_lines(report, command),
+        "# Tasks where feedback matters",
+        "",
+        f"Generated by `{command}` from the score reports of the committed policies "
+        "([leaderboard/](leaderboard/), written by `python evaluate.py leaderboard --build docs/leaderboard`) and the "
+        f"benchmark's references (version {data['references_version']}). The tasks, their observations and rewards "
+        "are in [env.md](env.md) and `swimmer_env/tasks.py`; the ranking with intervals in [leaderboard.md](leaderboard.md).",
+        "",
+        *protocol_lines(),
         "## Targets",
         "",
         targets_table(all_claims) if all_claims else "No learned runs were found, so no target is judged.",
@@ -356,7 +334,8 @@ def write(report: dict[str, Any], docs: Path, command: str) -> list[Claim]:
         "One Optuna study per (task, algorithm) on the consistent model, its values applied to both models where "
         "they beat the config as given (`bash scripts/sweep_tasks.sh TASK ALGO`, `configs/search/*_task.yaml`): "
         "each trial trains the config's first seed and is scored by its mean return on its evaluation episodes "
-        "(seeds 10000 and up, never the held-out episodes below); the first trial is the config as given.",
+        f"(seeds {STUDY_SEED_BASE} and up, never the evaluation episodes); the first trial is the config as given. "
+        "The studies ran before the sprint's stroke start and station's all-step score.",
         "",
         *config_search_lines(),
         "",
@@ -367,14 +346,9 @@ def write(report: dict[str, Any], docs: Path, command: str) -> list[Claim]:
         *[t.page_note + "\n" for t in TASKS.values() if t.page_note and t.baselines],
     ]
     (docs / "tasks.md").write_text("\n".join(lines) + "\n")
-    report = {**report, "targets": targets, "normalized": scores}
-    (docs / "tasks.json").write_text(json.dumps(report, indent=2, default=_plain) + "\n")
+    commits = sorted({r.protocol.get("commit", "unknown") for r in reports})
+    record = {"command": command, "references_version": data["references_version"], "commit": commits[0],
+              "commits": commits,
+              "targets": targets, "normalized": scores}  # fmt: skip
+    (docs / "tasks.json").write_text(json.dumps(record, indent=2) + "\n")
     return all_claims
-
-
-def _plain(value: Any) -> Any:
-    if isinstance(value, np.generic):
-        return value.item()
-    if isinstance(value, np.ndarray):
-        return value.tolist()
-    raise TypeError(f"not JSON: {type(value).__name__}")

@@ -1,0 +1,122 @@
+"""``evaluate.py references``: measure the benchmark's references (``evaluation.references.compute``) and write
+them as a references file with its best-known actions: into ``--out`` (default runs/references), or with
+``--write`` into the package (``swimmer_env/benchmark/data``) as the references version this package reads.
+Every best known is replayed before it is written and must give its number again."""
+
+from __future__ import annotations
+
+import argparse
+import datetime
+import json
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from evaluation.provenance import head_commit
+from evaluation.references.compute import (
+    QUICK,
+    Candidate,
+    baselines,
+    best_of,
+    learned,
+    mppi,
+    refined,
+    replayed,
+    search,
+    tune_mppi,
+)
+from swimmer_env import env_ids
+from swimmer_env.benchmark import EVALUATION_SEEDS, TUNING_SEEDS
+from swimmer_env.benchmark.protocol import BenchmarkId, benchmark_id
+from swimmer_env.benchmark.references import DATA, REFERENCES_VERSION
+from swimmer_env.tasks import get_task
+
+
+def benchmark_ids() -> list[str]:
+    """Every task id the benchmark scores (a task with baselines), in the registry's order."""
+    return [i for i, (_, task) in env_ids().items() if get_task(task).baselines]
+
+
+def _summary(candidate: Candidate) -> dict[str, Any]:
+    return {"kind": candidate.kind, "parameters": candidate.parameters,
+            "episode_scores": [float(v) for v in candidate.scores]}  # fmt: skip
+
+
+def measure(bench: BenchmarkId, start: str, trained: Path, quick: bool) -> tuple[dict[str, Any], np.ndarray]:
+    """One (task id, start): its references file entry and its best-known actions (episodes, steps)."""
+    task = bench.task_class
+    found = baselines(bench, start)
+    tuning = None if quick else tune_mppi(bench, start)
+    options = QUICK["mppi"] if quick else {"horizon": task.planning_horizon, **tuning["options"]}
+    found += [mppi(bench, start, options), search(bench, start, quick), *learned(bench, start, trained)]
+    scores, actions, sources = best_of(found, task.higher_is_better)
+    better = refined(bench, start, actions, quick)
+    if better is not None:
+        found.append(better)
+        scores, actions, sources = best_of(found, task.higher_is_better)
+    check = replayed(actions, bench, start, "check", "check")  # the witness gives its number again
+    if not np.array_equal(check.scores, scores):
+        raise RuntimeError(f"{bench.env_id}: a best-known sequence does not replay to its score")
+    zero = next(c for c in found if c.name == task.baselines[0])
+    entry = {
+        "env_id": bench.env_id, "start": start, "task": bench.task, "model": bench.model,
+        "task_revision": task.revision, "score_name": task.score_name, "higher_is_better": task.higher_is_better,
+        "zero": {"policy": zero.name, "statement": "the best fixed-amplitude cosine at omega_n (no feedback), its "
+                 "amplitude chosen on the tuning episodes", "parameters": zero.parameters,
+                 "episode_scores": [float(v) for v in zero.scores]},
+        "best_known": {"episode_scores": [float(v) for v in scores], "sources": sources,
+                       "method": "per episode the best of the candidates below (their actions replayed), the "
+                       "sprint's refined by the cross-entropy optimizer warm-started from the best of the others",
+                       "mppi_tuning": tuning},
+        "candidates": {c.name: _summary(c) for c in found},
+    }  # fmt: skip
+    return entry, actions
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--trained", type=Path, default=Path("trained/tasks"),
+                        help="folder of committed runs, <model>_<task>_<algo>/seed*/ (their episodes are candidates)")  # fmt: skip
+    parser.add_argument("--out", type=Path, default=Path("runs/references"),
+                        help="folder to write references-v<N>.json and its actions into (default runs/references)")  # fmt: skip
+    parser.add_argument("--write", action="store_true", help="write into the package (swimmer_env/benchmark/data)")
+    parser.add_argument("--env", action="append", choices=benchmark_ids(), default=None,
+                        help="one task id (repeatable; default every one); the file's other entries are kept")  # fmt: skip
+    parser.add_argument("--quick", action="store_true", help="tiny searches, for tests")
+
+
+def _existing(out: Path) -> tuple[dict[str, Any] | None, dict[str, np.ndarray]]:
+    file = out / f"references-v{REFERENCES_VERSION}.json"
+    if not file.is_file():
+        return None, {}
+    with np.load(out / f"best-known-actions-v{REFERENCES_VERSION}.npz") as npz:
+        return json.loads(file.read_text()), {k: npz[k] for k in npz.files}
+
+
+def run(args: argparse.Namespace) -> int:
+    if not args.trained.is_dir():
+        raise FileNotFoundError(f"--trained {args.trained}: no such folder")
+    out = DATA if args.write else args.out
+    commit = head_commit()
+    old, arrays = _existing(out)
+    entries = {(e["env_id"], e["start"]): e for e in (old or {}).get("entries", [])}
+    for env_id in args.env or benchmark_ids():
+        bench = benchmark_id(env_id)
+        for start in bench.task_class.starts:
+            entry, actions = measure(bench, start, args.trained, args.quick)
+            entry["measured_at"] = commit
+            entries[(env_id, start)] = entry
+            arrays[f"{env_id}|{start}"] = actions.astype(np.float32)
+            print(f"{env_id} from {start}: best known {np.mean(entry['best_known']['episode_scores']):.4g} "
+                  f"(sources {sorted(set(entry['best_known']['sources']))})")  # fmt: skip
+    data = {
+        "references_version": REFERENCES_VERSION,
+        "made": {"command": args.command_line, "commit": commit, "date": datetime.date.today().isoformat()},
+        "protocol": {"evaluation_seeds": list(EVALUATION_SEEDS), "tuning_seeds": list(TUNING_SEEDS)},
+        "entries": [entries[k] for k in sorted(entries)],
+    }
+    out.mkdir(parents=True, exist_ok=True)
+    (out / f"references-v{REFERENCES_VERSION}.json").write_text(json.dumps(data, indent=1) + "\n")
+    np.savez_compressed(out / f"best-known-actions-v{REFERENCES_VERSION}.npz", **arrays)
+    print(f"wrote {out}/references-v{REFERENCES_VERSION}.json")
+    return 0
