@@ -31,9 +31,9 @@ import gymnasium as gym
 import yaml
 
 from swimmer_env import ENV_ID
+from swimmer_env import env_ids as registered_env_ids
 from swimmer_env.core import REWARDS
 from swimmer_env.env import SizeChangingSwimmerEnv
-from swimmer_env.models import env_ids
 from swimmer_env.params import SwimmerParams
 from swimmer_env.wrappers import WRAPPERS
 
@@ -59,9 +59,15 @@ RANGES.update(
 ACTIVATIONS = {"tanh": "Tanh", "relu": "ReLU", "elu": "ELU", "leaky_relu": "LeakyReLU", "gelu": "GELU", "silu": "SiLU"}
 
 
+def every_env_id() -> tuple[str, ...]:
+    """Every env id ``import swimmer_env`` registers: the models' and their tasks' (swimmer_env.env_ids)."""
+    return tuple(registered_env_ids())
+
+
 @dataclass
 class EnvConfig:
-    """``env``: a registered id (``swimmer_env.models``: v0 printed, v1 consistent) and its keywords as
+    """``env``: a registered id (v0 printed, v1 consistent; a task's id, e.g. SizeChangingSwimmerStation-v1,
+    brings its task and start) and its keywords as
     written in the file (``max_episode_steps`` included)."""
 
     id: str = ENV_ID
@@ -217,7 +223,7 @@ def _section(source: str, prefix: str, mapping: Any, schema: dict[str, Field]) -
 
 
 def _env(source: str, env: Any) -> EnvConfig:
-    ids = tuple(env_ids())
+    ids = (*every_env_id(), *(f"swimmer_env:{i}" for i in every_env_id()))  # the task ids too
     env = _section(source, "env.", env, {"id": Field(Literal[ids], "id"), "kwargs": Field(dict, "kwargs")})
     config = EnvConfig(env.get("id", ENV_ID), _section(source, "env.kwargs.", env.get("kwargs", {}), env_schema()))
     try:  # the env's own validation (parameter ranges and their relations), as one line

@@ -4,10 +4,8 @@
 # noise and at twice the updates, so these stay; they serve both models.
 algo: ppo
 env:
-  id: SizeChangingSwimmer-v1
+  id: SizeChangingSwimmerSprint-v1  # brings task: sprint and its start, stroke (drawn at each reset)
   kwargs:
-    task: sprint
-    start: either  # rest or inflated at each reset: evaluate.py tasks measures both starts
     reward: speed
 n_envs: 64
 n_timesteps: 500000

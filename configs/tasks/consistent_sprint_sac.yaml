@@ -2,10 +2,8 @@
 # Not tuned: its study (consistent_sprint_sac-sac_task, docs/sweeps/) was stopped for time after its first trial, the config as given
 algo: sac
 env:
-  id: SizeChangingSwimmer-v1
+  id: SizeChangingSwimmerSprint-v1  # brings task: sprint and its start, stroke (drawn at each reset)
   kwargs:
-    task: sprint
-    start: either  # rest or inflated at each reset: evaluate.py tasks measures both starts
     reward: speed
 n_envs: 4
 n_timesteps: 60000

@@ -2,9 +2,8 @@
 # Searched: study consistent_station_sac-sac_task (docs/sweeps/), stopped for time after 3 of 6 trials, found nothing better than these values (trial 0)
 algo: sac
 env:
-  id: SizeChangingSwimmer-v1
+  id: SizeChangingSwimmerStation-v1  # brings task: station
   kwargs:
-    task: station
     reward: speed
 n_envs: 4
 n_timesteps: 200000  # at 60 k the learning curves had only begun to rise

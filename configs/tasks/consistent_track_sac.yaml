@@ -2,9 +2,8 @@
 # Tuned: study consistent_track_sac-sac_task (docs/sweeps/consistent_track_sac-sac_task/), best trial 7, on the consistent model; its values serve both models
 algo: sac
 env:
-  id: SizeChangingSwimmer-v1
+  id: SizeChangingSwimmerTrack-v1  # brings task: track
   kwargs:
-    task: track
     reward: speed
 n_envs: 2
 n_timesteps: 60000

@@ -2,9 +2,8 @@
 # Tuned: study consistent_station_ppo-ppo_task (docs/sweeps/consistent_station_ppo-ppo_task/), best trial 1, on the consistent model; they serve both models
 algo: ppo
 env:
-  id: SizeChangingSwimmer-v0
+  id: SizeChangingSwimmerStation-v0  # brings task: station
   kwargs:
-    task: station
     reward: speed
 n_envs: 32
 n_timesteps: 6000000  # the learning curves still rose at 4 M

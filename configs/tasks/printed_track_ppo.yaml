@@ -2,9 +2,8 @@
 # Tuned: study consistent_track_ppo-ppo_task (docs/sweeps/consistent_track_ppo-ppo_task/), best trial 9, on the consistent model; its values serve both models
 algo: ppo
 env:
-  id: SizeChangingSwimmer-v0
+  id: SizeChangingSwimmerTrack-v0  # brings task: track
   kwargs:
-    task: track
     reward: speed
 n_envs: 64
 n_timesteps: 3000000

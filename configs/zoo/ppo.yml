@@ -50,8 +50,6 @@ SizeChangingSwimmerSprint-v1:
     gamma: 0.99
   policy_kwargs: dict(net_arch=[64, 64], activation_fn=nn.Tanh, log_std_init=-0.5)
   env_kwargs:
-    task: sprint
-    start: either
     reward: speed
   learning_rate: 0.001
   n_steps: 64
@@ -72,7 +70,6 @@ SizeChangingSwimmerStation-v1:
     gamma: 0.99
   policy_kwargs: dict(net_arch=[64, 64], activation_fn=nn.Tanh, log_std_init=-1.064)
   env_kwargs:
-    task: station
     reward: speed
   learning_rate: 0.0007689
   n_steps: 128
@@ -93,7 +90,6 @@ SizeChangingSwimmerTrack-v1:
     gamma: 0.998
   policy_kwargs: dict(net_arch=[64, 64], activation_fn=nn.Tanh, log_std_init=-0.007242)
   env_kwargs:
-    task: track
     reward: speed
   learning_rate: 0.002783
   n_steps: 128
@@ -114,8 +110,6 @@ SizeChangingSwimmerSprint-v0:
     gamma: 0.99
   policy_kwargs: dict(net_arch=[64, 64], activation_fn=nn.Tanh, log_std_init=-0.5)
   env_kwargs:
-    task: sprint
-    start: either
     reward: speed
   learning_rate: 0.001
   n_steps: 64
@@ -136,7 +130,6 @@ SizeChangingSwimmerStation-v0:
     gamma: 0.99
   policy_kwargs: dict(net_arch=[64, 64], activation_fn=nn.Tanh, log_std_init=-1.064)
   env_kwargs:
-    task: station
     reward: speed
   learning_rate: 0.0007689
   n_steps: 128
@@ -157,7 +150,6 @@ SizeChangingSwimmerTrack-v0:
     gamma: 0.998
   policy_kwargs: dict(net_arch=[64, 64], activation_fn=nn.Tanh, log_std_init=-0.007242)
   env_kwargs:
-    task: track
     reward: speed
   learning_rate: 0.002783
   n_steps: 128
