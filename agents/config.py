@@ -35,6 +35,7 @@ from swimmer_env import env_ids as registered_env_ids
 from swimmer_env.core import REWARDS
 from swimmer_env.env import SizeChangingSwimmerEnv
 from swimmer_env.params import SwimmerParams
+from swimmer_env.suggest import did_you_mean
 from swimmer_env.wrappers import WRAPPERS
 
 from .schema import RANGES, Field, SchemaError, check, field_schema
@@ -212,6 +213,9 @@ def _section(source: str, prefix: str, mapping: Any, schema: dict[str, Field]) -
         )
     unknown = sorted(set(mapping) - set(schema))
     if unknown:
+        near = did_you_mean(unknown[0], schema)
+        if near:
+            raise ConfigError(source, f"{prefix}{unknown[0]}", f"unknown key;{near} (every key: docs/training.md)")
         raise ConfigError(source, f"{prefix}{unknown[0]}", "unknown key", ", ".join(sorted(schema)))
     out = {}
     for key, value in mapping.items():
@@ -302,10 +306,10 @@ def validate(raw: Any, source: str) -> Experiment:
             f"expected a mapping of keys, got {type(raw).__name__}",
             ", ".join(f.name for f in fields(Experiment)),
         )
+    top = _section(source, "", copy.deepcopy(raw), _dataclass_schema(Experiment))  # an unknown key first
     for key in REQUIRED:
         if key not in raw:
             raise ConfigError(source, key, "missing", "required keys: " + ", ".join(REQUIRED))
-    top = _section(source, "", copy.deepcopy(raw), _dataclass_schema(Experiment))
     seeds = _seeds(source, top.get("seeds", [0]))
     env = _env(source, top["env"])
     algo, n_envs = top["algo"], top.get("n_envs", 1)

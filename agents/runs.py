@@ -176,6 +176,8 @@ def load_run(path: str | Path, model_file: str = MODEL_FILE) -> TrainedRun:
 
     path = Path(path)
     config_path = path / CONFIG_FILE
+    if not path.exists():
+        raise FileNotFoundError(f"{path}: no such run directory")
     if not config_path.is_file():
         raise FileNotFoundError(f"{path}: not a run directory (no {CONFIG_FILE})")
     config = validate(yaml.safe_load(config_path.read_text()), str(config_path))

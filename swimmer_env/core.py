@@ -25,6 +25,7 @@ from .design import DesignSpace
 from .models import BASE_SUBSTEPS, DEFAULT_STEPS_PER_PERIOD, PRINTED, STIFFNESS_LIMIT, get_model
 from .params import PARAM_NAMES, SwimmerParams
 from .quantities import DEFAULT_INFO_LEVEL, INFO_LEVELS, MEAN_COLUMN, StepQuantity, info_level_index, info_quantities
+from .suggest import did_you_mean
 from .tasks import DEFAULT_TASK, make_task
 
 REWARDS = ("speed", "efficiency")
@@ -78,9 +79,10 @@ def check_keywords(owner: str, keywords: dict[str, Any], *constructors: Callable
     unknown = [name for name in keywords if name not in PARAM_NAMES and name not in arguments]
     if unknown:
         also = f" (and {unknown[1:]})" if len(unknown) > 1 else ""
+        hint = did_you_mean(unknown[0], (*arguments, *PARAM_NAMES))
         raise TypeError(
-            f"{owner}.__init__() got an unexpected keyword argument {unknown[0]!r}{also}; "
-            f"it takes the arguments {list(arguments)} and the model parameters {list(PARAM_NAMES)}"
+            f"{owner}.__init__() got an unexpected keyword argument {unknown[0]!r}{also};{hint} every argument and "
+            "model parameter: docs/env.md"
         )
 
 

@@ -29,6 +29,7 @@ import numpy as np
 
 from .batch import uniform_draws
 from .models import DEFAULT_STEPS_PER_PERIOD, get_model
+from .suggest import did_you_mean
 
 DEFAULT_TASK = "cruise"
 
@@ -512,7 +513,7 @@ def get_task(name: str) -> type[Task]:
     if name in RETIRED_TASKS:
         raise ValueError(RETIRED_TASKS[name])
     if name not in TASKS:
-        raise ValueError(f"task must be one of {task_names()}, got {name!r}")
+        raise ValueError(f"task must be one of {task_names()}, got {name!r};{did_you_mean(name, TASKS)}".rstrip(";"))
     return TASKS[name]
 
 

@@ -129,7 +129,7 @@ def _tasks_line(records: list[Finding], model: str) -> str:
     per_task = "; ".join(f"{task} {', '.join(values)}" for task, values in scores.items())
     met = sum(f.verdict == MET for f in targets)
     scored = (
-        " normalised scores, from 0 (the best fixed cosine, no feedback) to 1 (the hindsight bound), of MPPI and "
+        " normalised scores, from 0 (the best fixed cosine, no feedback) to 1 (the best known), of MPPI and "
         f"of each learned algorithm's worst seed: {per_task}."
         if per_task
         else ""
@@ -176,15 +176,16 @@ TERMS = {
     "model over a horizon and averages them, weighted by exp(return / temperature); it knows the model and the "
     "vehicle's state but not what is to come (the command ahead, the current, which it estimates from the last "
     "step); its horizon, temperature and noise are tuned on tuning episodes",
-    "hindsight bound": "an estimate of the best any controller could do on an episode knowing all of it in advance "
-    "(the command profile, the current): MPPI with that preview and a long horizon; for the sprint the best "
-    "open-loop pulse",
-    "normalised score": "a task score mapped so that 0 is the best fixed-amplitude cosine at omega_n (no feedback) "
-    "and 1 the hindsight bound (D4RL's normalisation)",
+    "best known": "the best score anything has reached on an evaluation episode (the benchmark's references, "
+    "`swimmer_env/benchmark/data`): the best of a search with preview (MPPI knowing the episode's future; for the "
+    "sprint the open-loop optimizer), the baselines, MPPI and every committed learned run, refined; an estimate, not "
+    "a bound",
+    "normalised score": "a task score mapped per episode so that 0 is the best fixed-amplitude cosine at omega_n (no "
+    "feedback) and 1 the best known on that episode (D4RL's normalisation, with per-episode references)",
     "compute per step": "the wall time one vehicle's controller takes per control step: a learned policy's "
     "normalisation and forward pass, MPPI's planning",
-    "from the inflated start": "episodes started at b = b0 sqrt(3.5), the paper's 3.5 times the resting internal "
-    "mass (the default start is rest, b = b0)",
+    "stroke start": "the sprint's start: from rest, the cosine at omega_n of a random amplitude for 1 to 3 natural "
+    "periods, then the distance counted from 0 (`from rest`: the old single start, b = b0)",
     "success rate, arrival": "station keeping: the share of episodes inside the band at every step of the last 8 "
     "periods; the arrival is the first step inside the band",
 }
@@ -227,7 +228,7 @@ def page(records: list[Finding]) -> str:
         "project's targets are judged on the worst seed. Speeds are in L omega_n of each model's own time unit",
         "(" + ", ".join(f"{m.name}: 1/{m.natural_frequency_rad_s:g} s" for m in models() if m.name in COMPARE) + ").",
         "",
-        *summary_lines(records),
+        *(line.replace("](docs/", "](") for line in summary_lines(records)),  # links from docs/, not the root
         "",
         "| model | finding | value | source |",
         "|---|---|---|---|",

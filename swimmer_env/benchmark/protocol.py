@@ -17,6 +17,7 @@ import gymnasium as gym
 
 import swimmer_env
 
+from ..suggest import did_you_mean
 from ..tasks import Task, get_task
 
 TUNING_SEEDS: tuple[int, ...] = tuple(range(8))
@@ -47,9 +48,9 @@ def benchmark_id(env_id: str) -> BenchmarkId:
     ids = swimmer_env.env_ids()
     scored = [i for i, (_, task) in ids.items() if get_task(task).baselines]
     if bare not in scored:
-        near = next((i for i in scored if i.lower() == bare.lower()), None)
-        hint = f"did you mean {near!r}? " if near else ""
-        raise ValueError(f"{env_id!r} is not a benchmark task id; {hint}allowed: {', '.join(scored)}")
+        raise ValueError(
+            f"{env_id!r} is not a benchmark task id;{did_you_mean(bare, scored)} allowed: {', '.join(scored)}"
+        )
     model, task = ids[bare]
     return BenchmarkId(bare, model.name, task, get_task(task).starts[0], gym.spec(bare).max_episode_steps)
 
