@@ -1,5 +1,5 @@
 #!/usr/bin/env python
-"""Train a Stable-Baselines3 agent on SizeChangingSwimmer-v0 from a YAML config.
+"""Train a Stable-Baselines3 agent on any registered env id (the config's env.id) from a YAML config.
 
     python train.py --config configs/ppo_speed.yaml [--seed N] [--timesteps N] [--out runs/NAME]
                     [--set hyperparams.learning_rate=1e-4 ...] [--no-progress] [--stop-at F [--stop-every K]]
@@ -31,7 +31,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))  # agents/ and swimmer_
 
 
 def _parse(argv: list[str]) -> argparse.Namespace:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    usage = "train.py [sweep | seeds] (--config CONFIG | --resume RUN_DIR) [options]"
+    parser = argparse.ArgumentParser(
+        description=__doc__, usage=usage, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     source = parser.add_mutually_exclusive_group(required=True)
     source.add_argument("--config", help="experiment YAML (configs/*.yaml)")
     source.add_argument("--resume", metavar="RUN_DIR", help="continue a run directory")
@@ -40,7 +43,7 @@ def _parse(argv: list[str]) -> argparse.Namespace:
     parser.add_argument("--out", help="run directory (default runs/<config>/seed<N>)")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="override a config key")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
-    parser.add_argument("--verbose", type=int, default=0)
+    parser.add_argument("--verbose", type=int, default=0, help="SB3's verbosity (0 quiet, 1 info, 2 debug)")
     _stop_arguments(parser)
     return parser.parse_args(argv)
 

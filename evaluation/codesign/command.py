@@ -94,12 +94,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--trials", type=int, default=480, help="trials per search (co-design; the paper's vehicle)")
     parser.add_argument("--popsize", type=int, default=16, help="CMA-ES population, run as one batch")
     parser.add_argument("--harmonics", type=int, default=2, help="Fourier harmonics of the gait")
-    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--seed", type=int, default=0, help="the CMA-ES sampler's seed")
     parser.add_argument(
         "--storage", help="SQLAlchemy URL (default: sqlite:///<out>/codesign.db); PostgreSQL for many machines"
     )
     parser.add_argument("--study", help="study name (default: codesign-<model>-<objective>)")
-    parser.add_argument("--out", type=Path, default=Path("runs/codesign"))
+    parser.add_argument("--out", type=Path, default=Path("runs/codesign"), help="folder for the study and its records")
     model_argument(parser)
     periods_argument(parser)
 

@@ -12,7 +12,9 @@ from evaluation.compare.compute import run_compare
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("runs", nargs="*", type=Path, help="run directories (model.zip, config.yaml, vecnormalize.pkl)")
     parser.add_argument("--episodes", type=int, default=5, help="episodes (seeds) per policy")
-    parser.add_argument("--out", type=Path, default=Path("runs/compare"))
+    parser.add_argument(
+        "--out", type=Path, default=Path("runs/compare"), help="folder for the tables and plots (default runs/compare)"
+    )
     parser.add_argument("--seed", type=int, default=1000, help="first evaluation seed")
     parser.add_argument("--model-file", default="model.zip", help="the SB3 model file inside each run directory")
     periods_argument(parser, per_run=True)

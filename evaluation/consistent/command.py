@@ -12,8 +12,18 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--out", type=Path, default=Path("docs/consistent"), help="their folder; the page goes to <out>.md"
     )
-    parser.add_argument("--printed-benchmark", type=Path, default=Path("docs/benchmark"))
-    parser.add_argument("--printed-pareto", type=Path, default=Path("docs/optimality/pareto"))
+    parser.add_argument(
+        "--printed-benchmark",
+        type=Path,
+        default=Path("docs/benchmark"),
+        help="the printed model's benchmark folder to compare with",
+    )
+    parser.add_argument(
+        "--printed-pareto",
+        type=Path,
+        default=Path("docs/optimality/pareto"),
+        help="the printed model's Pareto folder to compare with",
+    )
 
 
 def run(args: argparse.Namespace) -> int:

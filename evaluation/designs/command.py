@@ -47,10 +47,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seed", type=int, default=1000, help="first evaluation seed")
     parser.add_argument("--harmonics", type=int, default=3, help="Fourier harmonics of the direct optimum")
     parser.add_argument("--size", type=int, default=24, help="differential-evolution population per design")
-    parser.add_argument("--generations", type=int, default=40)
+    parser.add_argument(
+        "--generations", type=int, default=40, help="optimizer generations per vehicle's direct optimum"
+    )
     parser.add_argument("--generalist", help="the group judged against the targets (default: the first observing one)")
     parser.add_argument("--model-file", default="model.zip", help="the SB3 model file inside each run directory")
-    parser.add_argument("--out", type=Path, default=Path("runs/designs"))
+    parser.add_argument("--out", type=Path, default=Path("runs/designs"), help="folder for the records and plots")
     periods_argument(parser)
 
 

@@ -10,7 +10,9 @@ from evaluation.optima.compute import write_optima
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--out", type=Path, default=OPTIMA_FILE)
+    parser.add_argument(
+        "--out", type=Path, default=OPTIMA_FILE, help="the optima file to write (default docs/direct_optima.json)"
+    )
 
 
 def run(args: argparse.Namespace) -> int:

@@ -109,19 +109,28 @@ assert set(SECTIONS) == set(DIRECT_FAMILIES)
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--family", choices=[*DIRECT_FAMILIES, "all"], default="all", help="a direct gait family")
-    parser.add_argument("--objective", choices=["speed", "weighted"], default="speed")
+    parser.add_argument(
+        "--objective",
+        choices=["speed", "weighted"],
+        default="speed",
+        help="steady speed, or speed minus the weighted energy term",
+    )
     parser.add_argument(
         "--energy-cost-weight", type=float, default=None, help="energy_cost_weight of 'weighted' (default: the model's)"
     )
-    parser.add_argument("--harmonics", type=int, default=3)
-    parser.add_argument("--restarts", type=int, default=3)
+    parser.add_argument("--harmonics", type=int, default=3, help="Fourier harmonics of the open-loop family")
+    parser.add_argument("--restarts", type=int, default=3, help="differential-evolution restarts")
     parser.add_argument("--maxiter", type=int, default=60, help="differential-evolution generations per restart")
-    parser.add_argument("--popsize", type=int, default=10)
+    parser.add_argument(
+        "--popsize", type=int, default=10, help="differential-evolution population size (per parameter)"
+    )
     parser.add_argument("--phases", type=int, default=144, help="bang-bang phase grid points")
     parser.add_argument(
         "--coarse", action="store_true", help="a quick preview (1 restart, few generations, coarse grid)"
     )
-    parser.add_argument("--out", type=Path, default=Path("runs/optimize"))
+    parser.add_argument(
+        "--out", type=Path, default=Path("runs/optimize"), help="folder for optimize.json and its plots"
+    )
     model_argument(parser)
     periods_argument(parser)
 

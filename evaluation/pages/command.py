@@ -22,7 +22,9 @@ def regenerable() -> tuple[str, ...]:
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("page", choices=[*regenerable(), "all"], nargs="?", default="all")
+    parser.add_argument(
+        "page", choices=[*regenerable(), "all"], nargs="?", default="all", help="the page to regenerate (default all)"
+    )
 
 
 def run(args: argparse.Namespace) -> int:

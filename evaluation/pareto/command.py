@@ -22,8 +22,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         default="0,100,200,300,450,700",
         help="energy_cost_weight values for the direct optimizer",
     )
-    parser.add_argument("--coarse", action="store_true")
-    parser.add_argument("--out", type=Path, default=Path("runs/pareto"))
+    parser.add_argument("--coarse", action="store_true", help="a coarse grid of every family (a quick check)")
+    parser.add_argument("--out", type=Path, default=Path("runs/pareto"), help="folder for the fronts and their plot")
     model_argument(parser)
     periods_argument(parser)
 

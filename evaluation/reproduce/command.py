@@ -9,9 +9,9 @@ from evaluation.reproduce.compute import COARSE_RATIOS, DEFAULT_RATIOS, run_repr
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--out", required=True, type=Path)
+    parser.add_argument("--out", required=True, type=Path, help="folder for the reproduction's records, page and plots")
     parser.add_argument("--coarse", action="store_true", help="4 frequency ratios, 20 periods (a quick check)")
-    parser.add_argument("--no-plots", action="store_true")
+    parser.add_argument("--no-plots", action="store_true", help="the records and page without plots")
 
 
 def run(args: argparse.Namespace) -> int:

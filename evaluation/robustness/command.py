@@ -12,8 +12,8 @@ from evaluation.robustness.page import write_report
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("runs", nargs="*", type=Path, help="run directories (the baselines are always included)")
     parser.add_argument("--episodes", type=int, default=3, help="evaluation seeds per policy and condition")
-    parser.add_argument("--seed", type=int, default=1000)
-    parser.add_argument("--out", type=Path, default=Path("runs/robustness"))
+    parser.add_argument("--seed", type=int, default=1000, help="first evaluation seed")
+    parser.add_argument("--out", type=Path, default=Path("runs/robustness"), help="folder for the records and plots")
 
 
 def run(args: argparse.Namespace) -> int:

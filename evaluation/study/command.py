@@ -10,9 +10,11 @@ from evaluation.study.page import report_study
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--storage", required=True, help="SQLAlchemy URL, e.g. sqlite:///runs/studies/NAME/study.db")
-    parser.add_argument("--study", required=True)
-    parser.add_argument("--out", type=Path, default=None)
-    parser.add_argument("--top", type=int, default=10)
+    parser.add_argument("--study", required=True, help="the Optuna study's name")
+    parser.add_argument(
+        "--out", type=Path, default=None, help="folder for its report (default runs/studies/<study>/report)"
+    )
+    parser.add_argument("--top", type=int, default=10, help="how many of the best trials to list")
 
 
 def run(args: argparse.Namespace) -> int:

@@ -23,7 +23,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--hull-off", action="store_true", help="the paper's free reading (no hull)")
     model_argument(parser)
-    parser.add_argument("--out", type=Path, default=Path("runs/sweep"))
+    parser.add_argument(
+        "--out",
+        type=Path,
+        default=Path("runs/sweep"),
+        help="folder for the sweep's records and plots (default runs/sweep)",
+    )
 
 
 def run(args: argparse.Namespace) -> int:
