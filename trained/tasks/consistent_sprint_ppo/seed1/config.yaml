@@ -1,9 +1,7 @@
 algo: ppo
 env:
-  id: SizeChangingSwimmer-v1
+  id: SizeChangingSwimmerSprint-v1
   kwargs:
-    task: sprint
-    start: either
     reward: speed
 n_timesteps: 500000
 n_envs: 64

@@ -1,9 +1,7 @@
 algo: sac
 env:
-  id: SizeChangingSwimmer-v1
+  id: SizeChangingSwimmerSprint-v1
   kwargs:
-    task: sprint
-    start: either
     reward: speed
 n_timesteps: 60000
 n_envs: 4

@@ -1,9 +1,7 @@
 algo: sac
 env:
-  id: SizeChangingSwimmer-v0
+  id: SizeChangingSwimmerSprint-v0
   kwargs:
-    task: sprint
-    start: either
     reward: speed
 n_timesteps: 60000
 n_envs: 4
