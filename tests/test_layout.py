@@ -170,3 +170,14 @@ def test_every_analysis_is_one_registered_package_of_the_same_shape():
         command = importlib.import_module(f"evaluation.{name}.command")
         assert list(inspect.signature(command.add_arguments).parameters) == ["parser"], name
         assert list(inspect.signature(command.run).parameters) == ["args"], name
+
+
+def test_every_evaluation_package_says_what_it_computes():
+    """Each package under evaluation/ opens with a docstring whose first line says what it computes, and no
+    command module says only that it holds "its arguments and its run"."""
+    for package in sorted(p for p in (ROOT / "evaluation").iterdir() if (p / "__init__.py").exists()):
+        doc = ast.get_docstring(ast.parse((package / "__init__.py").read_text()))
+        assert doc and len(doc.splitlines()[0]) > 20, f"evaluation/{package.name}/__init__.py has no docstring"
+        command = package / "command.py"
+        if command.exists():
+            assert "its arguments and its run" not in command.read_text(), f"{command}: say what it answers"

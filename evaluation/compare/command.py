@@ -1,4 +1,4 @@
-"""``evaluate.py compare``: its arguments and its run."""
+"""``evaluate.py compare``: compare trained runs with the baselines, on each run's vehicle."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""``evaluate.py consistent``: its arguments and its run."""
+"""``evaluate.py consistent``: docs/consistent.md from the consistent model's compare, optimize, pareto."""
 
 from __future__ import annotations
 

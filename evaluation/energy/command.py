@@ -1,4 +1,4 @@
-"""``evaluate.py energy``: its arguments and its run."""
+"""``evaluate.py energy``: the energy audit of both models and where the printed surplus comes from."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""``evaluate.py findings``: its arguments and its run."""
+"""``evaluate.py findings``: docs/findings.md and findings.json: the answer, from the committed results."""
 
 from __future__ import annotations
 

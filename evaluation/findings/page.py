@@ -47,6 +47,8 @@ def summary_lines(records: list[Finding]) -> list[str]:
         if m.name not in COMPARE:
             continue
         lines += [_paragraph(by_id, records, m), "", *gait_table(m.name, by_id), ""]
+        tasks = task_table(records, m.name)
+        lines += [*tasks, ""] if tasks else []
     return lines[:-1]
 
 
@@ -83,7 +85,6 @@ def _paragraph(by_id: dict[str, Finding], records: list[Finding], m) -> str:
         f"(their costliest seed), and the slowest of them swims {efficient_speed:.2g} of its speed. "
         + (f"{missed} of the benchmark's targets are missed" if missed else "Every benchmark target is met")
         + " (the table on [docs/findings.md](docs/findings.md))."
-        + _tasks_line(records, name)
     )
 
 
@@ -114,30 +115,30 @@ def gait_table(model: str, by_id: dict[str, Finding]) -> list[str]:
     return lines
 
 
-def _tasks_line(records: list[Finding], model: str) -> str:
-    """The feedback tasks in one sentence: each learned algorithm's and MPPI's normalised score per task
-    (worst seed), and how many targets are met (the list is on the findings page)."""
+def task_table(records: list[Finding], model: str) -> list[str]:
+    """The feedback tasks as a small table: per task id MPPI's and each learned family's normalised score (its
+    worst run; 0 the best fixed cosine, 1 the best known), and how many task targets are met."""
     tasks = [f for f in records if f.model == model and f.source == TASKS_SOURCE]
     targets = [f for f in tasks if f.verdict]
-    if not targets:
-        return ""
-    scores: dict[str, list[str]] = {}
+    scores: dict[str, dict[str, float]] = {}
     for f in tasks:
         if f.id.endswith("_normalized"):
             task, who = f.statement.removesuffix(" normalised score").split(": ")
-            scores.setdefault(task, []).append(f"{who} {f.value:.2f}")
-    per_task = "; ".join(f"{task} {', '.join(values)}" for task, values in scores.items())
+            scores.setdefault(task, {})[who] = f.value
+    if not scores:
+        return []
+    who = list(dict.fromkeys(w for row in scores.values() for w in row))
     met = sum(f.verdict == MET for f in targets)
-    scored = (
-        " normalised scores, from 0 (the best fixed cosine, no feedback) to 1 (the best known), of MPPI and "
-        f"of each learned algorithm's worst seed: {per_task}."
-        if per_task
-        else ""
-    )
-    return (
-        f" Feedback tasks ([docs/tasks.md](docs/tasks.md)):{scored} {met} of {len(targets)} task targets met "
-        "(listed on [docs/findings.md](docs/findings.md))."
-    )
+    return [
+        f"Feedback tasks ([docs/tasks.md](docs/tasks.md)), normalised scores (0: the best fixed cosine, 1: the best "
+        f"known; a learned family's worst run); {met} of {len(targets)} task targets met "
+        "([docs/findings.md](docs/findings.md)):",
+        "",
+        "| task | " + " | ".join(who) + " |",
+        "|---|" + "---|" * len(who),
+        *(f"| {task} | " + " | ".join(f"{row[w]:.2f}" if w in row else "-" for w in who) + " |"
+          for task, row in scores.items()),
+    ]  # fmt: skip
 
 
 def _missed(records: list[Finding], model: str) -> str:

@@ -1,4 +1,4 @@
-"""``evaluate.py optima``: its arguments and its run."""
+"""``evaluate.py optima``: the committed direct optima (docs/direct_optima.json) from docs/**/optimize.json."""
 
 from __future__ import annotations
 

@@ -1,0 +1,1 @@
+"""Regenerates the pages made from committed data alone: design, robustness, time to solve, performance."""

@@ -1,4 +1,4 @@
-"""``evaluate.py readme``: its arguments and its run."""
+"""``evaluate.py readme``: rewrite the README's generated tables and configs/zoo/ppo.yml from the registries and configs."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""``evaluate.py reproduce``: its arguments and its run."""
+"""``evaluate.py reproduce``: reproduce the paper's escape manoeuvre and pulsed-swimming sweep."""
 
 from __future__ import annotations
 

@@ -1,0 +1,1 @@
+"""Policies under sensor noise, actuator delay and a size sensor only, against the perfect-sensing run."""

@@ -1,4 +1,4 @@
-"""``evaluate.py robustness``: its arguments and its run."""
+"""``evaluate.py robustness``: policies under sensor noise, actuator delay and a size sensor only."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""``evaluate.py study``: its arguments and its run."""
+"""``evaluate.py study``: report an Optuna study (train.py sweep / seeds)."""
 
 from __future__ import annotations
 

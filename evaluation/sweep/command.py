@@ -1,4 +1,4 @@
-"""``evaluate.py sweep``: its arguments and its run."""
+"""``evaluate.py sweep``: design-space sweep of a gait, run as one batch."""
 
 from __future__ import annotations
 

@@ -1,0 +1,1 @@
+"""docs/tasks.md: the benchmark's protocol, how to report a score, every committed policy's reports and targets."""

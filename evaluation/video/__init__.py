@@ -1,0 +1,1 @@
+"""Runs and baselines swimming the same episode in stacked lanes, as a GIF or MP4."""

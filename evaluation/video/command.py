@@ -1,4 +1,4 @@
-"""``evaluate.py video``: its arguments and its run."""
+"""``evaluate.py video``: runs and baselines swimming the same episode in stacked lanes (GIF or MP4)."""
 
 from __future__ import annotations
 
