@@ -135,6 +135,34 @@ def test_the_start_argument_draws_either_start_from_the_seed():
         gym.make("SizeChangingSwimmer-v0", start="fast")
 
 
+def test_the_stroke_start_is_a_state_the_cosine_reaches_drawn_from_the_seed():
+    """The sprint ids start mid-stroke: from rest, the cosine at omega_n of amplitude A for a drawn number of
+    whole steps, then x = t = 0; the same state as that run, different per seed, the same in a vector env."""
+    from agents.baselines import CosinePolicy
+    from swimmer_env.batch import uniform_draws
+    from swimmer_env.core import STROKE_START, SwimmerCore
+    from swimmer_env.runner import run_gait
+
+    env = gym.make("SizeChangingSwimmerSprint-v0")
+    assert env.spec.kwargs["start"] == "stroke"
+    starts = np.array([env.reset(seed=s)[0][:3] for s in range(12)])
+    assert len({tuple(row) for row in starts}) == 12 and env.unwrapped._core.batch.x[0] == 0.0
+    assert env.unwrapped._core.batch.time[0] == 0.0
+    # the same state, built by hand: the two draws, the rest start, the continuous cosine for that many steps
+    rng = gym.utils.seeding.np_random(7)[0]
+    amplitude, periods = uniform_draws(rng, np.arange(1), 2)[0]
+    (a_low, a_high), (p_low, p_high) = STROKE_START["amplitude"], STROKE_START["periods"]
+    steps = int(np.floor((p_low + (p_high - p_low) * periods) * 16))
+    core = SwimmerCore(1, task="sprint")
+    core.batch.reset(slice(None), rng, start="rest")
+    gait = CosinePolicy(amplitude=a_low + (a_high - a_low) * amplitude, dt=core.dt, continuous=True)
+    by_hand = run_gait(gait, SwimmerParams(), [0], steps, initial_state=core.batch.state.copy(), record="all")
+    observed = env.reset(seed=7)[0][:3]
+    np.testing.assert_allclose(observed, [by_hand["u"][-1, 0], by_hand["b"][-1, 0], by_hand["bdot"][-1, 0]], rtol=1e-6)
+    vec = gym.make_vec("SizeChangingSwimmerSprint-v0", num_envs=4, vectorization_mode="vector_entry_point")
+    np.testing.assert_array_equal(vec.reset(seed=0)[0][:, :3], starts[:4])
+
+
 @pytest.mark.parametrize(
     "bad",
     [
