@@ -1,4 +1,4 @@
-"""The repository's structure, as the README states it: every module listed once, the imports one way
+"""The repository's structure, as CONTRIBUTING.md states it: every module listed once, the imports one way
 (swimmer_env <- agents <- evaluation <- the CLIs), no two modules importing each other, no library module
 reading sys.argv or running as a script, project imports at the top of library modules (except those that
 say which optional dependency they guard)."""
@@ -55,8 +55,8 @@ def _resolve(target: str, modules: dict[str, Path]) -> str:
     return target
 
 
-def test_the_readme_layout_lists_every_module_once():
-    text = (ROOT / "README.md").read_text()
+def test_the_contributing_layout_lists_every_module_once():
+    text = (ROOT / "CONTRIBUTING.md").read_text()
     block = text.split("## Repository layout", 1)[1].split("```", 2)[1]
     listed = re.findall(r"^(\S+)", block, flags=re.M)
     if "evaluation/<name>/" in listed:  # one line for every analysis package of the registry
@@ -65,7 +65,7 @@ def test_the_readme_layout_lists_every_module_once():
         listed = [e for e in listed if e != "evaluation/<name>/"] + [f"evaluation/{n}/" for n in ANALYSIS_NAMES]
     for entry in listed:
         for item in entry.split():
-            assert (ROOT / item).exists(), f"README layout lists {item}, which does not exist"
+            assert (ROOT / item).exists(), f"CONTRIBUTING.md's layout lists {item}, which does not exist"
     expected = set()
     for package in PACKAGES:
         for path in (ROOT / package).iterdir():
@@ -73,7 +73,7 @@ def test_the_readme_layout_lists_every_module_once():
                 expected.add(f"{package}/{path.name}/")
             elif path.suffix == ".py" and path.name != "__init__.py":
                 expected.add(f"{package}/{path.name}")
-    assert expected - set(listed) == set(), "modules missing from the README's layout"
+    assert expected - set(listed) == set(), "modules missing from CONTRIBUTING.md's layout"
 
 
 def test_imports_go_one_way_and_no_two_modules_import_each_other():

@@ -138,7 +138,9 @@ def test_station_reward_is_one_in_the_band_and_decays_outside():
     assert reward[0] == 1.0 and reward[1] == pytest.approx(0.1) and reward[2] == pytest.approx(1 / 28)
     records = {"position_error": np.array([[-2.0, 1.0], [-1.0, 0.1], *([[0.1, 2.0]] * 200)])}
     # revision 2: every step counts (revision 1 counted from the arrival, the first step inside the band)
-    np.testing.assert_allclose(StationTask.score(records), [(2.0 + 1.0 + 0.1 * 200) / 202, (1.0 + 0.1 + 2.0 * 200) / 202])
+    np.testing.assert_allclose(
+        StationTask.score(records), [(2.0 + 1.0 + 0.1 * 200) / 202, (1.0 + 0.1 + 2.0 * 200) / 202]
+    )
     assert StationTask.score_details(records)["success_rate"] == 0.5
 
 
