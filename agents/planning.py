@@ -94,11 +94,14 @@ def run_mppi(
     seed: int = 0,
     preview: bool = False,
     terminal: bool = True,
+    env_precision: bool = True,
 ) -> MPPIResult:
     """MPPI over len(seeds) episodes at once (each started as the env with that seed); the temperature is
     relative to the spread of the returns at each step. With ``preview`` the planner knows what the vehicle
     cannot (the command profile to come, the current): with a long horizon, an estimate of the bound. With
-    ``terminal`` the task's terminal reward (``Task.terminal_reward``) scores what lies past the horizon."""
+    ``terminal`` the task's terminal reward (``Task.terminal_reward``) scores what lies past the horizon. With
+    ``env_precision`` it acts as the env takes actions (float32), so its episodes replay exactly; without, in
+    float64, as the planner did before (the hindsight bounds of docs/references_history were measured so)."""
     episodes = len(seeds)
     plant = SwimmerCore(episodes, reward=reward, params=params, info_level="minimal", task=task)
     plant.reset(slice(None), [seeding.np_random(s)[0] for s in seeds], {"start": start})
@@ -127,7 +130,7 @@ def run_mppi(
         weights = np.exp((returns - returns.max(axis=1, keepdims=True)) / (temperature * spread))
         weights /= weights.sum(axis=1, keepdims=True)
         plan = np.einsum("es,esh->eh", weights, perturbed)
-        action = env_actions(plan[:, 0])  # what the env takes (float32): the episode replays exactly
+        action = env_actions(plan[:, 0]) if env_precision else np.clip(plan[:, 0], -1, 1)
         out = plant.step_clipped(action)
         values = {"x": plant.batch.x, "u": plant.batch.u, "reward": out.reward, "psi": out.psi, "action": action}
         values.update(out.task_info)

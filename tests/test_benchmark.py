@@ -103,20 +103,19 @@ def test_the_best_known_replays_to_its_scores():
 
 
 def test_the_best_known_is_at_least_the_previous_bound_where_the_task_is_unchanged():
-    """docs/references_history/hindsight_bound_4a4b7d1.json: the per-episode hindsight bound the pages used
-    before the references (measured at 4a4b7d1); where a task's revision is still the one it was measured
-    at, the best known is at least as good on every episode."""
+    """docs/references_history/hindsight_bound_4a4b7d1.json: the per-episode bound estimates the pages used before
+    the references (measured at 4a4b7d1); where the episodes and the score are still the same (tracking; the sprint
+    from rest), the best known is at least as good on every episode, to the float32 rounding of the old actions
+    (the old planner acted in float64; replayed through the env they move its scores by ~1e-8 relative)."""
     history = json.loads((ROOT / "docs" / "references_history" / "hindsight_bound_4a4b7d1.json").read_text())
     compared = 0
-    for entry in history["entries"]:
-        bench = benchmark_id(entry["env_id"])
-        if bench.task_class.revision != entry["task_revision"] or entry["start"] != bench.start:
-            continue
+    for entry in (e for e in history["entries"] if e["same_episodes_and_score_now"]):
         ends = reference(entry["env_id"], entry["start"])
         sign = 1.0 if ends.higher_is_better else -1.0
-        assert np.all(sign * (ends.one - np.array(entry["episode_scores"])) >= -1e-12), entry["env_id"]
+        old = np.array(entry["episode_scores"])
+        assert np.all(sign * (ends.one - old) >= -1e-6 * np.abs(old)), entry["env_id"]
         compared += 1
-    assert compared >= 2  # the tracking ids of both models
+    assert compared == 4  # tracking and the sprint from rest, both models
 
 
 def test_score_refuses_references_of_another_revision_or_version():

@@ -21,6 +21,7 @@ from evaluation.references.compute import (
     best_of,
     learned,
     mppi,
+    previous,
     refined,
     replayed,
     search,
@@ -49,7 +50,8 @@ def measure(bench: BenchmarkId, start: str, trained: Path, quick: bool) -> tuple
     found = baselines(bench, start)
     tuning = None if quick else tune_mppi(bench, start)
     options = QUICK["mppi"] if quick else {"horizon": task.planning_horizon, **tuning["options"]}
-    found += [mppi(bench, start, options), search(bench, start, quick), *learned(bench, start, trained)]
+    found += [mppi(bench, start, options), search(bench, start, quick), *previous(bench, start),
+              *learned(bench, start, trained)]  # fmt: skip
     scores, actions, sources = best_of(found, task.higher_is_better)
     better = refined(bench, start, actions, quick)
     if better is not None:
@@ -80,8 +82,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--out", type=Path, default=Path("runs/references"),
                         help="folder to write references-v<N>.json and its actions into (default runs/references)")  # fmt: skip
     parser.add_argument("--write", action="store_true", help="write into the package (swimmer_env/benchmark/data)")
-    parser.add_argument("--env", action="append", choices=benchmark_ids(), default=None,
+    parser.add_argument("--env", action="append", choices=[*benchmark_ids(), "none"], default=None,
                         help="one task id (repeatable; default every one); the file's other entries are kept")  # fmt: skip
+    parser.add_argument("--start", action="append", default=None,
+                        help="with --env: only this start (repeatable; default every start the task has)")  # fmt: skip
+    parser.add_argument("--merge", action="append", type=Path, default=[], metavar="DIR",
+                        help="take the entries of references this command wrote into DIR (repeatable; builds run "
+                        "side by side, one task id each); --env none measures nothing more")  # fmt: skip
     parser.add_argument("--quick", action="store_true", help="tiny searches, for tests")
 
 
@@ -100,9 +107,18 @@ def run(args: argparse.Namespace) -> int:
     commit = head_commit()
     old, arrays = _existing(out)
     entries = {(e["env_id"], e["start"]): e for e in (old or {}).get("entries", [])}
-    for env_id in args.env or benchmark_ids():
+    made = [] if old is None else [old["made"]]
+    for folder in args.merge:
+        other, other_arrays = _existing(folder)
+        if other is None:
+            raise FileNotFoundError(f"--merge {folder}: no references-v{REFERENCES_VERSION}.json there")
+        entries.update({(e["env_id"], e["start"]): e for e in other["entries"]})
+        arrays.update(other_arrays)
+        made.append(other["made"])
+    chosen = [] if args.merge and args.env == ["none"] else (args.env or benchmark_ids())
+    for env_id in chosen:
         bench = benchmark_id(env_id)
-        for start in bench.task_class.starts:
+        for start in (s for s in bench.task_class.starts if args.start is None or s in args.start):
             entry, actions = measure(bench, start, args.trained, args.quick)
             entry["measured_at"] = commit
             entries[(env_id, start)] = entry
@@ -111,7 +127,12 @@ def run(args: argparse.Namespace) -> int:
                   f"(sources {sorted(set(entry['best_known']['sources']))})")  # fmt: skip
     data = {
         "references_version": REFERENCES_VERSION,
-        "made": {"command": args.command_line, "commit": commit, "date": datetime.date.today().isoformat()},
+        "made": {
+            "command": args.command_line,
+            "commit": commit,
+            "date": datetime.date.today().isoformat(),
+            **({"from": made} if made else {}),
+        },
         "protocol": {"evaluation_seeds": list(EVALUATION_SEEDS), "tuning_seeds": list(TUNING_SEEDS)},
         "entries": [entries[k] for k in sorted(entries)],
     }

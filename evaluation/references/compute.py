@@ -28,6 +28,11 @@ from swimmer_env.core import SwimmerCore
 from swimmer_env.params import SwimmerParams
 
 CEM = {"samples": 1024, "generations": 80}  # the sprint's search, per episode
+# the actions of the bound estimates the pages used before the references (measured at 4a4b7d1; their scores in
+# hindsight_bound_4a4b7d1.json), where the episodes and the score are still the same: a candidate each, so the
+# best known is at least as good as the old bound on every such episode (to the float32 rounding of its actions:
+# the old planner acted in float64)
+PREVIOUS = Path(__file__).resolve().parents[2] / "docs" / "references_history" / "hindsight_bound_4a4b7d1_actions.npz"
 REFINE = {"samples": 512, "generations": 40, "spread": 0.25}  # warm-started from the best candidate
 QUICK = {"cem": {"samples": 32, "generations": 2}, "mppi": {"samples": 16, "horizon": 4}, "preview": (16, 1)}
 
@@ -110,6 +115,17 @@ def search(bench: BenchmarkId, start: str, quick: bool = False) -> Candidate:
     cem = QUICK["cem"] if quick else CEM
     rows = [best_sequence(params, bench.task, bench.steps, start, seed=s, **cem)[0] for s in EVALUATION_SEEDS]
     return replayed(np.array(rows), bench, start, "open_loop_search", "search", cem)
+
+
+def previous(bench: BenchmarkId, start: str) -> list[Candidate]:
+    """The previous bound estimate's actions on these episodes, replayed, where PREVIOUS holds them."""
+    if not PREVIOUS.is_file():
+        return []
+    with np.load(PREVIOUS) as data:
+        key = f"{bench.env_id}|{start}"
+        if key not in data.files:
+            return []
+        return [replayed(data[key], bench, start, "previous_bound", "previous", {"measured_at": "4a4b7d1"})]
 
 
 def learned(bench: BenchmarkId, start: str, trained: Path) -> list[Candidate]:
