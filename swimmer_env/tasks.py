@@ -314,7 +314,7 @@ class StationTask(Task):
     baselines = ("fixed_cosine", "station_pi")
     previews = True  # the current
     targets = (
-        TaskTarget("vs_pi", "learned position error after arrival / the PI cosine's", "station_pi", 0.5, above=False),
+        TaskTarget("vs_pi", "learned mean position error / the PID cosine's", "station_pi", 0.5, above=False),
         TaskTarget("success", "learned success rate (worst seed)", "success_rate", 0.9, above=True, kind="detail"),
     )
     score_detail_names = ("success_rate", "arrival_periods")

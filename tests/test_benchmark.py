@@ -44,6 +44,12 @@ def test_the_batched_engine_and_gymnasium_make_give_the_same_scores():
         one_at_a_time = score(policy, env_id, engine="gymnasium")
         assert batched.raw_scores == one_at_a_time.raw_scores, env_id
         assert batched.measures == one_at_a_time.measures, env_id
+    seeds = EVALUATION_SEEDS[:2]  # and every record, to the bit
+    batched = episode_records(policy, "SizeChangingSwimmerStation-v1", seeds=seeds)
+    one_at_a_time = episode_records(policy, "SizeChangingSwimmerStation-v1", engine="gymnasium", seeds=seeds)
+    assert batched.keys() == one_at_a_time.keys()
+    for key, values in batched.items():
+        np.testing.assert_array_equal(values, one_at_a_time[key], err_msg=key)
 
 
 def test_a_bad_policy_is_answered_in_one_line_naming_the_step_and_the_episode():

@@ -38,16 +38,12 @@ def _interval(a: dict) -> str:
     return f"{a['value']:.3f} [{a['low']:.3f}, {a['high']:.3f}]"
 
 
-def _worst(report: Report) -> float:
-    means = report.run_means()
-    return min(means) if report.higher_is_better else max(means)
-
-
 def _row(rank: int, r: Report) -> str:
-    success = [m["success_rate"] for m in r.measures if "success_rate" in m]
+    worst = r.worst_run()
+    success = r.measures[worst].get("success_rate")
     cells = [
         str(rank), f"`{r.policy}`", str(len(r.runs)), _interval(r.aggregates["iqm"]), _interval(r.aggregates["mean"]),
-        f"{_worst(r):.4g}", f"{min(success):.3g}" if success else "", str(r.beats_best_known),
+        f"{r.run_means()[worst]:.4g}", "" if success is None else f"{success:.3g}", str(r.beats_best_known),
         r.protocol.get("commit", "unknown"),
     ]  # fmt: skip
     return "| " + " | ".join(cells) + " |"

@@ -28,14 +28,13 @@ def plot_file(task: str) -> str:
 
 
 def _worst(report: Report) -> float:
-    means = report.run_means()
-    return min(means) if report.higher_is_better else max(means)
+    """The raw mean of a report's worst run (``Report.worst_run``)."""
+    return report.run_means()[report.worst_run()]
 
 
 def worst_normalized(report: Report) -> float:
     """The normalised mean of a report's worst run (the one the targets judge)."""
-    means = [float(np.mean(n)) for n in report.normalized_scores]
-    return min(means)
+    return float(np.mean(report.normalized_scores[report.worst_run()]))
 
 
 def _tag(env_id: str, start: str) -> str:
@@ -84,9 +83,8 @@ def _target_claim(target: TaskTarget, family: Report, named: dict[str, Report], 
         else:
             return None
         value = _worst(family) / base
-    else:
-        value = min(m[target.reference] for m in family.measures) if target.above else max(
-            m[target.reference] for m in family.measures)  # fmt: skip
+    else:  # the worst run's (by its normalised mean)
+        value = family.measures[family.worst_run()][target.reference]
     note = target.note_above_one if value > 1 else ""
     judge, margin = (above, -1e-12) if target.above else (below, 1e-12)
     words = f"{'>=' if target.above else '<='} {target.threshold:g}"
@@ -124,7 +122,7 @@ def _table(env_id: str, start: str, reports: list[Report]) -> list[str]:
         "|---|---|---|---|---|---|---|---|" + "---|" * len(extra) + "---|",
     ]  # fmt: skip
     for r in sorted(reports, key=lambda r: -r.iqm):
-        worst = int(np.argmin([np.mean(n) for n in r.normalized_scores]))
+        worst = r.worst_run()
         per_run = ", ".join(cell(v) for v in r.run_means()) if len(r.runs) > 1 else ""
         iqm = r.aggregates["iqm"]
         measures = r.measures[worst]

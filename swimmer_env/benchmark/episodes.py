@@ -83,12 +83,15 @@ class _CheckedGait:
 
 
 def run_batched(policy: Any, bench: BenchmarkId, seeds: Sequence[int], start: str) -> dict[str, np.ndarray]:
-    """Every episode at once through the batched runner: records (steps, episodes), the actions included."""
+    """Every episode at once through the batched runner: records (steps, episodes), the actions and the observed
+    speed u included."""
     gait = _CheckedGait(policy, seeds)
     recorder = _ActionRecorder(gait)
     run = run_gait(recorder, SwimmerParams(model=bench.model), list(seeds), bench.steps, record="all",
                    info_level="minimal", task=bench.task, start=start)  # fmt: skip
-    return {**{k: run.records[k] for k in (*RECORDED, *_task_keys(run.records))}, "action": recorder.array()}
+    records = {k: run.records[k] for k in (*RECORDED, *_task_keys(run.records))}
+    observed = run.records["u"].astype(np.float32).astype(np.float64)  # u as the observation gives it
+    return {**records, "u": observed, "action": recorder.array()}
 
 
 def _task_keys(records: dict[str, np.ndarray]) -> list[str]:
@@ -139,8 +142,8 @@ def _gym_episode(env: gym.Env, call: Callable, bench: BenchmarkId, seed: int, st
                               f"(episode seed {seed})") from None  # fmt: skip
         action = env_actions(checked_actions(raw, [seed], step))
         observation, _, terminated, truncated, info = env.step(action.astype(np.float32))
-        info = {**info, "action": float(action[0])}
-        for key in (*RECORDED, "action", "u_cmd", "position_error", "current"):
+        info = {**info, "action": float(action[0]), "u": float(observation[0])}
+        for key in (*RECORDED, "u", "action", "u_cmd", "position_error", "current"):
             if key in info:
                 rows.setdefault(key, []).append(float(info[key]))
         if terminated or truncated:

@@ -89,6 +89,10 @@ class Report:
         """Each run's mean raw score over the episodes."""
         return [float(np.mean(r)) for r in self.raw_scores]
 
+    def worst_run(self) -> int:
+        """The run with the lowest mean normalised score (the one the project's targets judge)."""
+        return int(np.argmin([np.mean(n) for n in self.normalized_scores]))
+
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
 
