@@ -65,8 +65,14 @@ def test_a_bad_policy_is_answered_in_one_line_naming_the_step_and_the_episode():
 
     with pytest.raises(PolicyError, match=r"returned nan at step 3 \(episode seed 1002\)") as caught:
         score(late_nan, env_id)
+    calls = []
+
+    def late_nan_one_at_a_time(obs):  # the third episode's fourth step (32 steps an episode)
+        calls.append(1)
+        return np.full((len(obs), 1), np.nan if len(calls) == 2 * 32 + 4 else 0.0)
+
     with pytest.raises(PolicyError, match=r"returned nan at step 3 \(episode seed 1002\)"):
-        score(late_nan, env_id, engine="gymnasium")  # one episode at a time, the same words
+        score(late_nan_one_at_a_time, env_id, engine="gymnasium")  # one episode at a time, the same words
 
     def raises(obs):
         raise RuntimeError("no model")

@@ -52,7 +52,7 @@ def test_the_installed_clients_are_the_pinned_versions():
 
 def test_an_unknown_argument_reads_as_pythons_own():
     """TorchRL passes ``frameskip`` to every Gymnasium env and drops it on Python's own wording; the
-    message then names what the constructor takes."""
+    message then points to the reference of what the constructor takes (and names the nearest where one is near)."""
     from swimmer_env.vector import SwimmerVecEnv
     from swimmer_env.wrappers import ObservationNoise
 
@@ -64,9 +64,7 @@ def test_an_unknown_argument_reads_as_pythons_own():
     ):
         with pytest.raises(TypeError, match=rf"{owner}.__init__\(\) got an unexpected keyword argument 'frameskip'"):
             make()
-    with pytest.raises(
-        TypeError, match=r"'frameskip'; it takes the arguments \[.*'task', 'start'\] and the model parameters"
-    ):
+    with pytest.raises(TypeError, match=r"'frameskip'; every argument and model parameter: docs/env.md$"):
         SwimmerVecEnv(2, frameskip=4)
 
 

@@ -126,8 +126,9 @@ def test_train_cli_bad_config_is_one_line_without_traceback(tmp_path):
     assert "Traceback" not in result.stderr
     lines = result.stderr.strip().splitlines()
     assert (
-        len(lines) == 1 and str(path) in lines[0] and "hyperparams.lerning_rate" in lines[0] and "allowed" in lines[0]
-    )
+        len(lines) == 1 and str(path) in lines[0] and "hyperparams.lerning_rate" in lines[0]
+        and "did you mean 'learning_rate'?" in lines[0]
+    )  # fmt: skip
 
 
 def test_sb3_shapes_are_accepted(tmp_path):

@@ -45,9 +45,9 @@ def test_a_value_beside_its_threshold_prints_on_its_own_side():
 
 
 # terms the README and the findings use in their prose and tables (the bold ones are found on the pages)
-FRONT_PAGE_TERMS = ("MPPI", "PI cosine", "best open-loop pulse", "from the inflated start", "open-loop Fourier",
+FRONT_PAGE_TERMS = ("MPPI", "PI cosine", "best open-loop pulse", "stroke start", "open-loop Fourier",
                     "speed agent", "efficiency agent", "covers", "tracking error", "compute per step", "omega_n",
-                    "L omega_n", "f_n", "design generalist", "normalised score", "hindsight bound", "IQM",
+                    "L omega_n", "f_n", "design generalist", "normalised score", "best known", "IQM",
                     "worst seed", "COT", "eta", "station keeping", "sprint", "speed tracking")  # fmt: skip
 
 
