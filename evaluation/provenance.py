@@ -72,6 +72,10 @@ MEASURED_RECORDS: dict[str, dict[str, Any]] = {
         "code": [*ENGINE, "agents/training.py", "agents/solve.py", "train.py", "evaluate.py", "evaluation/compare",
                  "configs/ppo_speed_fast.yaml", "configs/consistent_ppo_speed_fast.yaml"],
     },
+    "docs/performance_log/score_speed.json": {
+        "command": "python benchmarks/score_speed.py --rounds 3 --json docs/performance_log/score_speed.json",
+        "code": [*ENGINE, "swimmer_env/runner.py", "swimmer_env/benchmark", "agents/runs.py"],
+    },
     "docs/performance_log/suite_duration.json": {
         "command": "python benchmarks/suite_duration.py --json docs/performance_log/suite_duration.json",
         "code": ["tests", "pyproject.toml"],
