@@ -59,7 +59,7 @@ def _paragraph(by_id: dict[str, Finding], records: list[Finding], m) -> str:
     at = f" at {frequency.value:.2f} times that frequency" if frequency else ""
     optimum, over_cosine = by_id[f"{name}_learned_over_optimum"].value, by_id[f"{name}_learned_over_cosine"].value
     over_bangbang = by_id[f"{name}_learned_over_bangbang"].value
-    cot, efficient_speed = by_id[f"{name}_efficient_cot"].value, by_id[f"{name}_efficient_speed"].value
+    cot = by_id[f"{name}_efficient_cot"].value
     verdict = "is not" if beaten.verdict == MET else "is"
     short = "so they do not beat the open-loop optimum" if optimum < 1 else "beyond the open-loop optimum"
     slower = (
@@ -70,9 +70,8 @@ def _paragraph(by_id: dict[str, Finding], records: list[Finding], m) -> str:
     missed = sum(f.verdict == MISSED for f in records if f.model == name and f.source != TASKS_SOURCE)
     held = by_id.get(f"{name}_held_over_cosine")
     nothing = (
-        f" Doing almost nothing, a held step of psi, {'already ' if held.value > 0.5 else ''}swims "
-        f"{held.value:.2g} of the cosine's speed"
-        + (": the step rings the shell, and the ring swims on (the glossary's held step)." if held.value > 0.5 else ".")
+        f" A held step of psi {'already ' if held.value > 0.5 else ''}swims {held.value:.2g} of the cosine's speed"
+        + (": the step rings the shell (the glossary's held step)." if held.value > 0.5 else ".")
         if held is not None
         else ""
     )
@@ -82,9 +81,9 @@ def _paragraph(by_id: dict[str, Finding], records: list[Finding], m) -> str:
         f"({fastest.statement.split(': ')[1]}{at}) swims {beaten.value:.3g} x as fast. Learned speed agents swim "
         f"{over_cosine:.3g} x as fast as the cosine on their worst seed, {optimum:.3g} of that optimum, {short}"
         f"{slower}.{nothing} Learned efficiency agents spend at most {cot:.2g} of the cosine's energy per body length "
-        f"(their costliest seed), and the slowest of them swims {efficient_speed:.2g} of its speed. "
+        "(their costliest seed, the table's row). "
         + (f"{missed} of the benchmark's targets are missed" if missed else "Every benchmark target is met")
-        + " (the table on [docs/findings.md](docs/findings.md))."
+        + " ([docs/findings.md](docs/findings.md))."
     )
 
 
@@ -130,9 +129,8 @@ def task_table(records: list[Finding], model: str) -> list[str]:
     who = list(dict.fromkeys(w for row in scores.values() for w in row))
     met = sum(f.verdict == MET for f in targets)
     return [
-        f"Feedback tasks ([docs/tasks.md](docs/tasks.md)), normalised scores (0: the best fixed cosine, 1: the best "
-        f"known; a learned family's worst run); {met} of {len(targets)} task targets met "
-        "([docs/findings.md](docs/findings.md)):",
+        f"Feedback tasks ([docs/tasks.md](docs/tasks.md); normalised: 0 the best fixed cosine, 1 the best known; a "
+        f"family's worst run), {met} of {len(targets)} targets met:",
         "",
         "| task | " + " | ".join(who) + " |",
         "|---|" + "---|" * len(who),
