@@ -5,6 +5,7 @@ targets as claims whose verdicts are computed from the reports and the reference
 from __future__ import annotations
 
 import json
+from collections import Counter
 from pathlib import Path
 from typing import Any
 
@@ -137,21 +138,18 @@ def _references_lines(env_id: str, start: str) -> list[str]:
     """Where the two ends come from: the fixed cosine's amplitude, the best known's sources and search."""
     ends = reference(env_id, start)
     record = ends.record
-    sources: dict[str, int] = {}
-    for name in record["best_known"]["sources"]:
-        sources[name] = sources.get(name, 0) + 1
+    sources = Counter(record["best_known"]["sources"])
     candidates = record["candidates"]
-    search = next((n for n, c in candidates.items() if c["kind"] == "search"), None)
-    searched = ", ".join(f"{k} {v}" for k, v in candidates[search]["parameters"].items()) if search else ""
+    search = next(n for n, c in candidates.items() if c["kind"] == "search")  # every entry has one (its search)
+    searched = ", ".join(f"{k} {v}" for k, v in candidates[search]["parameters"].items())
+    reached = ", ".join(f"{name} on {count}" for name, count in sources.most_common())
     return [
         f"The ends: 0 is `{record['zero']['policy']}` at {record['zero']['parameters']} (mean {cell(np.mean(ends.zero))}); "
-        f"1 is the best known (mean {cell(np.mean(ends.one))}), per episode the best of "
-        f"{len(candidates)} candidates, reached by: "
-        + ", ".join(f"{name} on {count}" for name, count in sorted(sources.items(), key=lambda kv: -kv[1]))
-        + f" of the {len(ends.one)} episodes. The search: {search} ({searched}), mean "
-        f"{cell(np.mean(candidates[search]['episode_scores']))}." if search else ".",
+        f"1 is the best known (mean {cell(np.mean(ends.one))}), per episode the best of {len(candidates)} candidates, "
+        f"reached by: {reached} of the {len(ends.one)} episodes. The search: {search} ({searched}), mean "
+        f"{cell(np.mean(candidates[search]['episode_scores']))}.",
         "",
-    ]  # fmt: skip
+    ]
 
 
 SWEEPS = Path(__file__).resolve().parents[2] / "docs" / "sweeps"

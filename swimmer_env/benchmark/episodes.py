@@ -17,6 +17,7 @@ import numpy as np
 
 from ..params import SwimmerParams
 from ..runner import run_gait
+from ..tasks import make_task
 from .protocol import BenchmarkId
 
 RECORDED = ("x", "psi", "reward_task")  # besides the task's own info keys
@@ -89,13 +90,15 @@ def run_batched(policy: Any, bench: BenchmarkId, seeds: Sequence[int], start: st
     recorder = _ActionRecorder(gait)
     run = run_gait(recorder, SwimmerParams(model=bench.model), list(seeds), bench.steps, record="all",
                    info_level="minimal", task=bench.task, start=start)  # fmt: skip
-    records = {k: run.records[k] for k in (*RECORDED, *_task_keys(run.records))}
+    records = {k: run.records[k] for k in (*RECORDED, *task_info_keys(bench))}
     observed = run.records["u"].astype(np.float32).astype(np.float64)  # u as the observation gives it
     return {**records, "u": observed, "action": recorder.array()}
 
 
-def _task_keys(records: dict[str, np.ndarray]) -> list[str]:
-    return [k for k in ("u_cmd", "position_error", "current") if k in records]
+def task_info_keys(bench: BenchmarkId) -> tuple[str, ...]:
+    """The task's own info keys (``Task.info``: the command, the position error, the current), from the task."""
+    task = make_task(bench.task, 1, bench.model, "speed")
+    return tuple(task.info(np.zeros(1)))
 
 
 def env_actions(actions: np.ndarray) -> np.ndarray:
@@ -143,7 +146,7 @@ def _gym_episode(env: gym.Env, call: Callable, bench: BenchmarkId, seed: int, st
         action = env_actions(checked_actions(raw, [seed], step))
         observation, _, terminated, truncated, info = env.step(action.astype(np.float32))
         info = {**info, "action": float(action[0]), "u": float(observation[0])}
-        for key in (*RECORDED, "u", "action", "u_cmd", "position_error", "current"):
+        for key in (*RECORDED, "u", "action", *task_info_keys(bench)):
             if key in info:
                 rows.setdefault(key, []).append(float(info[key]))
         if terminated or truncated:
