@@ -1,5 +1,6 @@
 """Every relative link and anchor in README.md and docs/ resolves: the file exists, and a #fragment names one of
-its headings (GitHub's anchors: lower case, punctuation dropped, spaces as hyphens)."""
+its headings (GitHub's anchors: lower case, punctuation dropped, spaces as hyphens) or an HTML anchor
+``<a id="...">`` (the glossary's entries)."""
 
 from __future__ import annotations
 
@@ -30,7 +31,7 @@ def anchors(path: Path) -> set[str]:
         while (name := base if n == 0 else f"{base}-{n}") in found:
             n += 1
         found.add(name)
-    return found
+    return found | set(re.findall(r'<a id="([^"]+)"></a>', text))
 
 
 def broken_links(page: Path) -> list[str]:

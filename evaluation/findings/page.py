@@ -24,6 +24,8 @@ from evaluation.findings.records import (
 from swimmer_env.models import models
 from swimmer_env.tasks import TASKS
 
+FAMILY_TERMS = {"MPPI": "MPPI", "PPO": "PPO, SAC", "SAC": "PPO, SAC"}  # the task table's columns, their entries
+
 
 def _threshold(comparison: str) -> float | None:
     """The number a finding's comparison judges by (">= 1.3" -> 1.3), if it has one."""
@@ -71,15 +73,15 @@ def _paragraph(by_id: dict[str, Finding], records: list[Finding], m) -> str:
     held = by_id.get(f"{name}_held_over_cosine")
     nothing = (
         f" A held step of psi {'already ' if held.value > 0.5 else ''}swims {held.value:.2g} of the cosine's speed"
-        + (": the step rings the shell (the glossary's held step)." if held.value > 0.5 else ".")
+        + (f": the step {term_link('rings the shell', 'gait', 'held')}." if held.value > 0.5 else ".")
         if held is not None
         else ""
     )
     return (
         f"**{m.label}** (`{m.env_id}`): the paper's gait, the cosine push at the shell's natural frequency "
-        f"omega_n, {verdict} the fastest. A fixed open-loop pattern the direct optimizer found "
+        f"omega_n, {verdict} the fastest. A fixed open-loop pattern the {term_link('direct optimizer', 'term', 'direct optimum, best direct speed')} found "
         f"({fastest.statement.split(': ')[1]}{at}) swims {beaten.value:.3g} x as fast. Learned speed agents swim "
-        f"{over_cosine:.3g} x as fast as the cosine on their worst seed, {optimum:.3g} of that optimum, {short}"
+        f"{over_cosine:.3g} x as fast as the cosine on their {term_link('worst seed', 'term', 'worst seed')}, {optimum:.3g} of that optimum, {short}"
         f"{slower}.{nothing} Learned efficiency agents spend at most {cot:.2g} of the cosine's energy per body length "
         "(their costliest seed, the table's row). "
         + (f"{missed} of the benchmark's targets are missed" if missed else "Every benchmark target is met")
@@ -94,7 +96,7 @@ def gait_table(model: str, by_id: dict[str, Finding]) -> list[str]:
     policies = json.loads((DOCS.parent / COMPARE[model]).read_text())["policies"]
     named = {p["name"]: p for p in policies}
     cosine = named[GAITS["cosine"].label]
-    rows = [(GAITS[k].label, named[GAITS[k].label]["mean_speed"], named[GAITS[k].label]["cost_of_transport"])
+    rows = [(term_link(GAITS[k].label, "gait", k), named[GAITS[k].label]["mean_speed"], named[GAITS[k].label]["cost_of_transport"])
             for k in ("cosine", "bangbang", "held") if GAITS[k].label in named]  # fmt: skip
     rows.append((f"the direct optimum ({by_id[f'{model}_fastest'].statement.split(': ')[1]})",
                  by_id[f"{model}_fastest"].value, float("nan")))  # fmt: skip
@@ -105,7 +107,8 @@ def gait_table(model: str, by_id: dict[str, Finding]) -> list[str]:
         worst = "slowest" if kind == "speed" else "costliest"
         rows.append((f"learned {kind} agent, its {worst} seed ({chosen[2]})", chosen[0], chosen[1]))
     lines = [
-        "| gait | speed (L omega_n) | x the cosine | cost of transport | x the cosine's |",
+        f"| gait | speed ({term_link('L omega_n', 'term', 'L omega_n')}) | x the cosine | "
+        f"{term_link('cost of transport', 'term', 'COT')} | x the cosine's |",
         "|---|---|---|---|---|",
     ]
     for label, speed, cot in rows:
@@ -129,10 +132,12 @@ def task_table(records: list[Finding], model: str) -> list[str]:
     who = list(dict.fromkeys(w for row in scores.values() for w in row))
     met = sum(f.verdict == MET for f in targets)
     return [
-        f"Feedback tasks ([docs/tasks.md](docs/tasks.md); normalised: 0 the best fixed cosine, 1 the best known; a "
-        f"family's worst run), {met} of {len(targets)} targets met:",
+        f"Feedback tasks ([docs/tasks.md](docs/tasks.md); {term_link('normalised', 'term', 'normalised score')}: 0 "
+        f"{term_link('the best fixed cosine', 'baseline', 'fixed_cosine')}, 1 "
+        f"{term_link('the best known', 'term', 'best known')}; a family's {term_link('worst run', 'term', 'worst seed')}"
+        f"), {met} of {len(targets)} targets met:",
         "",
-        "| task | " + " | ".join(who) + " |",
+        "| task | " + " | ".join(term_link(w, "term", FAMILY_TERMS[w]) if w in FAMILY_TERMS else w for w in who) + " |",
         "|---|" + "---|" * len(who),
         *(f"| {task} | " + " | ".join(f"{row[w]:.2f}" if w in row else "-" for w in who) + " |"
           for task, row in scores.items()),
@@ -190,27 +195,52 @@ TERMS = {
 }
 
 
+def anchor(kind: str, key: str) -> str:
+    """The glossary entry's HTML anchor (``term-mppi``, ``gait-bangbang``): links land on the entry itself."""
+    return f"{kind}-" + re.sub(r"[^a-z0-9]+", "-", key.lower()).strip("-")
+
+
+def term_link(text: str, kind: str, key: str) -> str:
+    """``text`` linked to its glossary entry, from the repository root (page() rewrites the links for docs/)."""
+    return f"[{text}](docs/findings.md#{anchor(kind, key)})"
+
+
+def _entry(kind: str, key: str, text: str) -> str:
+    return f'- <a id="{anchor(kind, key)}"></a>{text}'
+
+
 def glossary_lines() -> list[str]:
-    """The terms the pages use, defined once: the gaits, the task baselines and the tasks from their
-    registries, the time units from the models, the rest from TERMS."""
+    """The terms the pages use, defined once, each with its anchor: the gaits, the task baselines and the tasks
+    from their registries, the time units from the models, the rest from TERMS."""
     printed, consistent = (m for m in models() if m.name in COMPARE)
     shorter = consistent.natural_frequency_rad_s / printed.natural_frequency_rad_s
     return [
         "## Glossary",
         "",
-        *(f"- **{g.label}** (`{k}`, a gait): {g.description}." for k, g in GAITS.items()),
-        *(f"- **{b.label}** (`{k}`, a task baseline): {b.description}." for k, b in TASK_BASELINES.items()),
+        *(_entry("gait", k, f"**{g.label}** (`{k}`, a gait): {g.description}.") for k, g in GAITS.items()),
         *(
-            f'- **{t.label}** (`task="{k}"`): {t.description}; scored by its **{t.score_name}** '
-            f"({'higher' if t.higher_is_better else 'lower'} is better; docs/tasks.md)."
+            _entry("baseline", k, f"**{b.label}** (`{k}`, a task baseline): {b.description}.")
+            for k, b in TASK_BASELINES.items()
+        ),
+        *(
+            _entry(
+                "task",
+                k,
+                f'**{t.label}** (`task="{k}"`): {t.description}; scored by its **{t.score_name}** '
+                f"({'higher' if t.higher_is_better else 'lower'} is better; docs/tasks.md).",
+            )
             for k, t in TASKS.items()
             if t.baselines
         ),
-        *(f"- **{term}**: {meaning}." for term, meaning in TERMS.items()),
+        *(_entry("term", term, f"**{term}**: {meaning}.") for term, meaning in TERMS.items()),
         *(
-            f"- **{m.label}** (`{m.name}`, `{m.env_id}`): a physics model; its time unit is "
-            f"1/{m.natural_frequency_rad_s:g} s (its emptying time is 1 s); speeds in L omega_n times "
-            f"{m.natural_frequency_rad_s:g} are body lengths per second."
+            _entry(
+                "model",
+                m.name,
+                f"**{m.label}** (`{m.name}`, `{m.env_id}`): a physics model; its time unit is "
+                f"1/{m.natural_frequency_rad_s:g} s (its emptying time is 1 s); speeds in L omega_n times "
+                f"{m.natural_frequency_rad_s:g} are body lengths per second.",
+            )
             for m in (printed, consistent)
         ),
         f"- The consistent calibration's time unit is {shorter:.2f} x shorter than the printed one: for the same "

@@ -1,11 +1,12 @@
-"""``evaluate.py readme``: rewrite the README's generated tables and configs/zoo/ppo.yml from the registries and configs."""
+"""``evaluate.py readme``: rewrite the generated sections of the README, docs/env.md and CONTRIBUTING.md, and
+configs/zoo/ppo.yml, from the registries, configs and committed records."""
 
 from __future__ import annotations
 
 import argparse
 
 from agents.zoo import write_zoo_file
-from evaluation.readme.page import write_readme
+from evaluation.readme.page import GENERATED_FILES, README, write_readme
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -14,6 +15,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     changed = write_readme()
-    print("README.md, docs/env.md: generated sections " + ("rewritten" if changed else "already current"))
+    names = ", ".join(str(path.relative_to(README.parent)) for path in GENERATED_FILES)
+    print(f"{names}: generated sections " + ("rewritten" if changed else "already current"))
     print("configs/zoo/ppo.yml: " + ("rewritten" if write_zoo_file() else "already current"))
     return 0

@@ -25,8 +25,9 @@ from swimmer_env.quantities import info_keys_markdown
 from swimmer_env.tasks import DEFAULT_TASK, TASKS
 
 README = Path(__file__).resolve().parents[2] / "README.md"
-# the files with generated sections: the README (the front door) and the environment reference
-GENERATED_FILES = (README, README.parent / "docs" / "env.md")
+# the files with generated sections: the README (the front door), the environment reference and the
+# contributors' page (the records the README's figures come from, with their commits)
+GENERATED_FILES = (README, README.parent / "docs" / "env.md", README.parent / "CONTRIBUTING.md")
 
 
 def env_ids_table() -> str:
@@ -80,11 +81,14 @@ def performance_summary() -> str:
         rows.append(
             f"| {c.statement}: {c.reference} | {c.comparison} | {c.value} | {TARGET_WORDS.get(c.verdict, c.verdict)} |"
         )
-    sources = ", ".join(
-        f"`docs/{name}.json` at {record_commit(record) or 'an unrecorded commit'}"
-        for name, record in (("regression", regression), ("scaling", scaling), ("cold_start", cold))
+    return "\n".join(
+        [
+            *rows,
+            "",
+            "The records behind each row, with the commit each was measured at: "
+            "[CONTRIBUTING.md](CONTRIBUTING.md#measured-records).",
+        ]
     )
-    return "\n".join([*rows, "", f"Measured by the benchmarks above; the records: {sources}."])
 
 
 def time_to_solve_section() -> str:
@@ -102,7 +106,7 @@ def time_to_solve_section() -> str:
         f"whole-process time of `train.py --stop-at {record['stop_at']:g}`, median of seeds "
         f"{', '.join(str(s) for s in record['configs'][0]['seeds'])}, against `{reference}` "
         f"({medians[reference]:.1f} s) in the same run: {others}. A process that only imports torch takes "
-        f"{record['torch_import_s']:.2f} s. Measured at {record_commit(record) or 'an unrecorded commit'}."
+        f"{record['torch_import_s']:.2f} s."
     )
 
 
@@ -123,7 +127,7 @@ def first_step_section() -> str:
     return (
         f"The first `step` of a fresh install compiles the physics kernel, announced on stderr: {first['cold']:.1f} s "
         f"from the import to the first step with an empty compile cache, {first['warm']:.2f} s once numba's cache "
-        f"holds it (`SizeChangingSwimmer-v0`, `docs/cold_start.json` at {record_commit(cold)}; "
+        "holds it (`SizeChangingSwimmer-v0`; "
         "[docs/performance.md](docs/performance.md#the-first-step-cold-and-warm-compile-cache))."
     )
 
@@ -144,10 +148,32 @@ def timings_section() -> str:
     return (
         f"On the project's {job['cpus']}-core machine the main job takes {job['warm_median_s']:.0f} s after the "
         f"set-up with numba's compile cache warm, and {job['cold_median_s']:.0f} s on its first run, which "
-        f"compiles the kernels (`python benchmarks/main_job.py`, at {job['commit']}). {full_words}the edit-test "
+        f"compiles the kernels (`python benchmarks/main_job.py`). {full_words}the edit-test "
         f"loop {suite['fast_warm']['seconds']:.0f} s warm and {suite['fast_cold']['seconds']:.0f} s when it "
-        f"compiles ({counts['fast_warm']}; `python benchmarks/suite_duration.py`, at {suite['commit']})."
+        f"compiles ({counts['fast_warm']}; `python benchmarks/suite_duration.py`)."
     )
+
+
+# the records the README's generated sentences read, each measured at a commit (CONTRIBUTING.md lists them)
+README_RECORDS = (
+    "regression.json",
+    "scaling.json",
+    "cold_start.json",
+    "time_to_solve/time_to_solve.json",
+    "performance_log/main_job.json",
+    "performance_log/suite_duration.json",
+    "performance_log/render_speed.json",
+)
+
+
+def records_section() -> str:
+    """Each record the README's timings and performance rows come from, with its command and commit."""
+    rows = ["| record | command | measured at |", "|---|---|---|"]
+    for path in README_RECORDS:
+        record = _record(path)
+        command = record.get("command") or f"python benchmarks/{Path(path).stem}.py"  # each record's benchmark
+        rows.append(f"| `docs/{path}` | `{command}` | {record_commit(record) or 'an unrecorded commit'} |")
+    return "\n".join([*rows, "", render_speed_section()])
 
 
 def findings_section() -> str:
@@ -187,7 +213,7 @@ SECTIONS: dict[str, Callable[[], str]] = {
     "performance": performance_summary,
     "findings": findings_section,
     "time-to-solve": time_to_solve_section,
-    "render-speed": render_speed_section,
+    "records": records_section,
     "timings": timings_section,
     "first-step": first_step_section,
     "clients": clients_table,
@@ -217,8 +243,8 @@ def sections_in(text: str) -> set[str]:
 
 
 def write_readme(paths: tuple[Path, ...] = GENERATED_FILES) -> bool:
-    """Rewrite the generated sections of the README and docs/env.md in place; True when anything changed.
-    KeyError when a section is in neither file."""
+    """Rewrite the generated sections of ``paths`` in place; True when anything changed. KeyError when a
+    section is in none of them."""
     texts = {path: path.read_text() for path in paths}
     missing = set(SECTIONS) - set().union(*(sections_in(t) for t in texts.values()))
     if missing:
