@@ -51,6 +51,26 @@ def test_env_ids_come_from_the_model_registry():
 
 
 @pytest.mark.slow
+def test_the_model_keyword_on_v0_makes_the_models_own_env_step_for_step():
+    """``gym.make("SizeChangingSwimmer-v0", model="consistent")`` (the committed consistent agents' config) and
+    ``SizeChangingSwimmer-v1`` give the same observations, rewards and infos bit for bit over v0's episode, both
+    rewards; their specs differ in the time limit alone (the sentence the README's env-ids section prints)."""
+    from evaluation.readme.page import spec_differences
+
+    assert spec_differences("consistent") == {"max_episode_steps": (512, 1024)}
+    actions = np.random.default_rng(3).uniform(-1, 1, (512, 1)).astype(np.float32)
+    for reward in ("speed", "efficiency"):
+        on_v0 = gym.make("SizeChangingSwimmer-v0", model="consistent", reward=reward)
+        own = gym.make("SizeChangingSwimmer-v1", reward=reward)
+        a, b = on_v0.reset(seed=5), own.reset(seed=5)
+        assert np.array_equal(a[0], b[0])
+        for k, action in enumerate(actions):
+            a, b = on_v0.step(action), own.step(action)
+            assert np.array_equal(a[0], b[0]) and a[1] == b[1] and a[2] == b[2], (reward, k)
+            assert a[4].keys() == b[4].keys() and all(np.array_equal(a[4][key], b[4][key]) for key in a[4])
+        assert a[3] and not b[3]  # v0's time limit ends the episode at 512 steps; v1's runs to 1024
+
+
 def test_make_without_prior_import_and_without_torch():
     code = (
         "import sys; sys.modules['torch'] = None; sys.modules['stable_baselines3'] = None\n"

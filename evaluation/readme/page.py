@@ -7,9 +7,13 @@ from the committed benchmark records). A test fails when the README's copy is st
 from __future__ import annotations
 
 import json
+import os
 import re
 from collections.abc import Callable
 from pathlib import Path
+
+import gymnasium as gym
+import yaml
 
 from agents.gaits import GAITS
 from evaluation.claims import TARGET_WORDS
@@ -17,7 +21,7 @@ from evaluation.findings.page import summary_lines
 from evaluation.findings.records import Finding
 from evaluation.performance.records import cold_start_claims, first_step_seconds, performance_claims
 from evaluation.provenance import record_commit
-from swimmer_env import env_ids, env_reference
+from swimmer_env import ENV_ID, env_ids, env_reference, env_spec_kwargs
 from swimmer_env.env import SizeChangingSwimmerEnv
 from swimmer_env.models import models
 from swimmer_env.parameter_table import markdown_rows
@@ -42,7 +46,53 @@ def env_ids_table() -> str:
         "| " + ", ".join(f"`{i}`" for i in tasks) + " | the same | a task of the task registry on each model's id "
         "(`task=` set, its own episode) | the same | the task's horizon, else the model's |"
     )
-    return "\n".join(rows)
+    return "\n".join([*rows, "", model_keyword_on_v0()])
+
+
+# the EnvSpec fields that define what an id makes (its id and its name aside)
+SPEC_FIELDS = ("entry_point", "vector_entry_point", "kwargs", "max_episode_steps", "order_enforce", "reward_threshold")
+
+
+def spec_differences(model_name: str) -> dict[str, tuple[object, object]]:
+    """The spec fields where ``gym.make(v0, model=model_name)`` and the model's own id differ: (v0's, the id's)."""
+    model = {m.name: m for m in models()}[model_name]
+    on_v0, own = gym.spec(ENV_ID), gym.spec(model.env_id)
+    values = {"kwargs": ({**on_v0.kwargs, **env_spec_kwargs(model)}, own.kwargs)}
+    values |= {f: (getattr(on_v0, f), getattr(own, f)) for f in SPEC_FIELDS if f != "kwargs"}
+    return {f: pair for f, pair in values.items() if pair[0] != pair[1]}
+
+
+def runs_with_model_keyword(model_name: str) -> list[str]:
+    """The committed agents (trained/<name>) whose config makes this model on another model's id."""
+    own = {m.name: m for m in models()}[model_name].env_id
+    names = []
+    for config in sorted((README.parent / "trained").glob("*/seed0/config.yaml")):
+        env = yaml.safe_load(config.read_text()).get("env", {})
+        if env.get("kwargs", {}).get("model") == model_name and env.get("id") != own:
+            names.append(config.parent.parent.name)
+    return names
+
+
+def model_keyword_on_v0() -> str:
+    """What ``model=NAME`` on v0 is, for each model with its own id: the fields where it differs from that id."""
+    sentences = []
+    for m in models():
+        if m.env_id in (None, ENV_ID):
+            continue
+        differences = spec_differences(m.name)
+        what = ", ".join(f"`{f}` ({a} against {b})" for f, (a, b) in differences.items()) or "nothing"
+        runs = runs_with_model_keyword(m.name)
+        prefix = os.path.commonprefix(runs)  # noqa: RUF071 (the names' shared prefix, not a path)
+        trained = (
+            f" The {len(runs)} committed agents `trained/{prefix}*` were trained so (their config.yaml's `env`)."
+            if runs
+            else ""
+        )
+        sentences.append(
+            f'`gym.make("{ENV_ID}", model="{m.name}")` makes `{m.env_id}`\'s env, step for step '
+            f"(`tests/test_env.py`); only its spec's {what} differs.{trained}"
+        )
+    return " ".join(sentences)
 
 
 def gaits_table() -> str:
