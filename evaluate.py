@@ -6,8 +6,8 @@ python evaluate.py reproduce --out docs/reproduction [--coarse]
 python evaluate.py energy --out docs/energy
 python evaluate.py compare RUN_DIR... [--episodes N] [--out DIR]
 python evaluate.py sweep --grid NAME=START:STOP:COUNT ... [--gait cosine|bangbang|RUN_DIR]
-python evaluate.py optimize | pareto | optima | pages | readme | study ...
-python evaluate.py designs RUN_DIR... [--points 5] [--out DIR]
+python evaluate.py optimize | pareto | direct_optima | pages | sections | study ...
+python evaluate.py generalist RUN_DIR... [--points 5] [--out DIR]
 python evaluate.py codesign [--objective speed|cot] [--model printed|consistent] [--storage URL]
 python evaluate.py robustness RUN_DIR... [--episodes 3] [--out DIR]
 python evaluate.py video RUN_DIR... [--baselines cosine,bangbang] --out FILE.gif|.mp4

@@ -1,8 +1,8 @@
 """The committed direct optima: for each vehicle, the best open-loop speed the direct optimizer found, read
 from one data file, ``docs/direct_optima.json``.
 
-``python evaluate.py optima`` writes that file from the committed ``docs/**/optimize.json`` results (each
-family's best speed, the best kept per vehicle; ``evaluation.optima.compute``) and a test fails when it is
+``python evaluate.py direct_optima`` writes that file from the committed ``docs/**/optimize.json`` results (each
+family's best speed, the best kept per vehicle; ``evaluation.direct_optima.compute``) and a test fails when it is
 stale. ``train.py --stop-at`` and ``benchmarks/time_to_solve.py`` measure learned gaits against it.
 """
 
@@ -48,5 +48,5 @@ def best_direct_speed(vehicle: Vehicle, path: Path = OPTIMA_FILE) -> DirectOptim
         f"no committed speed optimum in {path.name} for this vehicle ({vehicle.label()}, model "
         f"{vehicle.params.model!r}, {vehicle.steps_per_period} steps per period); committed optima exist for "
         "the default vehicle of each model (python evaluate.py optimize --objective speed --model M --out DIR, "
-        "then python evaluate.py optima)"
+        "then python evaluate.py direct_optima)"
     )

@@ -1,6 +1,6 @@
 # PPO, speed reward, one policy for many vehicles: nozzle area in [0.02, 0.10] x resting size in [0.15, 0.30],
 # drawn at every reset, observed by the policy. The hyperparameters of configs/ppo_speed_fast.yaml with a
-# larger budget. Evaluated per design by python evaluate.py designs (docs/design.md).
+# larger budget. Evaluated per design by python evaluate.py generalist (docs/design.md).
 algo: ppo
 env:
   id: SizeChangingSwimmer-v0

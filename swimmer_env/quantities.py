@@ -3,7 +3,7 @@
 Each row names a quantity (its ``info`` key), where it comes from, its unit and its meaning. The kernel's
 output columns, the single env's ``info``, the SB3 VecEnv's info dicts and ``step_quantities``, the
 Gymnasium dict-of-arrays infos, recorded trajectories and the list of info keys in docs/env.md are all made
-from this table (``python evaluate.py readme`` writes that list).
+from this table (``python evaluate.py sections`` writes that list).
 
 Sources:
 * ``mean``: a time mean over the step, integrated by the kernel (``column`` in its means array);

@@ -40,7 +40,7 @@ def client(module: str) -> None:
 
 def test_the_installed_clients_are_the_pinned_versions():
     """docs/env.md names the pins of the ``clients`` extra as the versions the suite ran: it must be so."""
-    from evaluation.readme.page import client_pins
+    from evaluation.sections.page import client_pins
 
     for distribution, version in client_pins().items():
         try:
@@ -125,7 +125,7 @@ def test_skrl_wrap_env_single_and_vector(env_id, kwargs):
 def test_the_zoo_hyperparameter_file_is_current():
     from agents.zoo import ZOO_FILE, zoo_text
 
-    assert ZOO_FILE.read_text() == zoo_text(), "configs/zoo/ppo.yml is stale: python evaluate.py readme"
+    assert ZOO_FILE.read_text() == zoo_text(), "configs/zoo/ppo.yml is stale: python evaluate.py sections"
 
 
 @pytest.mark.slow

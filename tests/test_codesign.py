@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from agents.baselines import BangBangPolicy, CosinePolicy, FourierGait
-from evaluation.designs.compute import bang_bang_grid, fourier_optimum, grid_designs, other_designs, speeds
+from evaluation.generalist.compute import bang_bang_grid, fourier_optimum, grid_designs, other_designs, speeds
 from swimmer_env.design import DesignSpace
 from swimmer_env.params import SwimmerParams
 
@@ -106,7 +106,7 @@ def test_designs_command_on_a_tiny_generalist(tmp_path):
     result = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
     assert result.returncode == 0, result.stderr[-3000:]
     out = tmp_path / "designs"
-    cmd = [sys.executable, str(ROOT / "evaluate.py"), "designs", str(run), "--points", "2", "--off-grid", "1"]
+    cmd = [sys.executable, str(ROOT / "evaluate.py"), "generalist", str(run), "--points", "2", "--off-grid", "1"]
     cmd += ["--generations", "1", "--size", "4", "--episodes", "1", "--periods", "16", "--out", str(out)]
     result = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
     assert result.returncode == 0, result.stderr[-3000:]
@@ -120,8 +120,8 @@ def test_designs_command_on_a_tiny_generalist(tmp_path):
 
 
 def test_the_committed_design_claims_follow_from_the_committed_data():
-    from evaluation.designs.compute import Design
-    from evaluation.designs.page import design_claims
+    from evaluation.generalist.compute import Design
+    from evaluation.generalist.page import design_claims
 
     record = json.loads((ROOT / "docs" / "design" / "designs" / "designs.json").read_text())
     designs = []

@@ -31,7 +31,9 @@ def test_the_table_feeds_info_and_the_readme():
     default.reset(seed=0)
     assert set(default.step(np.zeros(1, np.float32))[4]) == set(V0_INFO_KEYS)
     assert {q.name for q in info_quantities("audit")} == set(INFO_KEYS)
-    assert info_keys_markdown() in (ROOT / "docs" / "env.md").read_text(), "docs/env.md: run python evaluate.py readme"
+    assert info_keys_markdown() in (ROOT / "docs" / "env.md").read_text(), (
+        "docs/env.md: run python evaluate.py sections"
+    )
     run = run_gait(ZeroPolicy(), SwimmerParams(), [0], 32, record="all", info_level="audit")
     assert {q.name for q in KERNEL_MEANS} <= set(run.records) and set(INFO_KEYS) <= set(run.records)
 

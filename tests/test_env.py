@@ -55,7 +55,7 @@ def test_the_model_keyword_on_v0_makes_the_models_own_env_step_for_step():
     """``gym.make("SizeChangingSwimmer-v0", model="consistent")`` (the committed consistent agents' config) and
     ``SizeChangingSwimmer-v1`` give the same observations, rewards and infos bit for bit over v0's episode, both
     rewards; their specs differ in the time limit alone (the sentence the README's env-ids section prints)."""
-    from evaluation.readme.page import spec_differences
+    from evaluation.sections.page import spec_differences
 
     assert spec_differences("consistent") == {"max_episode_steps": (512, 1024)}
     actions = np.random.default_rng(3).uniform(-1, 1, (512, 1)).astype(np.float32)

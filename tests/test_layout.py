@@ -110,13 +110,13 @@ def test_library_modules_import_at_the_top_and_never_read_argv():
 
 def test_the_generated_sections_are_current():
     """The env ids, vehicle parameters, gaits, info keys, findings and performance tables of the README and
-    docs/env.md are what `python evaluate.py readme` makes of the registries and records."""
-    from evaluation.readme.page import GENERATED_FILES, SECTIONS, regenerated, sections_in
+    docs/env.md are what `python evaluate.py sections` makes of the registries and records."""
+    from evaluation.sections.page import GENERATED_FILES, SECTIONS, regenerated, sections_in
 
     found = set()
     for path in GENERATED_FILES:
         text = path.read_text()
-        assert regenerated(text) == text, f"{path.name}: run python evaluate.py readme"
+        assert regenerated(text) == text, f"{path.name}: run python evaluate.py sections"
         found |= sections_in(text)
     assert found == set(SECTIONS)
     assert len((ROOT / "README.md").read_text().splitlines()) <= 250, "the README is the front door: 250 lines at most"

@@ -16,7 +16,7 @@ from agents.config import load_config
 from agents.optima import OPTIMA_FILE, best_direct_speed
 from agents.runs import TrainedRun
 from agents.solve import StopRecord, StopTarget, policy_speed, stop_target, time_to_solve_score
-from evaluation.optima.compute import DOCS, optima_document, recorded_vehicle
+from evaluation.direct_optima.compute import DOCS, optima_document, recorded_vehicle
 from swimmer_env.params import SwimmerParams
 from swimmer_env.vehicle import Vehicle
 
@@ -53,7 +53,7 @@ def test_older_optimize_files_are_their_models_default_vehicle_and_new_ones_name
 
 
 def test_the_committed_direct_optima_file_is_current():
-    """docs/direct_optima.json is what `python evaluate.py optima` makes of the committed optimize.json files."""
+    """docs/direct_optima.json is what `python evaluate.py direct_optima` makes of the committed optimize.json files."""
     assert json.loads(OPTIMA_FILE.read_text()) == json.loads(json.dumps(optima_document()))
 
 

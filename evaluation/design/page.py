@@ -1,4 +1,4 @@
-"""docs/design.md from what ``evaluate.py designs`` and ``evaluate.py codesign`` wrote under docs/design/:
+"""docs/design.md from what ``evaluate.py generalist`` and ``evaluate.py codesign`` wrote under docs/design/:
 the generalist's per-design results and targets, the co-design results, and what a designer takes from
 them (every number here is read from those files).
 
@@ -17,9 +17,9 @@ DOCS = Path(__file__).resolve().parents[2] / "docs"
 COMMANDS = """```bash
 python train.py --config configs/ppo_speed_generalist.yaml --seed N --out trained/ppo_speed_generalist/seedN         # N = 0, 1, 2
 python train.py --config configs/ppo_speed_generalist_blind.yaml --seed N --out trained/ppo_speed_generalist_blind/seedN
-python evaluate.py designs trained/ppo_speed_generalist/seed* trained/ppo_speed_generalist_blind/seed* trained/ppo_speed_fast/seed* --out docs/design/designs
+python evaluate.py generalist trained/ppo_speed_generalist/seed* trained/ppo_speed_generalist_blind/seed* trained/ppo_speed_fast/seed* --out docs/design/designs
 python evaluate.py codesign --model printed --objective speed --out docs/design/codesign_printed_speed      # and cot; and --model consistent
-python evaluate.py designs ... --points 5 --off-grid 5 --generations 60 --size 32 --out docs/design/designs  # (the settings used)
+python evaluate.py generalist ... --points 5 --off-grid 5 --generations 60 --size 32 --out docs/design/designs  # (the settings used)
 python evaluate.py pages design
 ```"""
 

@@ -165,7 +165,7 @@ TERMS = {
     "printed model eta can exceed 1 (the printed equations create energy, docs/energy.md)",
     "COT": "(cost of transport) the mean positive input power (psi bdot)^+ over the mean speed: energy per body length",
     "direct optimum, best direct speed": "the fastest open-loop gait the direct optimizer found for a vehicle "
-    "(`docs/direct_optima.json`, `python evaluate.py optima`), over the Fourier, piecewise-constant and phased "
+    "(`docs/direct_optima.json`, `python evaluate.py direct_optima`), over the Fourier, piecewise-constant and phased "
     "bang-bang families",
     "PPO, SAC": "the two reinforcement-learning algorithms trained here (Stable-Baselines3): Proximal Policy "
     "Optimization and Soft Actor-Critic",
@@ -274,3 +274,8 @@ def write_findings(docs: Path = DOCS) -> list[Finding]:
     (docs / "findings.json").write_text(json.dumps([f.as_dict() for f in records], indent=2) + "\n")
     (docs / "findings.md").write_text(page(records))
     return records
+
+
+def regenerate(docs: Path | None = None) -> None:
+    """docs/findings.md and findings.json from the committed results (``evaluate.py pages`` runs it)."""
+    write_findings(docs or DOCS)

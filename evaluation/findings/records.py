@@ -6,7 +6,7 @@ where its cost of transport is lowest, learned gaits against the cosine, bang-ba
 Every number is a ``Finding``: its value, the file it was read from, and, where it answers a question, a
 verdict the code computes (the project's targets: met / missed, judged on the worst seed). Writes
 docs/findings.md and docs/findings.json; a test regenerates both and fails when they are stale. The
-README's Findings section is generated from the same records (``evaluation.readme.page``).
+README's Findings section is generated from the same records (``evaluation.sections.page``).
 """
 
 from __future__ import annotations

@@ -1,4 +1,5 @@
-"""The ``optimize`` and ``pareto`` subcommands of evaluate.py: argument handling, reports and figures."""
+"""``evaluate.py optimize``: the direct (open-loop) optimum of the excitation per gait family, its report and
+figures."""
 
 from __future__ import annotations
 

@@ -1,5 +1,6 @@
 """``evaluate.py pages``: every analysis whose page regenerates from its committed data (its ``page`` module's
-``regenerate(docs)``), found in the registry, or one of them."""
+``regenerate()``), found in the registry and run in its order (the findings before the sections that quote
+them), or one of them."""
 
 from __future__ import annotations
 
@@ -30,5 +31,5 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     for name in regenerable() if args.page == "all" else [args.page]:
         importlib.import_module(f"evaluation.{name}.page").regenerate()
-        print(f"wrote docs/{name}.md")
+        print(f"regenerated {name} (evaluation.{name}.page)")
     return 0

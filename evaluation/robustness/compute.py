@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 
 from agents.gaits import GAITS
-from evaluation.designs.compute import group_runs
+from evaluation.generalist.compute import group_runs
 from swimmer_env.sensing import COMPONENTS, SensedGait
 from swimmer_env.vehicle import Vehicle
 

@@ -1,4 +1,4 @@
-"""``evaluate.py readme``: the generated sections of the README and docs/env.md, each between
+"""``evaluate.py sections``: the generated sections of the README, docs/env.md and CONTRIBUTING.md, each between
 ``<!-- generated: NAME -->`` and
 ``<!-- end: NAME -->``, made from the registries (the env ids from the physics models, the vehicle
 parameters from their table, the ``info`` keys from the table of step quantities, the performance targets
@@ -16,11 +16,13 @@ import gymnasium as gym
 import yaml
 
 from agents.gaits import GAITS
+from agents.zoo import write_zoo_file
 from evaluation.claims import TARGET_WORDS
 from evaluation.findings.page import summary_lines
 from evaluation.findings.records import Finding
 from evaluation.performance.records import cold_start_claims, first_step_seconds, performance_claims
 from evaluation.provenance import record_commit
+from evaluation.registry import ANALYSES
 from swimmer_env import ENV_ID, env_ids, env_reference, env_spec_kwargs
 from swimmer_env.env import SizeChangingSwimmerEnv
 from swimmer_env.models import models
@@ -93,6 +95,15 @@ def model_keyword_on_v0() -> str:
             f"(`tests/test_env.py`); only its spec's {what} differs.{trained}"
         )
     return " ".join(sentences)
+
+
+def commands_table() -> str:
+    """``python evaluate.py NAME``: what each analysis of the registry answers, and where its results are."""
+    rows = ["| command (`--help`: its arguments) | what it answers | where |", "|---|---|---|"]
+    for a in ANALYSES:
+        where = f"[{a.page}]({a.page})" if a.page else "-"
+        rows.append(f"| `python evaluate.py {a.name}` | {a.answers} | {where} |")
+    return "\n".join(rows)
 
 
 def gaits_table() -> str:
@@ -264,6 +275,7 @@ SECTIONS: dict[str, Callable[[], str]] = {
     "findings": findings_section,
     "time-to-solve": time_to_solve_section,
     "records": records_section,
+    "commands": commands_table,
     "timings": timings_section,
     "first-step": first_step_section,
     "clients": clients_table,
@@ -305,3 +317,9 @@ def write_readme(paths: tuple[Path, ...] = GENERATED_FILES) -> bool:
         path.write_text(new)
         changed |= new != text
     return changed
+
+
+def regenerate() -> None:
+    """Every generated section and configs/zoo/ppo.yml (``evaluate.py pages`` runs it after the findings)."""
+    write_readme()
+    write_zoo_file()

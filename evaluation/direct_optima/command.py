@@ -1,4 +1,4 @@
-"""``evaluate.py optima``: the committed direct optima (docs/direct_optima.json) from docs/**/optimize.json."""
+"""``evaluate.py direct_optima``: the committed direct optima (docs/direct_optima.json) from docs/**/optimize.json."""
 
 from __future__ import annotations
 
@@ -6,7 +6,7 @@ import argparse
 from pathlib import Path
 
 from agents.optima import OPTIMA_FILE
-from evaluation.optima.compute import write_optima
+from evaluation.direct_optima.compute import write_optima
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:

@@ -1,4 +1,4 @@
-"""``evaluate.py optima``: the data file of committed direct optima (``agents.optima``) from the committed
+"""``evaluate.py direct_optima``: the data file of committed direct optima (``agents.optima``) from the committed
 optimizer results.
 
 ``evaluate.py optimize --objective speed`` writes ``optimize.json`` with the best speed of each gait family
@@ -56,7 +56,7 @@ def collect_optima(root: Path = DOCS) -> list[tuple[Vehicle, DirectOptimum]]:
 def optima_document(root: Path = DOCS) -> dict[str, Any]:
     entries = [{"vehicle": v.record(), "optimum": o.as_dict()} for v, o in collect_optima(root)]
     return {
-        "about": "best direct (open-loop) speed per vehicle, from docs/**/optimize.json; python evaluate.py optima",
+        "about": "best direct (open-loop) speed per vehicle, from docs/**/optimize.json; python evaluate.py direct_optima",
         "optima": entries,
     }
 

@@ -1,4 +1,4 @@
-"""``evaluate.py readme``: rewrite the generated sections of the README, docs/env.md and CONTRIBUTING.md, and
+"""``evaluate.py sections``: rewrite the generated sections of the README, docs/env.md and CONTRIBUTING.md, and
 configs/zoo/ppo.yml, from the registries, configs and committed records."""
 
 from __future__ import annotations
@@ -6,7 +6,7 @@ from __future__ import annotations
 import argparse
 
 from agents.zoo import write_zoo_file
-from evaluation.readme.page import GENERATED_FILES, README, write_readme
+from evaluation.sections.page import GENERATED_FILES, README, write_readme
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:

@@ -1,4 +1,4 @@
-"""The report of ``evaluate.py designs``: JSON, Markdown tables, heatmaps and the generalist's targets as
+"""The report of ``evaluate.py generalist``: JSON, Markdown tables, heatmaps and the generalist's targets as
 computed claims (``evaluation.claims``)."""
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ import numpy as np
 
 from agents.gaits import GAITS
 from evaluation.claims import Claim, above, cell, targets_table
-from evaluation.designs.compute import Design, summary
+from evaluation.generalist.compute import Design, summary
 from evaluation.plots import plt, save
 
 MEAN_TARGET, WORST_TARGET, OFF_GRID_TOLERANCE = 0.95, 0.90, 0.01

@@ -1,4 +1,4 @@
-"""``evaluate.py designs``: trained runs on a grid of vehicles against each vehicle's direct optimum.
+"""``evaluate.py generalist``: trained runs on a grid of vehicles against each vehicle's direct optimum.
 
 The grid spans the first design-randomised run's ranges of exit_area x b0 (``points`` x ``points``; a
 point outside the model's range of validity is reported as invalid and left out), plus ``off_grid``
@@ -14,7 +14,7 @@ in one batch of swimmers (one ``runner.run_gait`` call per generation, each swim
 
 The differential evolution is scipy's classic rand/1/bin (F = 0.7, CR = 0.9, greedy selection) written
 for a stack of independent populations, one per design, started from the cosine at omega_n, square waves
-and Latin-hypercube members; ``evaluate.py designs`` reports how close it comes, on the paper's vehicle,
+and Latin-hypercube members; ``evaluate.py generalist`` reports how close it comes, on the paper's vehicle,
 to the committed single-vehicle optimum (``docs/optimality/optimize_speed``).
 """
 
@@ -167,13 +167,13 @@ def _space(runs: list) -> DesignSpace:
         if kwargs.get("design_ranges"):
             base = SwimmerParams(**{k: v for k, v in kwargs.items() if k in PARAM_NAMES})
             return DesignSpace(base, kwargs["design_ranges"])
-    raise ValueError("evaluate.py designs: no run randomises its design (env.kwargs.design_ranges)")
+    raise ValueError("evaluate.py generalist: no run randomises its design (env.kwargs.design_ranges)")
 
 
 def grid_designs(space: DesignSpace, points: int) -> list[Design]:
     """points x points over the first two randomised fields (the others at the base's values)."""
     if len(space.ranges) < 2:
-        raise ValueError(f"evaluate.py designs: needs two randomised fields, the run has {list(space.fields)}")
+        raise ValueError(f"evaluate.py generalist: needs two randomised fields, the run has {list(space.fields)}")
     first, second = space.ranges[:2]
     designs = []
     for u in np.linspace(0.0, 1.0, points):

@@ -1,4 +1,5 @@
-"""``evaluate.py designs RUN_DIR ...``: argument handling and the printed summary."""
+"""``evaluate.py generalist RUN_DIR ...``: how close policies trained over many vehicles come to each vehicle's
+direct optimum, on a grid and off it; the printed summary."""
 
 from __future__ import annotations
 
@@ -9,8 +10,8 @@ from typing import Any
 from agents.optima import best_direct_speed
 from evaluation.arguments import periods_argument
 from evaluation.claims import TARGET_WORDS
-from evaluation.designs.compute import _space, grid_designs, group_runs, measure_designs, other_designs
-from evaluation.designs.page import write_report
+from evaluation.generalist.compute import _space, grid_designs, group_runs, measure_designs, other_designs
+from evaluation.generalist.page import write_report
 from swimmer_env.params import SwimmerParams
 from swimmer_env.vehicle import Vehicle
 
