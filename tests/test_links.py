@@ -54,3 +54,19 @@ def broken_links(page: Path) -> list[str]:
 def test_every_relative_link_and_anchor_resolves():
     broken = {str(p.relative_to(ROOT)): b for p in pages() if (b := broken_links(p))}
     assert broken == {}, broken
+
+
+def prose_words(markdown: str) -> int:
+    """Words of a Markdown section's prose: tables, markers and link targets left out (a link counts as its text)."""
+    lines = [line for line in markdown.splitlines() if not line.startswith(("|", "<!--"))]
+    text = re.sub(r"\[([^\]]*)\]\([^)]*\)", r"\1", "\n".join(lines))
+    return len(text.split())
+
+
+def test_the_readme_findings_read_in_300_words():
+    """The README's answer on one screen: its findings' prose (the tables aside) is 300 words at most."""
+    text = (ROOT / "README.md").read_text()
+    section = text[text.index("## Findings") : text.index("<!-- end: findings -->")]
+    assert prose_words("[a b](x.md) c\n| t | u |\n") == 3
+    words = prose_words(section)
+    assert words <= 300, f"the README's findings are {words} words of prose; the front page allows 300"
