@@ -114,7 +114,7 @@ class TrainedRun:
             features = np.stack([design.observation(p) for p in swimmers.params])
             observations = np.concatenate([observations, features], axis=1)
         observations = self.sensing.select(observations)  # a policy trained without some sensors
-        actions = self.deterministic_actions(self.normalize_obs(observations))
+        actions = self.sensing.policy_act(self.deterministic_actions(self.normalize_obs(observations)))
         return np.asarray(actions, dtype=np.float64).reshape(-1)
 
     def deterministic_actions(self, observations: np.ndarray) -> np.ndarray:
@@ -155,10 +155,12 @@ class TrainedRun:
         return DesignSpace(base, kwargs["design_ranges"])
 
     def predict(self, observation, state=None, episode_start=None, deterministic=True):
-        """SB3 ``predict`` on raw observations (normalized here with the frozen statistics)."""
-        return self.model.predict(
+        """SB3 ``predict`` on raw observations (normalized here with the frozen statistics), then the stages of
+        its chain that are part of the policy (an ``ActionGain``)."""
+        actions, state = self.model.predict(
             self.normalize_obs(observation), state=state, episode_start=episode_start, deterministic=deterministic
         )
+        return self.sensing.policy_act(actions), state
 
 
 def training_compute(path: str | Path) -> dict[str, float]:

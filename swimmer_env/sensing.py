@@ -7,6 +7,8 @@ list) and the batched runner (:class:`SensedGait`) all use.
   component's ``typical_range``; drawn from each swimmer's own generator (the env's ``np_random``), or,
   with one generator for the batch, component by component over the swimmers.
 * ``ActionDelay``: ``steps`` control steps of latency (zero-order hold); psi = 0 before the first command.
+* ``ActionGain``: the command times ``gain``, saturated at +-psi_max, so that a squashed policy can act at the
+  bounds; part of the policy (``policy_side``: the analyses apply it too).
 * ``PartialObservation``: keep only ``observed`` of u, b, bdot (the observed design columns are kept).
 * ``SizeSensor``: b alone; bdot is its backward difference over the last control step (0 at an episode's
   first) and u is unknown, replaced by ``unknown_speed`` (for a trained run, its normalisation mean, so that
@@ -66,6 +68,8 @@ SENSORS: dict[str, type[SensingStage]] = {}
 class SensingStage:
     """One stage of sensing or actuation over N swimmers. Each method passes its input through unchanged
     unless the stage overrides it; defining a subclass registers it in SENSORS under its class name."""
+
+    policy_side = False  # a stage that is part of the policy itself: the analyses apply it too (ActionGain)
 
     def __init_subclass__(cls, **kwargs: Any) -> None:
         super().__init_subclass__(**kwargs)
@@ -146,6 +150,23 @@ class ActionDelay(SensingStage):
             self.start(commands)
         self._pending.append(np.array(commands, copy=True))
         return self._pending.pop(0)
+
+
+class ActionGain(SensingStage):
+    """The command times ``gain``, saturated at +-1 (psi_max): a squashed policy (SAC's tanh, which reaches +-1
+    only in the limit) then acts at the bounds wherever its output is at least 1 / gain. Part of the policy, not
+    of the vehicle: the analyses apply it to the run's actions too (``policy_side``)."""
+
+    policy_side = True
+
+    def __init__(self, gain: float = 1.25) -> None:
+        if isinstance(gain, bool) or not isinstance(gain, (int, float)) or not np.isfinite(gain) or gain <= 0:
+            raise ValueError(f"ActionGain gain must be a finite number > 0, got {gain!r}")
+        self.gain = float(gain)
+
+    def act(self, commands: np.ndarray) -> np.ndarray:
+        commands = np.asarray(commands)
+        return np.clip(commands * self.gain, -1.0, 1.0).astype(commands.dtype)
 
 
 class PartialObservation(SensingStage):
@@ -241,6 +262,14 @@ class Sensing:
     def act(self, actions: np.ndarray) -> np.ndarray:
         for stage in self.stages:
             actions = stage.act(actions)
+        return actions
+
+    def policy_act(self, actions: np.ndarray) -> np.ndarray:
+        """The actions through the stages that are part of the policy alone (``policy_side``), as the analyses
+        apply a run's chain: its perfect sensing, no delay, its own action gain."""
+        for stage in self.stages:
+            if stage.policy_side:
+                actions = stage.act(actions)
         return actions
 
     def start(self, like: np.ndarray) -> None:

@@ -30,6 +30,7 @@ from .sensing import SensingContext, SensingStage, typical_range
 __all__ = [
     "WRAPPERS",
     "ActionDelay",
+    "ActionGain",
     "ObservationNoise",
     "PartialObservation",
     "SensingWrapper",
@@ -104,6 +105,7 @@ def _wrapper_of(stage_class: type[SensingStage]) -> type[SensingWrapper]:
 WRAPPERS: dict[str, type[SensingWrapper]] = {name: _wrapper_of(stage) for name, stage in sensing.SENSORS.items()}
 ObservationNoise = WRAPPERS["ObservationNoise"]
 ActionDelay = WRAPPERS["ActionDelay"]
+ActionGain = WRAPPERS["ActionGain"]
 PartialObservation = WRAPPERS["PartialObservation"]
 SizeSensor = WRAPPERS["SizeSensor"]
 

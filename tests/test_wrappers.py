@@ -9,7 +9,14 @@ import swimmer_env  # noqa: F401
 from swimmer_env import sensing
 from swimmer_env.params import SwimmerParams
 from swimmer_env.wrappers import WRAPPERS as REGISTRY
-from swimmer_env.wrappers import ActionDelay, ObservationNoise, PartialObservation, SizeSensor, typical_range
+from swimmer_env.wrappers import (
+    ActionDelay,
+    ActionGain,
+    ObservationNoise,
+    PartialObservation,
+    SizeSensor,
+    typical_range,
+)
 
 WRAPPERS = list(REGISTRY.values())  # every stage of the sensing registry has its wrapper
 
@@ -91,6 +98,30 @@ def test_action_delay_shifts_the_commands_by_whole_steps():
     np.testing.assert_allclose(delayed[2:], actions[:-2, 0] * psi_max, rtol=1e-6)
     assert np.all(delayed[:2] == 0) and np.allclose(plain, actions[:, 0] * psi_max, rtol=1e-6)
     np.testing.assert_array_equal(run(ActionDelay(gym.make("SizeChangingSwimmer-v0"), 0)), plain)
+
+
+def test_action_gain_saturates_the_scaled_command_at_the_bounds():
+    """psi = psi_max clip(gain a, -1, 1), the same through the wrapper, the native VecEnv and the batched chain;
+    the analyses' own path (Sensing.policy_act) applies it and leaves the delay out."""
+    actions = np.linspace(-1, 1, 21, dtype=np.float32)[:, None]
+    env = ActionGain(gym.make("SizeChangingSwimmer-v0"), gain=1.25)
+    env.reset(seed=1)
+    psi = np.array([env.step(a)[4]["psi"] for a in actions])
+    psi_max = SwimmerParams().psi_max
+    np.testing.assert_allclose(psi, np.clip(1.25 * actions[:, 0], -1, 1) * psi_max, rtol=1e-6)
+    assert np.sum(np.abs(psi) >= psi_max * (1 - 1e-6)) == np.sum(np.abs(actions) >= 0.8 - 1e-6) == 6  # |a| >= 1 / gain
+    from swimmer_env.vector import SwimmerVecEnv
+
+    gained, plain = SwimmerVecEnv(2, sensing=[{"ActionGain": {"gain": 1.25}}]), SwimmerVecEnv(2)
+    for venv in (gained, plain):
+        venv.seed(1)
+        venv.reset()
+    a = gained.step(np.array([[0.5], [0.9]], np.float32))[0]
+    np.testing.assert_array_equal(a, plain.step(np.array([[0.625], [1.0]], np.float32))[0])
+    chain = sensing.Sensing([{"ActionDelay": {"steps": 1}}, {"ActionGain": {"gain": 2.0}}])
+    np.testing.assert_array_equal(chain.policy_act(np.array([[0.3], [-0.7]])), [[0.6], [-1.0]])
+    with pytest.raises(ValueError, match="gain must be a finite number > 0"):
+        sensing.ActionGain(gain=0)
 
 
 def test_partial_observation_keeps_the_chosen_components_and_the_design():

@@ -57,7 +57,63 @@ def claims(env_id: str, start: str, reports: list[Report]) -> list[tuple[Claim, 
     named = {r.policy: r for r in reports}
     for family in (named[n] for n in LEARNED if n in named):
         found += _family_claims(env_id, start, family, named)
+        if start == benchmark_id(env_id).start:  # compute per step does not depend on the start
+            found += _compute_claim(env_id, family.policy)
     return found
+
+
+# benchmarks/control_compute.py's record: each family's compute per control step, for one vehicle, on every task id
+COMPUTE_RECORD = Path(__file__).resolve().parents[2] / "docs" / "performance_log" / "control_compute.json"
+COMPUTE_SHARE = 1 / 20  # the target: a learned family at most 1/20 of MPPI's compute per control step
+
+
+def compute_rows() -> dict[str, dict[str, Any]]:
+    """The record's rows by env id ({} without the record)."""
+    if not COMPUTE_RECORD.exists():
+        return {}
+    return {row["env_id"]: row for row in json.loads(COMPUTE_RECORD.read_text())["rows"]}
+
+
+def _compute_claim(env_id: str, family: str) -> list[tuple[Claim, float]]:
+    row = compute_rows().get(env_id)
+    if row is None or family not in row["families"]:
+        return []
+    share = row["families"][family]["numpy_actor_s"] / row["mppi_s"]
+    who = f"{_who(env_id, benchmark_id(env_id).start)}, {family.upper()}"
+    claim = below(f"{_tag(env_id, benchmark_id(env_id).start)}_{family}_compute",
+                  f"{who}: learned compute per control step / MPPI's (the NumPy actor, one vehicle)",
+                  f"<= {COMPUTE_SHARE:g}", share, COMPUTE_SHARE)  # fmt: skip
+    return [(claim, share)]
+
+
+def compute_lines() -> list[str]:
+    """The compute section: per task id MPPI's time per control step and each learned family's, three ways."""
+    rows = compute_rows()
+    if not rows:
+        return [
+            "No compute record (`python benchmarks/control_compute.py --json "
+            + "docs/performance_log/control_compute.json`)."
+        ]
+    record = json.loads(COMPUTE_RECORD.read_text())
+    lines = [
+        f"From `{record['command']}` at {record['commit']} ({record['cpus']} cores): seconds per control step for "
+        "one vehicle, each a median over repeated blocks after a warm-up, in one process. MPPI plans at the "
+        "references' options; a learned family acts through its first seed, normalisation included, three ways: "
+        "the NumPy actor (`agents.inference`, the forward pass alone), the policy's own `_predict` under no_grad "
+        "(`TrainedRun.deterministic_actions`, what the analyses call) and SB3's `predict`. The target: at most "
+        f"{COMPUTE_SHARE:g} of MPPI's.",
+        "",
+        "| task id | MPPI (ms) | family | NumPy actor (us) | `_predict` (us) | SB3 `predict` (us) | NumPy actor / MPPI | `predict` / MPPI |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for env_id, row in rows.items():
+        for family, s in row["families"].items():
+            lines.append(
+                f"| {env_id} | {1e3 * row['mppi_s']:.2f} | {family.upper()} | {1e6 * s['numpy_actor_s']:.1f} | "
+                f"{1e6 * s['policy_predict_s']:.1f} | {1e6 * s['sb3_predict_s']:.1f} | "
+                f"{s['numpy_actor_s'] / row['mppi_s']:.2g} | {s['sb3_predict_s'] / row['mppi_s']:.2g} |"
+            )
+    return lines
 
 
 def _family_claims(env_id: str, start: str, family: Report, named: dict[str, Report]) -> list[tuple[Claim, float]]:
@@ -334,6 +390,10 @@ def write(reports: list[Report], docs: Path, command: str) -> list[Claim]:
         "The studies ran before the sprint's stroke start and station's all-step score.",
         "",
         *config_search_lines(),
+        "",
+        "## Compute per control step",
+        "",
+        *compute_lines(),
         "",
         "## Scores",
         "",
