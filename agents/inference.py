@@ -1,7 +1,7 @@
 """A trained policy's deterministic action as plain NumPy: the actor's layers read once from the SB3 model, then
 each call is a few small matrix products (no torch, no SB3 per-call checks). The same actions as SB3's
 ``predict(obs, deterministic=True)`` to float32 rounding (tests/test_inference.py, PPO and SAC);
-``benchmarks/inference_speed.py`` times it against ``predict``.
+``benchmarks/control_compute.py`` times it against ``predict`` and MPPI, per task id.
 
 * PPO (``ActorCriticPolicy``): ``mlp_extractor.policy_net`` then ``action_net`` (the Gaussian's mean), clipped to
   the action space.

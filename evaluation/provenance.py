@@ -63,6 +63,10 @@ MEASURED_RECORDS: dict[str, dict[str, Any]] = {
         "command": "python benchmarks/cold_start.py --rounds 3 --json docs/cold_start.json",
         "code": [*ENGINE, "swimmer_env/__init__.py", "swimmer_env/compile_notice.py"],
     },
+    "docs/performance_log/control_compute.json": {
+        "command": "python benchmarks/control_compute.py --json docs/performance_log/control_compute.json",
+        "code": [*ENGINE, "agents/inference.py", "agents/planning.py", "benchmarks/control_compute.py"],
+    },
     "docs/performance_log/render_speed.json": {
         "command": "python benchmarks/render_speed.py --json docs/performance_log/render_speed.json",
         "code": ["swimmer_env/render.py"],

@@ -242,6 +242,29 @@ def test_the_committed_task_verdicts_are_computed_from_the_committed_reports():
     assert sorted(recomputed, key=key) == sorted(record["targets"], key=key) and recomputed
 
 
+def test_the_compute_claim_is_the_numpy_actors_share_of_mppis_time(tmp_path, monkeypatch):
+    """A learned family's compute target reads benchmarks/control_compute.py's record: its NumPy actor's seconds
+    per control step over MPPI's, met at 1/20 or less, missed above; no record, no claim."""
+    import json
+
+    import evaluation.tasks.page as page
+
+    row = {"env_id": "SizeChangingSwimmerSprint-v0", "mppi_s": 2e-3, "families": {}}
+    row["families"]["ppo"] = {"numpy_actor_s": 2e-5, "policy_predict_s": 3e-4, "sb3_predict_s": 3e-4}
+    row["families"]["sac"] = {"numpy_actor_s": 2e-4, "policy_predict_s": 3e-4, "sb3_predict_s": 3e-4}
+    record = tmp_path / "control_compute.json"
+    record.write_text(json.dumps({"command": "c", "commit": "x", "cpus": 2, "rows": [row]}))
+    monkeypatch.setattr(page, "COMPUTE_RECORD", record)
+    ((ppo, share),) = page._compute_claim("SizeChangingSwimmerSprint-v0", "ppo")
+    assert share == pytest.approx(0.01) and ppo.verdict == "reproduced"
+    ((sac, share),) = page._compute_claim("SizeChangingSwimmerSprint-v0", "sac")
+    assert share == pytest.approx(0.1) and sac.verdict == "not reproduced"
+    assert page._compute_claim("SizeChangingSwimmerTrack-v0", "ppo") == []
+    assert "| SizeChangingSwimmerSprint-v0 | 2.00 | SAC | 200.0 |" in "\n".join(page.compute_lines())
+    monkeypatch.setattr(page, "COMPUTE_RECORD", tmp_path / "none.json")
+    assert page._compute_claim("SizeChangingSwimmerSprint-v0", "ppo") == [] and page.compute_rows() == {}
+
+
 def test_the_best_known_claim_counts_the_episodes_a_policy_wins():
     """The claim's count is the number of (run, episode) scores better than the episode's best known: 0 when
     the best known is the best of them all, each one counted otherwise."""
