@@ -69,6 +69,18 @@ class MPPIResult:
     swimmer_steps_per_step: int  # planning swimmer-steps per control step and episode (samples x horizon)
 
 
+@dataclass(frozen=True)
+class MPPISettings:
+    """What an MPPI planner draws and weighs: ``run_mppi``'s keywords of the same names."""
+
+    samples: int = 256
+    horizon: int = 16
+    noise: float = 0.5
+    temperature: float = 0.05
+    preview: bool = False
+    terminal: bool = True
+
+
 def _planner_core(params: SwimmerParams, task: str, n: int, reward: str) -> SwimmerCore:
     return SwimmerCore(n, reward=reward, params=params, info_level="minimal", task=task)
 
@@ -78,6 +90,39 @@ def _load_plans(plant: SwimmerCore, planner: SwimmerCore, episodes: int, samples
     dst = np.arange(episodes * samples)
     planner.batch.copy_swimmers(plant.batch, src, dst)
     planner.task.copy_from(plant.task, src, dst, preview)
+
+
+def mppi_cores(params: SwimmerParams, task: str, seeds: list[int], start: str, reward: str,
+               samples: int) -> tuple[SwimmerCore, SwimmerCore]:  # fmt: skip
+    """The plant (one swimmer per episode, each reset as the env with that seed) and the planner's swimmers."""
+    plant = SwimmerCore(len(seeds), reward=reward, params=params, info_level="minimal", task=task)
+    plant.reset(slice(None), [seeding.np_random(s)[0] for s in seeds], {"start": start})
+    return plant, _planner_core(params, task, len(seeds) * samples, reward)
+
+
+def plan_step(plant: SwimmerCore, planner: SwimmerCore, plan: np.ndarray, rng: np.random.Generator,
+              settings: MPPISettings) -> np.ndarray:  # fmt: skip
+    """One MPPI update of ``plan`` (episodes, horizon) from the plant's states now: ``samples`` perturbed
+    copies of it run on the planner's swimmers and are averaged with weights exp(return / temperature)."""
+    episodes, samples, horizon = len(plan), settings.samples, settings.horizon
+    _load_plans(plant, planner, episodes, samples, settings.preview)
+    perturbed = np.clip(plan[:, None, :] + settings.noise * rng.standard_normal((episodes, samples, horizon)), -1, 1)
+    perturbed[:, 0] = plan  # the current plan is one of the candidates
+    returns = np.zeros(episodes * samples)
+    flat = perturbed.reshape(episodes * samples, horizon)
+    for j in range(horizon):
+        within = ~planner.task_truncated()  # past the task's own horizon nothing counts
+        out = planner.step_clipped(flat[:, j])
+        valid = planner.batch.valid
+        gain = planner.task.planning_reward(out.reward, out.task_info)  # the task's dense objective
+        returns += within * np.where(valid, gain, -1e3)
+    if settings.terminal:
+        returns += ~planner.task_truncated() * planner.task.terminal_reward(out.task_info)
+    returns = returns.reshape(episodes, samples)
+    spread = np.maximum(returns.std(axis=1, keepdims=True), 1e-12)
+    weights = np.exp((returns - returns.max(axis=1, keepdims=True)) / (settings.temperature * spread))
+    weights /= weights.sum(axis=1, keepdims=True)
+    return np.einsum("es,esh->eh", weights, perturbed)
 
 
 def run_mppi(
@@ -102,34 +147,15 @@ def run_mppi(
     ``terminal`` the task's terminal reward (``Task.terminal_reward``) scores what lies past the horizon. With
     ``env_precision`` it acts as the env takes actions (float32), so its episodes replay exactly; without, in
     float64, as the planner did before (the hindsight bounds of docs/references_history were measured so)."""
-    episodes = len(seeds)
-    plant = SwimmerCore(episodes, reward=reward, params=params, info_level="minimal", task=task)
-    plant.reset(slice(None), [seeding.np_random(s)[0] for s in seeds], {"start": start})
-    planner = _planner_core(params, task, episodes * samples, reward)
+    settings = MPPISettings(samples, horizon, noise, temperature, preview, terminal)
+    plant, planner = mppi_cores(params, task, seeds, start, reward, samples)
     rng = np.random.default_rng(seed)
-    plan = np.zeros((episodes, horizon))
+    plan = np.zeros((len(seeds), horizon))
     names = ("x", "u", "psi", "action", "reward", "reward_task", *plant.task.info(plant.batch.x))
-    records = {name: np.zeros((steps, episodes)) for name in names}
+    records = {name: np.zeros((steps, len(seeds))) for name in names}
     started = time.perf_counter()
     for k in range(steps):
-        _load_plans(plant, planner, episodes, samples, preview)
-        perturbed = np.clip(plan[:, None, :] + noise * rng.standard_normal((episodes, samples, horizon)), -1, 1)
-        perturbed[:, 0] = plan  # the current plan is one of the candidates
-        returns = np.zeros(episodes * samples)
-        flat = perturbed.reshape(episodes * samples, horizon)
-        for j in range(horizon):
-            within = ~planner.task_truncated()  # past the task's own horizon nothing counts
-            out = planner.step_clipped(flat[:, j])
-            valid = planner.batch.valid
-            gain = planner.task.planning_reward(out.reward, out.task_info)  # the task's dense objective
-            returns += within * np.where(valid, gain, -1e3)
-        if terminal:
-            returns += ~planner.task_truncated() * planner.task.terminal_reward(out.task_info)
-        returns = returns.reshape(episodes, samples)
-        spread = np.maximum(returns.std(axis=1, keepdims=True), 1e-12)
-        weights = np.exp((returns - returns.max(axis=1, keepdims=True)) / (temperature * spread))
-        weights /= weights.sum(axis=1, keepdims=True)
-        plan = np.einsum("es,esh->eh", weights, perturbed)
+        plan = plan_step(plant, planner, plan, rng, settings)
         action = env_actions(plan[:, 0]) if env_precision else np.clip(plan[:, 0], -1, 1)
         out = plant.step_clipped(action)
         values = {"x": plant.batch.x, "u": plant.batch.u, "reward": out.reward, "psi": out.psi, "action": action}

@@ -195,3 +195,13 @@ def test_the_pages_regenerate_from_the_committed_reports(tmp_path):
     tasks(reports, tmp_path, command)
     assert (tmp_path / "tasks.md").read_text() == (ROOT / "docs" / "tasks.md").read_text()
     assert json.loads((tmp_path / "tasks.json").read_text()) == json.loads((ROOT / "docs" / "tasks.json").read_text())
+
+
+@pytest.mark.slow
+def test_mppi_replays_its_committed_report_exactly():
+    """The leaderboard's MPPI report of the sprint is what run_mppi gives now, bit for bit (its planner step is
+    shared with the DAgger labeller, agents.distill)."""
+    from evaluation.leaderboard.compute import mppi_report
+
+    committed = json.loads((ROOT / "docs" / "leaderboard" / "SizeChangingSwimmerSprint-v0" / "mppi.json").read_text())
+    assert np.array_equal(mppi_report("SizeChangingSwimmerSprint-v0", "stroke").raw_scores, committed["raw_scores"])
