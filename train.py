@@ -6,6 +6,7 @@
     python train.py --resume runs/NAME [--timesteps N]
     python train.py sweep --config CONFIG --search configs/search/ppo.yaml --trials N [--storage URL] [--study NAME] [--n-jobs K]
     python train.py seeds --config CONFIG --seeds 0-9 [--storage URL]
+    python train.py distill --config configs/tasks/NAME_dagger.yaml [--seed N] --out DIR   (MPPI by DAgger)
 
 The run directory receives model.zip, vecnormalize.pkl (when the config normalizes), config.yaml
 (resolved, overrides included), best_model.zip and eval/evaluations.npz (EvalCallback),
@@ -31,7 +32,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))  # agents/ and swimmer_
 
 
 def _parse(argv: list[str]) -> argparse.Namespace:
-    usage = "train.py [sweep | seeds] (--config CONFIG | --resume RUN_DIR) [options]"
+    usage = "train.py [sweep | seeds | distill] (--config CONFIG | --resume RUN_DIR) [options]"
     parser = argparse.ArgumentParser(
         description=__doc__, usage=usage, formatter_class=argparse.RawDescriptionHelpFormatter
     )
@@ -252,10 +253,37 @@ def _train(args: argparse.Namespace) -> int:
     return train(c.config, c.run_dir, c.seed, c.timesteps, progress, verbose, resume=c.resume, stop=c.stop).status
 
 
+def _distill_main(argv: list[str]) -> int:
+    """train.py distill: MPPI taught to a network of PPO's shape by DAgger (agents.distill), one run per seed."""
+    parser = argparse.ArgumentParser(prog="train.py distill", description=_distill_main.__doc__)
+    parser.add_argument("--config", required=True, help="DAgger YAML (configs/tasks/*_dagger.yaml)")
+    parser.add_argument("--seed", type=int, help="one seed (default: every seed of the config)")
+    parser.add_argument("--out", help="run directory for --seed (default trained/tasks/<config>/seed<N>)")
+    args = parser.parse_args(argv)
+    from agents.distill import DistillConfig, distill
+
+    try:
+        config = DistillConfig.load(args.config)
+    except (FileNotFoundError, ValueError) as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    for seed in [args.seed] if args.seed is not None else list(config.seeds):
+        out = (
+            Path(args.out)
+            if args.out and args.seed is not None
+            else Path("trained/tasks") / Path(args.config).stem / f"seed{seed}"
+        )
+        record = distill(config, seed, out)
+        print(f"saved {out}: {record['planner_steps']} labels in {record['wall_clock_s']:.0f} s")
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     if argv and argv[0] in ("sweep", "seeds"):
         return _study_main(argv[0], argv[1:])
+    if argv and argv[0] == "distill":
+        return _distill_main(argv[1:])
     args = _parse(argv)
     from agents.config import ConfigError
 

@@ -1,0 +1,194 @@
+"""The planner distilled: MPPI's actions taught to a policy network of PPO's shape by DAgger (Ross, Gordon and
+Bagnell 2011, "A reduction of imitation learning and structured prediction to no-regret online learning").
+
+Iteration 0 runs MPPI itself on fresh training episodes and records (observation, MPPI's action); each later
+iteration lets the network act (MPPI's own action at a share ``expert_share ** i`` of the steps, the rest the
+network's), MPPI labelling every state the network visits; the network is fitted again on everything gathered.
+The network is the ``policy_net`` and ``action_net`` of an SB3 PPO model built from the PPO config of the same
+task, its observations normalised by the data's mean and variance (a VecNormalize), so the result is a run
+directory like any other (``agents.runs.load_run``, ``swimmer_env.benchmark.score``) and PPO can fine-tune it.
+
+    python train.py distill --config configs/tasks/printed_track_dagger.yaml --seed 0 --out trained/tasks/printed_track_dagger/seed0
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import asdict, dataclass, fields
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from agents.config import Experiment, load_config
+from agents.inference import numpy_actor
+from agents.planning import MPPISettings, mppi_cores, plan_step
+from agents.runs import make_vec_env_from_config, save_config
+from swimmer_env.benchmark import reference
+from swimmer_env.benchmark.episodes import env_actions
+from swimmer_env.benchmark.protocol import benchmark_id
+from swimmer_env.params import SwimmerParams
+from swimmer_env.suggest import did_you_mean
+
+EPISODE_SEED_BASE = 200_000  # DAgger's training episodes: seed 200000 + 10000 x run seed + ..., none evaluated
+
+
+@dataclass(frozen=True)
+class DistillConfig:
+    """A DAgger run: the PPO config whose network and env it fills, and how the data is gathered and fitted."""
+
+    network: str  # the PPO config (configs/tasks/<model>_<task>_ppo.yaml): env id, policy_kwargs, normalize
+    iterations: int = 6  # DAgger iterations (the first: MPPI alone)
+    episodes: int = 16  # training episodes per iteration and start
+    expert_share: float = 0.5  # MPPI acts at this share ** iteration of the steps
+    epochs: int = 30  # passes over the data gathered so far, per iteration
+    batch_size: int = 256
+    learning_rate: float = 1e-3
+    starts: tuple[str, ...] = ()  # the starts its episodes begin from (default: the env id's own)
+    seeds: tuple[int, ...] = (0,)
+
+    @classmethod
+    def load(cls, path: str | Path) -> DistillConfig:
+        """The file's config, checked: an unknown key or a value of the wrong kind is a one-line ValueError."""
+        if not Path(path).is_file():
+            raise FileNotFoundError(f"{path}: no such DAgger config")
+        raw = yaml.safe_load(Path(path).read_text()) or {}
+        names = [f.name for f in fields(cls)]
+        for key in raw:
+            if key not in names:
+                raise ValueError(
+                    f"{path}: {key}: unknown key;{did_you_mean(key, names)} (every key: agents/distill.py)"
+                )
+        if "network" not in raw:
+            raise ValueError(f"{path}: network: missing (the PPO config whose network it fills)")
+        config = cls(**{k: tuple(v) if isinstance(v, list) else v for k, v in raw.items()})
+        positive = ("iterations", "episodes", "epochs", "batch_size")
+        if any(not isinstance(getattr(config, k), int) or getattr(config, k) < 1 for k in positive):
+            raise ValueError(f"{path}: {', '.join(positive)} must be whole numbers >= 1")
+        if not 0.0 <= config.expert_share <= 1.0:
+            raise ValueError(f"{path}: expert_share must lie in [0, 1], got {config.expert_share!r}")
+        return config
+
+
+@dataclass
+class Labels:
+    """States and MPPI's action at each: observations (n, k) float32, actions (n,)."""
+
+    observations: np.ndarray
+    actions: np.ndarray
+    planner_steps: int  # control steps MPPI planned for them (one per label)
+    seconds: float
+
+
+def label_episodes(env_id: str, start: str, seeds: list[int], follow=None, share: float = 1.0,
+                   seed: int = 0) -> Labels:  # fmt: skip
+    """One episode per seed of the task id: MPPI (at the references' options) plans at every step and labels
+    the state; the plant follows MPPI at ``share`` of the steps and ``follow(observations)`` at the rest."""
+    bench = benchmark_id(env_id)
+    options = reference(env_id, bench.start).record["candidates"]["mppi"]["parameters"]
+    settings = MPPISettings(**options)
+    plant, planner = mppi_cores(SwimmerParams(model=bench.model), bench.task, seeds, start, "speed", settings.samples)
+    rng, mix = np.random.default_rng(seed), np.random.default_rng(seed + 1)
+    plan = np.zeros((len(seeds), settings.horizon))
+    observations, actions = [], []
+    started = time.perf_counter()
+    for _ in range(bench.steps):
+        obs = plant.observations().astype(np.float32)
+        plan = plan_step(plant, planner, plan, rng, settings)
+        label = env_actions(plan[:, 0])
+        action = label
+        if follow is not None:
+            learner = env_actions(np.clip(np.asarray(follow(obs), np.float64).reshape(-1), -1, 1))
+            action = np.where(mix.random(len(seeds)) < share, label, learner)
+        plant.step_clipped(action)
+        observations.append(obs)
+        actions.append(label)
+        plan = np.concatenate([plan[:, 1:], plan[:, -1:]], axis=1)
+    obs, act = np.concatenate(observations), np.concatenate(actions)
+    keep = np.all(np.isfinite(obs), axis=1) & np.isfinite(act)
+    return Labels(obs[keep], act[keep], len(seeds) * bench.steps, time.perf_counter() - started)
+
+
+def fit(model: Any, observations: np.ndarray, actions: np.ndarray, config: DistillConfig, seed: int) -> float:
+    """The PPO model's mean action (policy_net, action_net) fitted to the labels by mean squared error on
+    already normalised observations; the last epoch's mean loss."""
+    import torch
+
+    policy = model.policy
+    parameters = [*policy.mlp_extractor.policy_net.parameters(), *policy.action_net.parameters()]
+    optimizer = torch.optim.Adam(parameters, lr=config.learning_rate)
+    x, y = torch.as_tensor(observations), torch.as_tensor(actions, dtype=torch.float32)[:, None]
+    generator = torch.Generator().manual_seed(seed)
+    loss_sum = 0.0
+    for _ in range(config.epochs):
+        order, loss_sum = torch.randperm(len(x), generator=generator), 0.0
+        for batch in order.split(config.batch_size):
+            mean = policy.action_net(policy.mlp_extractor.policy_net(x[batch]))
+            loss = torch.mean((mean - y[batch]) ** 2)
+            optimizer.zero_grad()
+            loss.backward()
+            optimizer.step()
+            loss_sum += loss.item() * len(batch)
+    return loss_sum / len(x)
+
+
+def _normalized(venv: Any, observations: np.ndarray) -> np.ndarray:
+    """The data's statistics set as the VecNormalize's, and the observations through them (as load_run does)."""
+    venv.obs_rms.mean = observations.mean(axis=0).astype(np.float64)
+    venv.obs_rms.var = observations.var(axis=0).astype(np.float64)
+    venv.obs_rms.count = float(len(observations))
+    return venv.normalize_obs(observations).astype(np.float32)
+
+
+def _build(network: Experiment, seed: int):
+    """The PPO model and VecNormalize of the network's config (the env only gives the spaces)."""
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    from agents.training import build_model
+
+    venv = VecNormalize(
+        make_vec_env_from_config(network, network.n_envs, EPISODE_SEED_BASE), **(network.normalize or {})
+    )
+    return build_model(network, venv, seed, None), venv
+
+
+def _learner(model: Any, venv: Any):
+    """The network as it stands, on raw observations (normalised with the statistics of now)."""
+    actor, mean, var, clip = numpy_actor(model), venv.obs_rms.mean.copy(), venv.obs_rms.var.copy(), venv.clip_obs
+    return lambda obs: actor(np.clip((obs - mean) / np.sqrt(var + venv.epsilon), -clip, clip).astype(np.float32))
+
+
+def distill(config: DistillConfig, seed: int, out: Path) -> dict[str, Any]:
+    """DAgger for one seed into the run directory ``out``: model.zip, vecnormalize.pkl, config.yaml (the PPO
+    network's, its seed set), distill.json (the iterations, the planner's labels and time) and train_time.txt."""
+    from agents.checkpoints import FINAL_NAMES, save_model
+
+    network = load_config(config.network).with_seed(seed, load_config(config.network).n_timesteps)
+    env_id, started = network.env.id, time.perf_counter()
+    starts = list(config.starts) or [benchmark_id(env_id).start]
+    model, venv = _build(network, seed)
+    gathered: list[Labels] = []
+    history = []
+    for i in range(config.iterations):
+        follow = None if i == 0 else _learner(model, venv)
+        for j, start in enumerate(starts):
+            base = EPISODE_SEED_BASE + 10_000 * seed + (i * len(starts) + j) * config.episodes
+            seeds = list(range(base, base + config.episodes))
+            gathered.append(label_episodes(env_id, start, seeds, follow, config.expert_share**i, seed=base))
+        observations = np.concatenate([g.observations for g in gathered])
+        actions = np.concatenate([g.actions for g in gathered])
+        loss = fit(model, _normalized(venv, observations), actions, config, seed + i)
+        history.append({"iteration": i, "labels": len(actions), "expert_share": config.expert_share**i, "loss": loss})
+    out.mkdir(parents=True, exist_ok=True)
+    save_model(model, venv, out, FINAL_NAMES)
+    save_config(network, out / "config.yaml")
+    record = {"config": asdict(config), "seed": seed, "env_id": env_id, "starts": starts, "history": history,
+              "planner_steps": sum(g.planner_steps for g in gathered),
+              "planner_seconds": sum(g.seconds for g in gathered), "wall_clock_s": time.perf_counter() - started}  # fmt: skip
+    (out / "distill.json").write_text(json.dumps(record, indent=1) + "\n")
+    (out / "train_time.txt").write_text(
+        f"wall_clock_s: {record['wall_clock_s']:.1f}\ntimesteps: {record['planner_steps']}\n"
+    )
+    return record
