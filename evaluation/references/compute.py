@@ -24,6 +24,7 @@ from agents.runs import load_run
 from agents.task_policies import BASELINES, Baseline, SequenceGait
 from swimmer_env.benchmark import EVALUATION_SEEDS, TUNING_SEEDS, episode_records
 from swimmer_env.benchmark.protocol import BenchmarkId
+from swimmer_env.benchmark.references import REFERENCES_VERSION, actions_file
 from swimmer_env.core import SwimmerCore
 from swimmer_env.params import SwimmerParams
 
@@ -118,14 +119,23 @@ def search(bench: BenchmarkId, start: str, quick: bool = False) -> Candidate:
 
 
 def previous(bench: BenchmarkId, start: str) -> list[Candidate]:
-    """The previous bound estimate's actions on these episodes, replayed, where PREVIOUS holds them."""
-    if not PREVIOUS.is_file():
-        return []
-    with np.load(PREVIOUS) as data:
-        key = f"{bench.env_id}|{start}"
-        if key not in data.files:
-            return []
-        return [replayed(data[key], bench, start, "previous_bound", "previous", {"measured_at": "4a4b7d1"})]
+    """The earlier estimates' actions on these episodes, replayed: the hindsight bound of docs/references_history
+    where PREVIOUS holds it, and the best known of the references version before this one, so that a new
+    version's best known is never below the last."""
+    out = []
+    key = f"{bench.env_id}|{start}"
+    if PREVIOUS.is_file():
+        with np.load(PREVIOUS) as data:
+            if key in data.files:
+                out.append(replayed(data[key], bench, start, "previous_bound", "previous", {"measured_at": "4a4b7d1"}))
+    earlier = REFERENCES_VERSION - 1
+    if earlier >= 1 and actions_file(earlier).is_file():
+        with np.load(actions_file(earlier)) as data:
+            if key in data.files:
+                out.append(
+                    replayed(data[key], bench, start, f"references_v{earlier}", "previous", {"version": earlier})
+                )
+    return out
 
 
 def learned(bench: BenchmarkId, start: str, trained: Path) -> list[Candidate]:
