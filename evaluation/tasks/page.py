@@ -86,6 +86,43 @@ def _compute_claim(env_id: str, family: str) -> list[tuple[Claim, float]]:
     return [(claim, share)]
 
 
+FAMILIES = ("mppi", *LEARNED)  # the families the winners' table ranks: the planner and each learned one
+
+
+def _compute_share(env_id: str, family: str) -> str:
+    """A family's compute per control step as a share of MPPI's (the record's NumPy actor), as a cell."""
+    if family == "mppi":
+        return "1"
+    row = compute_rows().get(env_id)
+    if row is None or family not in row["families"]:
+        return "-"
+    return f"{row['families'][family]['numpy_actor_s'] / row['mppi_s']:.2g}"
+
+
+def winner_lines(reports: list[Report]) -> list[str]:
+    """Per (task id, start): the families ranked by their worst run's normalised score, the winner's margin over
+    the next, each one's compute against MPPI's and how often its worst run acts at the bounds."""
+    lines = [
+        "| task id | start | winner | margin over the next | ranking (worst run, normalised) | compute per step / MPPI's | share of steps at +-psi_max |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    order = {env_id: i for i, env_id in enumerate(benchmark_ids())}
+    pairs = {(r.env_id, r.start) for r in reports}
+    for env_id, start in sorted(pairs, key=lambda k: (order[k[0]], k[1] != benchmark_id(k[0]).start)):
+        named = {r.policy: r for r in reports if (r.env_id, r.start) == (env_id, start) and r.policy in FAMILIES}
+        ranked = sorted(named.values(), key=lambda r: -worst_normalized(r))
+        if len(ranked) < 2:
+            continue
+        margin = worst_normalized(ranked[0]) - worst_normalized(ranked[1])
+        ranking = ", ".join(f"{r.policy.upper()} {worst_normalized(r):.3f}" for r in ranked)
+        compute = ", ".join(f"{r.policy.upper()} {_compute_share(env_id, r.policy)}" for r in ranked)
+        bounds = ", ".join(f"{r.policy.upper()} {r.measures[r.worst_run()]['share_at_bounds']:.2f}" for r in ranked)
+        lines.append(
+            f"| {env_id} | {start} | {ranked[0].policy.upper()} | {margin:.3f} | {ranking} | {compute} | {bounds} |"
+        )
+    return lines
+
+
 def compute_lines() -> list[str]:
     """The compute section: per task id MPPI's time per control step and each learned family's, three ways."""
     rows = compute_rows()
@@ -390,6 +427,14 @@ def write(reports: list[Report], docs: Path, command: str) -> list[Claim]:
         "The studies ran before the sprint's stroke start and station's all-step score.",
         "",
         *config_search_lines(),
+        "",
+        "## Which family wins",
+        "",
+        "Per task id and start, MPPI and each learned family ranked by the normalised score of its worst run "
+        "(1: the best known), the winner's margin over the next, each family's compute per control step as a "
+        "share of MPPI's (the section below) and the share of its worst run's steps at +-psi_max.",
+        "",
+        *winner_lines(reports),
         "",
         "## Compute per control step",
         "",

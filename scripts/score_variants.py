@@ -1,0 +1,79 @@
+"""Training variants of one family on one task id, scored side by side with the benchmark's score function: per
+run its config's differences from the first run's (the reference), and per start the normalised mean and IQM
+over the 16 evaluation episodes, the share of steps at +-psi_max and the episodes above the best known.
+docs/tasks.md shows each record of docs/variants/.
+
+    python scripts/score_variants.py --env SizeChangingSwimmerSprint-v0 --json docs/variants/printed_sprint_sac.json \\
+        "ent_coef auto (as committed before)=trained/.../seed0" "ent_coef 0.001=runs/.../seed0" ...
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from agents.runs import load_run
+from evaluation.provenance import head_commit
+from swimmer_env.benchmark import score
+from swimmer_env.benchmark.protocol import benchmark_id
+
+IGNORED = {"seeds"}  # the list of seeds a config names does not change the run of one seed
+
+
+def flat(config: dict[str, Any], prefix: str = "") -> dict[str, Any]:
+    out = {}
+    for key, value in config.items():
+        out.update(flat(value, f"{prefix}{key}.") if isinstance(value, dict) else {f"{prefix}{key}": value})
+    return out
+
+
+def changes(config: dict[str, Any], reference: dict[str, Any]) -> dict[str, list]:
+    """{key: [the reference's value, this one's]} where the two resolved configs differ."""
+    a, b = flat(reference), flat(config)
+    keys = sorted((set(a) | set(b)) - IGNORED)
+    return {k: [a.get(k), b.get(k)] for k in keys if a.get(k) != b.get(k)}
+
+
+def scored(run_dir: str, env_id: str) -> dict[str, Any]:
+    run = load_run(run_dir)
+    out = {}
+    for start in benchmark_id(env_id).task_class.starts:
+        report = score(run, env_id, start=start, name=run_dir)
+        out[start] = {"normalized_mean": float(np.mean(report.normalized_scores)), "iqm": float(report.iqm),
+                      "share_at_bounds": float(report.measures[0]["share_at_bounds"]),
+                      "beats_best_known": int(report.beats_best_known)}  # fmt: skip
+    return out
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--env", required=True, help="the task id")
+    parser.add_argument("--json", type=Path, required=True, help="the record to write")
+    parser.add_argument("runs", nargs="+", metavar="LABEL=RUN_DIR", help="the first is the reference")
+    args = parser.parse_args()
+    pairs = [item.split("=", 1) for item in args.runs]
+    if any(len(p) != 2 for p in pairs):
+        parser.error("each run is LABEL=RUN_DIR")
+    configs = [yaml.safe_load((Path(d) / "config.yaml").read_text()) for _, d in pairs]
+    variants = []
+    for (label, run_dir), config in zip(pairs, configs, strict=True):
+        variants.append({"label": label, "run": run_dir, "changes": changes(config, configs[0]),
+                         "starts": scored(run_dir, args.env)})  # fmt: skip
+        print(label, json.dumps(variants[-1]["starts"]))
+    record = {"command": "python scripts/score_variants.py " + " ".join(f'"{a}"' if " " in a else a for a in sys.argv[1:]),
+              "commit": head_commit(), "env_id": args.env, "variants": variants}  # fmt: skip
+    args.json.parent.mkdir(parents=True, exist_ok=True)
+    args.json.write_text(json.dumps(record, indent=1) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
