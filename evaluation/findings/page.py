@@ -24,7 +24,12 @@ from evaluation.findings.records import (
 from swimmer_env.models import models
 from swimmer_env.tasks import TASKS
 
-FAMILY_TERMS = {"MPPI": "MPPI", "PPO": "PPO, SAC", "SAC": "PPO, SAC"}  # the task table's columns, their entries
+FAMILY_TERMS = {
+    "MPPI": "MPPI",
+    "PPO": "PPO, SAC",
+    "SAC": "PPO, SAC",
+    "DAgger": "DAgger",
+}  # the task table's columns, their entries
 
 
 def _threshold(comparison: str) -> float | None:
@@ -167,6 +172,9 @@ TERMS = {
     "direct optimum, best direct speed": "the fastest open-loop gait the direct optimizer found for a vehicle "
     "(`docs/direct_optima.json`, `python evaluate.py direct_optima`), over the Fourier, piecewise-constant and phased "
     "bang-bang families",
+    "DAgger": "dataset aggregation (Ross, Gordon and Bagnell 2011): MPPI's actions taught to a network of PPO's "
+    "size, MPPI labelling every state the network visits as it takes over (agents/distill.py, `train.py distill`); "
+    "it acts at the network's cost, not the planner's",
     "PPO, SAC": "the two reinforcement-learning algorithms trained here (Stable-Baselines3): Proximal Policy "
     "Optimization and Soft Actor-Critic",
     "speed agent, efficiency agent": 'a policy trained on the cruise task with `reward="speed"` (swim fast) or '

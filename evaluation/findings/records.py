@@ -32,6 +32,8 @@ PARETO = {
 }
 SPEED_OVER_COSINE, MIN_EFFICIENT_SPEED_FRACTION = 1.3, 0.5  # the benchmark's targets (docs/benchmark.md)
 
+FAMILY_LABELS = {"learned_dagger": "DAgger"}  # a family label that is not its name in capitals
+
 
 @dataclass(frozen=True)
 class Finding:
@@ -303,7 +305,7 @@ def _normalized_findings() -> list[Finding]:
             continue
         start = "" if n["start"] == get_task(n["task"]).starts[0] else f"_{n['start']}"
         label = get_task(n["task"]).label + ("" if not start else f", from {n['start']}")
-        who = n["policy"].removeprefix("learned_").upper()
+        who = FAMILY_LABELS.get(n["policy"], n["policy"].removeprefix("learned_").upper())
         found.append(
             Finding(
                 f"task_{n['model']}_{n['task']}{start}_{n['policy']}_normalized",

@@ -21,7 +21,7 @@ from swimmer_env.core import STROKE_START
 from swimmer_env.models import get_model
 from swimmer_env.tasks import TASKS, TaskTarget, get_task
 
-LEARNED = ("ppo", "sac")  # the learned families' report names (their runs: the committed seeds)
+LEARNED = ("ppo", "sac", "dagger")  # the learned families' report names (their runs: the committed seeds)
 
 
 def plot_file(task: str) -> str:
@@ -120,6 +120,33 @@ def winner_lines(reports: list[Report]) -> list[str]:
         lines.append(
             f"| {env_id} | {start} | {ranked[0].policy.upper()} | {margin:.3f} | {ranking} | {compute} | {bounds} |"
         )
+    return lines
+
+
+VARIANTS = Path(__file__).resolve().parents[2] / "docs" / "variants"  # scripts/score_variants.py's records
+
+
+def _changes_words(changes: dict[str, list]) -> str:
+    return "; ".join(f"`{k}` {a} -> {b}" for k, (a, b) in changes.items()) or "the reference"
+
+
+def variant_lines() -> list[str]:
+    """Each record of docs/variants/: the training variants of one family on one task id, side by side."""
+    lines = []
+    for path in sorted(VARIANTS.glob("*.json")):
+        record = json.loads(path.read_text())
+        starts = list(record["variants"][0]["starts"])
+        lines += [f"{record['env_id']}, from `{record['command']}` at {record['commit']} (one seed each):", "",
+                  "| variant | its config against the first | "
+                  + " | ".join(f"normalised mean, {s} | share at +-psi_max, {s} | above the best known, {s}" for s in starts)
+                  + " |", "|---|---|" + "---|---|---|" * len(starts)]  # fmt: skip
+        for v in record["variants"]:
+            cells = [v["label"], _changes_words(v["changes"])]
+            for s in starts:
+                m = v["starts"][s]
+                cells += [f"{m['normalized_mean']:.3f}", f"{m['share_at_bounds']:.2f}", str(m["beats_best_known"])]
+            lines.append("| " + " | ".join(cells) + " |")
+        lines.append("")
     return lines
 
 
@@ -436,6 +463,18 @@ def write(reports: list[Report], docs: Path, command: str) -> list[Claim]:
         "",
         *winner_lines(reports),
         "",
+        "## Letting SAC act at the bounds",
+        "",
+        "SAC's actor is a Gaussian squashed by tanh, which reaches +-psi_max only in the limit, and its automatic "
+        "entropy coefficient (target entropy -1) keeps it spread; the sprint's best is bang-bang. The options, "
+        "one seed each, scored by the benchmark's score function (`scripts/score_variants.py`): the entropy "
+        "coefficient fixed low, and the action's scale inside the squashing (`ActionGain`, swimmer_env/sensing.py: "
+        "the command times the gain, saturated at the bounds). gSDE was not trained: with gSDE SB3's SAC clips its "
+        f"mean at +-2 by default (`clip_mean`), so its deterministic action is at most tanh(2) = {np.tanh(2.0):.3f} "
+        "of psi_max and never at the bounds (a larger `clip_mean` was not tried). TQC and CrossQ (sb3-contrib) "
+        "were not tried.",
+        "",
+        *variant_lines(),
         "## Compute per control step",
         "",
         *compute_lines(),
