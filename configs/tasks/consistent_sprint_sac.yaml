@@ -1,5 +1,7 @@
 # SAC on the sprint task (swimmer_env.tasks), consistent model: python train.py --config configs/tasks/consistent_sprint_sac.yaml
 # Not tuned: its study (consistent_sprint_sac-sac_task, docs/sweeps/) was stopped for time after its first trial, the config as given
+# ActionGain 1.25 added (issue 39): with the plain squashed Gaussian it never acted at +-psi_max; the
+# variants side by side in docs/tasks.md (a fixed low entropy coefficient left one seed at 0.34)
 algo: sac
 env:
   id: SizeChangingSwimmerSprint-v1  # brings task: sprint and its start, stroke (drawn at each reset)
@@ -31,3 +33,5 @@ eval:
   episodes: 1
 checkpoint_freq: 500000
 vec_env: native
+wrappers:
+  - ActionGain: {gain: 1.25}

@@ -1,5 +1,6 @@
 # SAC on the sprint task (swimmer_env.tasks), printed model: python train.py --config configs/tasks/printed_sprint_sac.yaml
 # Not tuned: its study (consistent_sprint_sac-sac_task, docs/sweeps/) was stopped for time after its first trial, the config as given
+# ent_coef 0.001 replaced auto (issue 39): with auto the squashed Gaussian never acted at +-psi_max; the variants side by side in docs/tasks.md
 algo: sac
 env:
   id: SizeChangingSwimmerSprint-v0  # brings task: sprint and its start, stroke (drawn at each reset)
@@ -25,7 +26,7 @@ hyperparams:
   gamma: 0.99
   train_freq: 1
   gradient_steps: 1
-  ent_coef: auto
+  ent_coef: 0.001
 eval:
   freq: 10000000
   episodes: 1

@@ -36,4 +36,6 @@ eval:
 checkpoint_freq: 500000
 checkpoint_keep: 2
 vec_env: native
-wrappers: []
+wrappers:
+- ActionGain:
+    gain: 1.25

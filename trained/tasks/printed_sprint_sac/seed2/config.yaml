@@ -28,7 +28,7 @@ hyperparams:
   gamma: 0.99
   train_freq: 1
   gradient_steps: 1
-  ent_coef: auto
+  ent_coef: 0.001
 eval:
   freq: 10000000
   episodes: 1
