@@ -34,7 +34,7 @@ from swimmer_env.benchmark.protocol import benchmark_id
 from swimmer_env.params import SwimmerParams
 
 ROOT = Path(__file__).resolve().parents[1]
-FAMILIES = ("ppo", "sac")  # trained/tasks/<model>_<task>_<family>/seed0
+FAMILIES = ("ppo", "sac", "dagger")  # trained/tasks/<model>_<task>_<family>/seed0, where it exists
 
 
 def median_seconds(call: Callable[[], object], calls: int, blocks: int) -> float:

@@ -150,6 +150,30 @@ def variant_lines() -> list[str]:
     return lines
 
 
+TRAINED = Path(__file__).resolve().parents[2] / "trained" / "tasks"  # the committed task agents
+
+
+def training_lines(trained: Path = TRAINED) -> list[str]:
+    """What each committed learned family cost to train, per seed (train_time.txt; DAgger's distill.json also
+    counts the states MPPI labelled and its planning time)."""
+    lines = ["| family | seeds | wall clock per seed (s, median) | env steps per seed | MPPI labels per seed | MPPI's share of the time |",
+             "|---|---|---|---|---|---|"]  # fmt: skip
+    for family in sorted(p for p in trained.glob("*_*_*") if p.is_dir()):
+        seeds = sorted(family.glob("seed*/train_time.txt"))
+        if not seeds:
+            continue
+        costs = [dict(line.split(": ") for line in s.read_text().splitlines()) for s in seeds]
+        wall = float(np.median([float(c["wall_clock_s"]) for c in costs]))
+        steps = float(np.median([float(c["timesteps"]) for c in costs]))
+        distilled = [
+            json.loads(s.with_name("distill.json").read_text()) for s in seeds if s.with_name("distill.json").exists()
+        ]
+        labels = f"{np.median([d['planner_steps'] for d in distilled]):.0f}" if distilled else "-"
+        share = f"{np.median([d['planner_seconds'] / d['wall_clock_s'] for d in distilled]):.2f}" if distilled else "-"
+        lines.append(f"| `{family.name}` | {len(seeds)} | {wall:.0f} | {steps:.0f} | {labels} | {share} |")
+    return lines
+
+
 def compute_lines() -> list[str]:
     """The compute section: per task id MPPI's time per control step and each learned family's, three ways."""
     rows = compute_rows()
@@ -478,6 +502,15 @@ def write(reports: list[Report], docs: Path, command: str) -> list[Claim]:
         "## Compute per control step",
         "",
         *compute_lines(),
+        "",
+        "### Training compute",
+        "",
+        "Each committed learned family's training cost on this project's 2-core machine (its runs' "
+        "train_time.txt): PPO and SAC count env steps; DAgger's steps are the states MPPI labelled, its time "
+        "includes the planning. The runs shared the machine with other jobs (two at a time, the sprint's SAC and "
+        "DAgger with up to four), so a wall clock is an upper bound.",
+        "",
+        *training_lines(),
         "",
         "## Scores",
         "",
