@@ -6,6 +6,7 @@ import subprocess
 from pathlib import Path
 from typing import Any
 
+from swimmer_env.benchmark.references import REFERENCES_VERSION
 from swimmer_env.provenance import head_commit
 
 __all__ = ["ROOT", "changed_since", "head_commit", "record_commit", "stale_records"]
@@ -41,7 +42,7 @@ MEASURED_RECORDS: dict[str, dict[str, Any]] = {
         "code": ["swimmer_env/tasks.py", "swimmer_env/integrate.py", "swimmer_env/benchmark", "agents/planning.py",
                  "agents/task_policies.py", "evaluation/leaderboard/compute.py"],
     },
-    "swimmer_env/benchmark/data/references-v1.json": {
+    f"swimmer_env/benchmark/data/references-v{REFERENCES_VERSION}.json": {
         "command": "python evaluate.py references --write",
         "code": ["swimmer_env/tasks.py", "swimmer_env/integrate.py", "swimmer_env/benchmark/episodes.py",
                  "agents/planning.py", "agents/task_policies.py", "evaluation/references"],

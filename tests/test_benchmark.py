@@ -9,7 +9,15 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from swimmer_env.benchmark import EVALUATION_SEEDS, TUNING_SEEDS, PolicyError, Report, episode_records, score
+from swimmer_env.benchmark import (
+    EVALUATION_SEEDS,
+    REFERENCES_VERSION,
+    TUNING_SEEDS,
+    PolicyError,
+    Report,
+    episode_records,
+    score,
+)
 from swimmer_env.benchmark.protocol import benchmark_id, training_seed
 from swimmer_env.benchmark.references import best_known_actions, load_references, reference
 
@@ -146,7 +154,7 @@ def test_score_refuses_references_of_another_revision_or_version():
 def test_a_report_writes_and_reads_back(tmp_path):
     report = score(lambda obs: np.ones((len(obs), 1)), "SizeChangingSwimmerSprint-v0", name="ones")
     again = Report.read(report.write(tmp_path / "ones.json"))
-    assert again == report and again.protocol["references_version"] == 1
+    assert again == report and again.protocol["references_version"] == REFERENCES_VERSION
     assert again.protocol["evaluation_seeds"] == list(EVALUATION_SEEDS) and "ones on" in again.table()
 
 

@@ -279,10 +279,13 @@ def test_the_best_known_claim_counts_the_episodes_a_policy_wins():
 @pytest.mark.slow
 def test_evaluate_tasks_writes_its_page_from_the_reports_and_only_where_asked(tmp_path):
     import evaluate
+    from swimmer_env.benchmark import REFERENCES_VERSION
 
     assert evaluate.main(["tasks", "--no-plots", "--out", str(tmp_path)]) == 0
     page = (tmp_path / "tasks.md").read_text()
-    assert "## How to report a score" in page and "station_pi" in page and "references-v1.json" in page
+    assert (
+        "## How to report a score" in page and "station_pi" in page and f"references-v{REFERENCES_VERSION}.json" in page
+    )
     assert evaluate.main(["tasks", "--trained", str(tmp_path / "none"), "--out", str(tmp_path)]) == 2  # no folder
 
 

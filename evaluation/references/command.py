@@ -76,6 +76,27 @@ def measure(bench: BenchmarkId, start: str, trained: Path, quick: bool) -> tuple
     return entry, actions
 
 
+def updated(bench: BenchmarkId, start: str, trained: Path, entry: dict[str, Any]) -> tuple[dict[str, Any], np.ndarray]:
+    """An entry of the file brought up to date without re-running its searches: per episode the best of its
+    last best known (the previous version's actions, replayed), MPPI at its recorded options and every committed
+    run; its 0 and its other candidates as recorded."""
+    task = bench.task_class
+    found = [*previous(bench, start), mppi(bench, start, entry["candidates"]["mppi"]["parameters"]),
+             *learned(bench, start, trained)]  # fmt: skip
+    scores, actions, sources = best_of(found, task.higher_is_better)
+    check = replayed(actions, bench, start, "check", "check")
+    if not np.array_equal(check.scores, scores):
+        raise RuntimeError(f"{bench.env_id}: a best-known sequence does not replay to its score")
+    best = {**entry["best_known"], "episode_scores": [float(v) for v in scores], "sources": sources,
+            "updated": "the best of the last version's best known, MPPI now and the committed runs now; the "
+                       "searches not re-run"}  # fmt: skip
+    return {
+        **entry,
+        "best_known": best,
+        "candidates": {**entry["candidates"], **{c.name: _summary(c) for c in found}},
+    }, actions
+
+
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--trained", type=Path, default=Path("trained/tasks"),
                         help="folder of committed runs, <model>_<task>_<algo>/seed*/ (their episodes are candidates)")  # fmt: skip
@@ -90,6 +111,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="take the entries of references this command wrote into DIR (repeatable; builds run "
                         "side by side, one task id each); --env none measures nothing more")  # fmt: skip
     parser.add_argument("--quick", action="store_true", help="tiny searches, for tests")
+    parser.add_argument("--update", action="store_true",
+                        help="with --env: bring the file's entries up to date (the last best known, MPPI now, the "
+                        "committed runs now) without re-running the searches")  # fmt: skip
 
 
 def _existing(out: Path) -> tuple[dict[str, Any] | None, dict[str, np.ndarray]]:
@@ -119,7 +143,12 @@ def run(args: argparse.Namespace) -> int:
     for env_id in chosen:
         bench = benchmark_id(env_id)
         for start in (s for s in bench.task_class.starts if args.start is None or s in args.start):
-            entry, actions = measure(bench, start, args.trained, args.quick)
+            if args.update:
+                if (env_id, start) not in entries:
+                    raise KeyError(f"--update {env_id} from {start}: the file has no entry to update")
+                entry, actions = updated(bench, start, args.trained, entries[(env_id, start)])
+            else:
+                entry, actions = measure(bench, start, args.trained, args.quick)
             entry["measured_at"] = commit
             entries[(env_id, start)] = entry
             arrays[f"{env_id}|{start}"] = actions.astype(np.float32)
