@@ -146,7 +146,7 @@ def _build(network: Experiment, seed: int):
     """The PPO model and VecNormalize of the network's config (the env only gives the spaces)."""
     from stable_baselines3.common.vec_env import VecNormalize
 
-    from agents.training import build_model
+    from agents.training import build_model  # the train extra (SB3), needed only here
 
     venv = VecNormalize(
         make_vec_env_from_config(network, network.n_envs, EPISODE_SEED_BASE), **(network.normalize or {})
@@ -163,7 +163,7 @@ def _learner(model: Any, venv: Any):
 def distill(config: DistillConfig, seed: int, out: Path) -> dict[str, Any]:
     """DAgger for one seed into the run directory ``out``: model.zip, vecnormalize.pkl, config.yaml (the PPO
     network's, its seed set), distill.json (the iterations, the planner's labels and time) and train_time.txt."""
-    from agents.checkpoints import FINAL_NAMES, save_model
+    from agents.checkpoints import FINAL_NAMES, save_model  # the train extra (SB3), needed only here
 
     network = load_config(config.network).with_seed(seed, load_config(config.network).n_timesteps)
     env_id, started = network.env.id, time.perf_counter()

@@ -438,6 +438,45 @@ def protocol_lines() -> list[str]:
     ]
 
 
+def learning_lines(reports: list[Report]) -> list[str]:
+    """What learning bought: which family wins, what let SAC act at the bounds, and the compute of each."""
+    return [
+        "## Which family wins",
+        "",
+        "Per task id and start, MPPI and each learned family ranked by the normalised score of its worst run "
+        "(1: the best known), the winner's margin over the next, each family's compute per control step as a "
+        "share of MPPI's (the section below) and the share of its worst run's steps at +-psi_max.",
+        "",
+        *winner_lines(reports),
+        "",
+        "## Letting SAC act at the bounds",
+        "",
+        "SAC's actor is a Gaussian squashed by tanh, which reaches +-psi_max only in the limit, and its automatic "
+        "entropy coefficient (target entropy -1) keeps it spread; the sprint's best is bang-bang. The options, "
+        "one seed each, scored by the benchmark's score function (`scripts/score_variants.py`): the entropy "
+        "coefficient fixed low, and the action's scale inside the squashing (`ActionGain`, swimmer_env/sensing.py: "
+        "the command times the gain, saturated at the bounds). gSDE was not trained: with gSDE SB3's SAC clips its "
+        f"mean at +-2 by default (`clip_mean`), so its deterministic action is at most tanh(2) = {np.tanh(2.0):.3f} "
+        "of psi_max and never at the bounds (a larger `clip_mean` was not tried). TQC and CrossQ (sb3-contrib) "
+        "were not tried.",
+        "",
+        *variant_lines(),
+        "## Compute per control step",
+        "",
+        *compute_lines(),
+        "",
+        "### Training compute",
+        "",
+        "Each committed learned family's training cost on this project's 2-core machine (its runs' "
+        "train_time.txt): PPO and SAC count env steps; DAgger's steps are the states MPPI labelled, its time "
+        "includes the planning. The runs shared the machine with other jobs (two at a time, the sprint's SAC and "
+        "DAgger with up to four), so a wall clock is an upper bound.",
+        "",
+        *training_lines(),
+        "",
+    ]
+
+
 def write(reports: list[Report], docs: Path, command: str) -> list[Claim]:
     all_claims: list[Claim] = []
     targets: list[dict[str, Any]] = []
@@ -479,39 +518,7 @@ def write(reports: list[Report], docs: Path, command: str) -> list[Claim]:
         "",
         *config_search_lines(),
         "",
-        "## Which family wins",
-        "",
-        "Per task id and start, MPPI and each learned family ranked by the normalised score of its worst run "
-        "(1: the best known), the winner's margin over the next, each family's compute per control step as a "
-        "share of MPPI's (the section below) and the share of its worst run's steps at +-psi_max.",
-        "",
-        *winner_lines(reports),
-        "",
-        "## Letting SAC act at the bounds",
-        "",
-        "SAC's actor is a Gaussian squashed by tanh, which reaches +-psi_max only in the limit, and its automatic "
-        "entropy coefficient (target entropy -1) keeps it spread; the sprint's best is bang-bang. The options, "
-        "one seed each, scored by the benchmark's score function (`scripts/score_variants.py`): the entropy "
-        "coefficient fixed low, and the action's scale inside the squashing (`ActionGain`, swimmer_env/sensing.py: "
-        "the command times the gain, saturated at the bounds). gSDE was not trained: with gSDE SB3's SAC clips its "
-        f"mean at +-2 by default (`clip_mean`), so its deterministic action is at most tanh(2) = {np.tanh(2.0):.3f} "
-        "of psi_max and never at the bounds (a larger `clip_mean` was not tried). TQC and CrossQ (sb3-contrib) "
-        "were not tried.",
-        "",
-        *variant_lines(),
-        "## Compute per control step",
-        "",
-        *compute_lines(),
-        "",
-        "### Training compute",
-        "",
-        "Each committed learned family's training cost on this project's 2-core machine (its runs' "
-        "train_time.txt): PPO and SAC count env steps; DAgger's steps are the states MPPI labelled, its time "
-        "includes the planning. The runs shared the machine with other jobs (two at a time, the sprint's SAC and "
-        "DAgger with up to four), so a wall clock is an upper bound.",
-        "",
-        *training_lines(),
-        "",
+        *learning_lines(reports),
         "## Scores",
         "",
         *sections,
