@@ -22,22 +22,16 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from agents.runs import load_run
 from evaluation.provenance import head_commit
+from evaluation.tasks.page import flat_config
 from swimmer_env.benchmark import score
 from swimmer_env.benchmark.protocol import benchmark_id
 
 IGNORED = {"seeds"}  # the list of seeds a config names does not change the run of one seed
 
 
-def flat(config: dict[str, Any], prefix: str = "") -> dict[str, Any]:
-    out = {}
-    for key, value in config.items():
-        out.update(flat(value, f"{prefix}{key}.") if isinstance(value, dict) else {f"{prefix}{key}": value})
-    return out
-
-
 def changes(config: dict[str, Any], reference: dict[str, Any]) -> dict[str, list]:
     """{key: [the reference's value, this one's]} where the two resolved configs differ."""
-    a, b = flat(reference), flat(config)
+    a, b = flat_config(reference), flat_config(config)
     keys = sorted((set(a) | set(b)) - IGNORED)
     return {k: [a.get(k), b.get(k)] for k in keys if a.get(k) != b.get(k)}
 

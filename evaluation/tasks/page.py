@@ -320,19 +320,20 @@ def _same(held: Any, value: Any) -> bool:
 TRAINING_KEYS = ("n_timesteps", "n_envs", "hyperparams", "policy_kwargs", "env")  # what a search can set
 
 
-def _flat(config: dict[str, Any], prefix: str = "") -> dict[str, Any]:
+def flat_config(config: dict[str, Any], prefix: str = "") -> dict[str, Any]:
+    """A nested config as {"dotted.key": value} (the search comparison and scripts/score_variants.py)."""
     flat = {}
     for key, value in config.items():
         name = f"{prefix}{key}"
-        flat.update(_flat(value, name + ".") if isinstance(value, dict) else {name: value})
+        flat.update(flat_config(value, name + ".") if isinstance(value, dict) else {name: value})
     return flat
 
 
 def changed_after_search(config: dict[str, Any], best: dict[str, Any]) -> list[str]:
     """The training settings where a config differs from its study's best trial (docs/sweeps/*/best_config.yaml):
     what was set after the search, each as "key: best -> now"."""
-    now = _flat({k: config[k] for k in TRAINING_KEYS if k in config})
-    then = _flat({k: best[k] for k in TRAINING_KEYS if k in best})
+    now = flat_config({k: config[k] for k in TRAINING_KEYS if k in config})
+    then = flat_config({k: best[k] for k in TRAINING_KEYS if k in best})
     now.pop("env.id", None)  # the model: one search serves both
     return [
         f"`{key}` {then.get(key)} -> {value}" for key, value in sorted(now.items()) if not _same(value, then.get(key))
