@@ -2,7 +2,7 @@
 
 Shape (one file per experiment; hyperparameters as Stable-Baselines3 takes them, like rl-zoo's files)::
 
-    algo: ppo                      # ppo | sac
+    algo: ppo                      # ppo | sac | ppo_lstm (sb3-contrib's RecurrentPPO, policy MlpLstmPolicy)
     env:
       id: SizeChangingSwimmer-v0
       kwargs: {reward: speed}      # any SizeChangingSwimmer-v0 keyword
@@ -112,13 +112,13 @@ class EvalSchedule:
 class Experiment:
     """The top level of a config file (its keys and their types are this dataclass's fields)."""
 
-    algo: Literal["ppo", "sac"]
+    algo: Literal["ppo", "sac", "ppo_lstm"]
     env: EnvConfig
     n_timesteps: int
     n_envs: int = 1
     seeds: list = field(default_factory=lambda: [0])
     normalize: bool | dict = False  # validated: False, or VecNormalize's keywords
-    policy: Literal["MlpPolicy"] = "MlpPolicy"
+    policy: Literal["MlpPolicy", "MlpLstmPolicy"] = "MlpPolicy"  # the algorithm's (ALGORITHMS)
     policy_kwargs: dict = field(default_factory=dict)
     hyperparams: dict = field(default_factory=dict)
     eval: EvalSchedule = field(default_factory=EvalSchedule)
@@ -146,10 +146,20 @@ class ConfigError(ValueError):
         super().__init__(f"{source}: {key}: {problem}" + (f"; allowed: {allowed}" if allowed else ""))
 
 
-def algorithm_class(name: str):
-    from stable_baselines3 import PPO, SAC
+# each algorithm a config names: its module and class, and the policy it takes (rl-zoo's names: ppo_lstm is
+# sb3-contrib's RecurrentPPO, an LSTM between the observation and PPO's networks)
+ALGORITHMS: dict[str, tuple[str, str, str]] = {
+    "ppo": ("stable_baselines3", "PPO", "MlpPolicy"),
+    "sac": ("stable_baselines3", "SAC", "MlpPolicy"),
+    "ppo_lstm": ("sb3_contrib", "RecurrentPPO", "MlpLstmPolicy"),
+}
 
-    return {"ppo": PPO, "sac": SAC}[name]
+
+def algorithm_class(name: str):
+    import importlib
+
+    module, cls, _ = ALGORITHMS[name]
+    return getattr(importlib.import_module(module), cls)
 
 
 def parse_schedule(value: Any) -> Any:
@@ -190,7 +200,7 @@ def hyperparam_schema(algo: str) -> dict[str, Field]:
 
 
 def policy_schema(algo: str) -> dict[str, Field]:
-    policy = algorithm_class(algo).policy_aliases["MlpPolicy"]
+    policy = algorithm_class(algo).policy_aliases[ALGORITHMS[algo][2]]
     schema = field_schema(policy.__init__, skip={"observation_space", "action_space", "lr_schedule", "use_sde"})
     schema["activation_fn"] = Field(Literal[tuple(ACTIVATIONS)], "activation_fn")
     return schema
@@ -280,7 +290,7 @@ def _hyperparams(source: str, raw: dict[str, Any], algo: str, n_envs: int) -> di
         if unit[1] not in units or unit[0] < 1:
             raise ConfigError(source, "hyperparams.train_freq", f"got {list(unit)!r}", f"[n >= 1, one of {units}]")
         hyper["train_freq"] = list(unit)  # YAML-friendly; training turns it into SB3's tuple
-    if algo == "ppo" and hyper.get("n_steps", 2048) * n_envs < 2:
+    if algo in ("ppo", "ppo_lstm") and hyper.get("n_steps", 2048) * n_envs < 2:
         raise ConfigError(
             source, "hyperparams.n_steps", "n_steps x n_envs = 1", "n_steps x n_envs > 1 (PPO normalizes advantages)"
         )
@@ -313,6 +323,10 @@ def validate(raw: Any, source: str) -> Experiment:
     seeds = _seeds(source, top.get("seeds", [0]))
     env = _env(source, top["env"])
     algo, n_envs = top["algo"], top.get("n_envs", 1)
+    policy = ALGORITHMS[algo][2]
+    if top.get("policy", policy) != policy:
+        raise ConfigError(source, "policy", f"{algo} takes {policy}, got {top['policy']!r}", policy)
+    top.setdefault("policy", policy)
     return Experiment(
         **{key: value for key, value in top.items() if key not in NESTED},
         env=env,

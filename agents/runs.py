@@ -7,7 +7,7 @@ SB3 model and VecNormalize files are pickles: load only files you trust.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
 from typing import Any
@@ -88,6 +88,8 @@ class TrainedRun:
     obs_var: np.ndarray | None
     clip_obs: float
     epsilon: float
+    _recurrent: tuple = field(default=(np.zeros(0), None), init=False, repr=False)  # a recurrent policy's memory
+    _predict_steps: np.ndarray = field(default_factory=lambda: np.zeros(0), init=False, repr=False)  # per row
 
     @property
     def name(self) -> str:
@@ -113,8 +115,11 @@ class TrainedRun:
         if design is not None:
             features = np.stack([design.observation(p) for p in swimmers.params])
             observations = np.concatenate([observations, features], axis=1)
-        observations = self.sensing.select(observations)  # a policy trained without some sensors
-        actions = self.sensing.policy_act(self.deterministic_actions(self.normalize_obs(observations)))
+        observations = self.normalize_obs(self.sensing.policy_observe(observations, swimmers.time))
+        if self.config.algo == "ppo_lstm":
+            actions = self.sensing.policy_act(self.recurrent_actions(observations, swimmers.time))
+        else:
+            actions = self.sensing.policy_act(self.deterministic_actions(observations))
         return np.asarray(actions, dtype=np.float64).reshape(-1)
 
     def deterministic_actions(self, observations: np.ndarray) -> np.ndarray:
@@ -131,6 +136,19 @@ class TrainedRun:
         if policy.squash_output:
             return policy.unscale_action(actions)
         return np.clip(actions, self.model.action_space.low, self.model.action_space.high)
+
+    def recurrent_actions(self, observations: np.ndarray, time: np.ndarray) -> np.ndarray:
+        """A recurrent policy's deterministic actions on a batch of normalised observations, its LSTM state
+        carried from the call before; a swimmer's episode starts anew where its clock has not advanced since
+        (``episode_start``), or where the batch changes size."""
+        time = np.asarray(time, dtype=np.float64)
+        last, state = self._recurrent
+        if len(last) != len(time):
+            last, state = np.full(len(time), np.nan), None
+        starts = ~(time > last)
+        actions, state = self.model.predict(observations, state=state, episode_start=starts, deterministic=True)
+        self._recurrent = (time.copy(), state)
+        return actions
 
     @property
     def episode_periods(self) -> int:
@@ -155,12 +173,25 @@ class TrainedRun:
         return DesignSpace(base, kwargs["design_ranges"])
 
     def predict(self, observation, state=None, episode_start=None, deterministic=True):
-        """SB3 ``predict`` on raw observations (normalized here with the frozen statistics), then the stages of
-        its chain that are part of the policy (an ``ActionGain``)."""
+        """SB3 ``predict`` on the plain env's observations (``gymnasium.make(id)``, without the run's wrappers), as
+        the analyses give them: its chain's layout and the stages that are part of the policy (an
+        ``ObservationHistory``, which starts anew where ``episode_start`` is true, as a recurrent policy's state
+        does), then the frozen normalisation, and its actions through the policy's stages (an ``ActionGain``)."""
+        if self.sensing:
+            observation = self._sensed_for_predict(np.asarray(observation, dtype=np.float32), episode_start)
         actions, state = self.model.predict(
             self.normalize_obs(observation), state=state, episode_start=episode_start, deterministic=deterministic
         )
         return self.sensing.policy_act(actions), state
+
+    def _sensed_for_predict(self, observation: np.ndarray, episode_start) -> np.ndarray:
+        """``observation`` (one or a batch) through ``Sensing.policy_observe``, each row's clock its steps since
+        its episode started (every call continues the episodes without ``episode_start``)."""
+        batch = observation.reshape(-1, observation.shape[-1])
+        steps = self._predict_steps if len(self._predict_steps) == len(batch) else np.full(len(batch), -1.0)
+        starts = np.zeros(len(batch), bool) if episode_start is None else np.asarray(episode_start, bool).reshape(-1)
+        self._predict_steps = np.where(starts, 0.0, steps + 1.0)
+        return self.sensing.policy_observe(batch, self._predict_steps).reshape(*observation.shape[:-1], -1)
 
 
 def training_compute(path: str | Path) -> dict[str, float]:

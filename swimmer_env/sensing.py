@@ -9,6 +9,8 @@ list) and the batched runner (:class:`SensedGait`) all use.
 * ``ActionDelay``: ``steps`` control steps of latency (zero-order hold); psi = 0 before the first command.
 * ``ActionGain``: the command times ``gain``, saturated at +-psi_max, so that a squashed policy can act at the
   bounds; part of the policy (``policy_side``: the analyses apply it too).
+* ``ObservationHistory``: the last ``frames`` observations side by side (a frame stack), memory for a
+  memoryless policy; part of the policy (the analyses apply it too).
 * ``PartialObservation``: keep only ``observed`` of u, b, bdot (the observed design columns are kept).
 * ``SizeSensor``: b alone; bdot is its backward difference over the last control step (0 at an episode's
   first) and u is unknown, replaced by ``unknown_speed`` (for a trained run, its normalisation mean, so that
@@ -169,6 +171,44 @@ class ActionGain(SensingStage):
         return np.clip(commands * self.gain, -1.0, 1.0).astype(commands.dtype)
 
 
+class ObservationHistory(SensingStage):
+    """The last ``frames`` observations side by side, oldest first (what reaches the stage at this step and the
+    ``frames - 1`` before it; at an episode's first steps its first observation stands in for those it has not
+    had): a frame stack, as SB3's ``VecFrameStack`` or Gymnasium's ``FrameStackObservation(padding_type="reset")``
+    give, so that a memoryless policy sees rates and what the unobserved current did. Part of the policy, not of
+    the vehicle: the analyses apply it to the run's observations too (``policy_side``). A swimmer's episode starts
+    anew where ``reset`` names it or where its clock has not advanced since its last observation."""
+
+    policy_side = True
+
+    def __init__(self, frames: int = 4) -> None:
+        if isinstance(frames, bool) or not isinstance(frames, (int, np.integer)) or frames < 1:
+            raise ValueError(f"ObservationHistory frames must be an integer >= 1, got {frames!r}")
+        self.frames = int(frames)
+        self._time, self._stack = np.zeros(0), np.zeros((0, self.frames, 0))
+
+    def columns(self, size: int) -> np.ndarray:
+        return np.tile(np.arange(size), self.frames)
+
+    def start(self, like: np.ndarray) -> None:
+        self._time, self._stack = np.full(len(like), np.nan), np.zeros((len(like), self.frames, 0))
+
+    def reset(self, indices: np.ndarray) -> None:
+        self._time[indices] = np.nan
+
+    def observe(self, observations: np.ndarray, context: SensingContext) -> np.ndarray:
+        rows, size = context.indices, observations.shape[1]
+        needed = int(np.max(rows)) + 1 if len(rows) else 0
+        if self._stack.shape[2] != size or len(self._time) < needed:  # a first call, or a run of another shape
+            self.start(np.zeros(max(needed, len(self._time))))
+            self._stack = np.zeros((len(self._time), self.frames, size))
+        stack = np.concatenate([self._stack[rows, 1:], observations[:, None, :]], axis=1)
+        fresh = ~(np.asarray(context.time) > self._time[rows])  # nan (new) or a clock that did not advance
+        stack[fresh] = observations[fresh, None, :]
+        self._stack[rows], self._time[rows] = stack, context.time
+        return stack.reshape(len(rows), self.frames * size)
+
+
 class PartialObservation(SensingStage):
     """Observe only ``observed`` of (u, b, bdot) (default: b and bdot, no speed sensor); the design columns
     that ``observe_design`` appends are kept."""
@@ -258,6 +298,19 @@ class Sensing:
     def select(self, observations: np.ndarray) -> np.ndarray:
         """Only the chain's observation layout (the partial observations), without noise."""
         return observations[:, self.observation_columns(observations.shape[1])]
+
+    def policy_observe(self, observations: np.ndarray, time: np.ndarray) -> np.ndarray:
+        """The observations as the analyses give a run's policy: the chain's layout (which sensors exist), with
+        perfect sensors, and the stages that are part of the policy (an ``ObservationHistory``) applied in
+        order; ``time``: each swimmer's clock (a history starts anew where it has not advanced)."""
+        if not any(stage.policy_side for stage in self.stages):
+            return self.select(observations)
+        out = np.asarray(observations, dtype=np.float64)
+        unbounded = np.full(out.shape[1], np.inf)
+        context = SensingContext(np.arange(len(out)), [], None, np.asarray(time), -unbounded, unbounded)
+        for stage in self.stages:
+            out = stage.observe(out, context) if stage.policy_side else out[:, stage.columns(out.shape[1])]
+        return out.astype(observations.dtype)
 
     def act(self, actions: np.ndarray) -> np.ndarray:
         for stage in self.stages:

@@ -31,6 +31,7 @@ __all__ = [
     "WRAPPERS",
     "ActionDelay",
     "ActionGain",
+    "ObservationHistory",
     "ObservationNoise",
     "PartialObservation",
     "SensingWrapper",
@@ -106,6 +107,7 @@ WRAPPERS: dict[str, type[SensingWrapper]] = {name: _wrapper_of(stage) for name, 
 ObservationNoise = WRAPPERS["ObservationNoise"]
 ActionDelay = WRAPPERS["ActionDelay"]
 ActionGain = WRAPPERS["ActionGain"]
+ObservationHistory = WRAPPERS["ObservationHistory"]
 PartialObservation = WRAPPERS["PartialObservation"]
 SizeSensor = WRAPPERS["SizeSensor"]
 

@@ -20,6 +20,22 @@ def test_shipped_configs_are_valid(path):
     assert len(config.seeds) >= 3
 
 
+TASK_CONFIGS = sorted((ROOT / "configs" / "tasks").glob("*.yaml")) + sorted(
+    (ROOT / "configs" / "observation").glob("*.yaml")
+)
+
+
+@pytest.mark.parametrize("path", TASK_CONFIGS, ids=[f"{p.parent.name}/{p.stem}" for p in TASK_CONFIGS])
+def test_task_and_observation_configs_are_valid(path):
+    """Every task config loads: a DAgger config (its PPO network's config too), or an experiment of a task id."""
+    if path.stem.endswith("_dagger"):
+        from agents.distill import DistillConfig
+
+        path = ROOT / DistillConfig.load(path).network
+    config = load_config(path)
+    assert config.env.id.startswith("SizeChangingSwimmer") and config.algo in ("ppo", "sac", "ppo_lstm")
+
+
 def test_the_four_benchmark_configs_exist():
     names = {p.stem for p in CONFIGS}
     assert {"ppo_speed", "ppo_efficiency", "sac_speed", "sac_efficiency"} <= names
@@ -69,7 +85,11 @@ BAD = {
         "hyperparams.target_kl: got str 'small'",
     ),
     "normalize gamma": (lambda r: r["normalize"].update(gamma=2.0), "normalize.gamma: 2.0 is out of range"),
-    "unknown algorithm": (lambda r: r.update(algo="dqn"), "algo: got str 'dqn'; allowed: ppo, sac"),
+    "unknown algorithm": (lambda r: r.update(algo="dqn"), "algo: got str 'dqn'; allowed: ppo, sac, ppo_lstm"),
+    "recurrent algorithm, MLP policy": (
+        lambda r: r.update(algo="ppo_lstm", policy="MlpPolicy"),
+        "policy: ppo_lstm takes MlpLstmPolicy, got 'MlpPolicy'",
+    ),
     "unknown env kwarg": (lambda r: r["env"]["kwargs"].update(nozzle=0.1), "env.kwargs.nozzle: unknown key"),
     "bad env value": (lambda r: r["env"]["kwargs"].update(exit_area=2.0), "SwimmerParams.exit_area"),
     "bad reward": (lambda r: r["env"]["kwargs"].update(reward="fast"), "env.kwargs.reward"),

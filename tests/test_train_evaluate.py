@@ -233,3 +233,32 @@ def test_energy_command_writes_the_audit(tmp_path):
     closure = {(r["model"], r["substeps"]): r["relative_to_input"] for r in data["audit_closure"]}
     assert abs(closure[("consistent", 32)]) < 1e-8 and closure[("printed", 32)] > 1.0
     assert "## The audit closes" in (tmp_path / "energy.md").read_text()
+
+
+@pytest.mark.slow
+def test_recurrent_ppo_and_a_history_act_alike_through_both_engines(tmp_path):
+    """A RecurrentPPO run (ppo_lstm) and a PPO run with an ObservationHistory train on their task id; over two
+    evaluation episodes the batched engine (TrainedRun.actions: the LSTM state and the history follow the
+    swimmers' clocks) and gymnasium.make one episode at a time (predict with SB3's state and episode_start)
+    give the same actions, and the memory matters: the actions differ from a memoryless replay's."""
+    from dataclasses import replace
+
+    from swimmer_env.benchmark.episodes import run_batched, run_gymnasium
+    from swimmer_env.benchmark.protocol import benchmark_id
+
+    bench = replace(benchmark_id("SizeChangingSwimmerStation-v0"), steps=48)
+    for name in ("printed_station_lstm", "printed_station_history"):
+        cmd = [sys.executable, str(ROOT / "train.py"), "--config", str(ROOT / "configs" / "observation" / f"{name}.yaml"),
+               "--out", str(tmp_path / name), "--no-progress", *TINY_PPO]  # fmt: skip
+        result = subprocess.run(cmd, capture_output=True, text=True, timeout=600, cwd=tmp_path)
+        assert result.returncode == 0, result.stderr[-3000:]
+        run = load_run(tmp_path / name)
+        batched = run_batched(run, bench, [1000, 1001], "rest")["action"]
+        one_by_one = run_gymnasium(run, bench, [1000, 1001], "rest")["action"]
+        np.testing.assert_allclose(batched, one_by_one, atol=1e-6)
+
+        def forget(obs, run=run):  # every step an episode's first: no memory
+            return run.predict(obs, episode_start=np.ones(1, bool))[0]
+
+        forgetful = run_gymnasium(forget, bench, [1000], "rest")
+        assert np.max(np.abs(forgetful["action"][:, 0] - one_by_one[:, 0])) > 1e-4

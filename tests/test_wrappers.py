@@ -12,6 +12,7 @@ from swimmer_env.wrappers import WRAPPERS as REGISTRY
 from swimmer_env.wrappers import (
     ActionDelay,
     ActionGain,
+    ObservationHistory,
     ObservationNoise,
     PartialObservation,
     SizeSensor,
@@ -122,6 +123,39 @@ def test_action_gain_saturates_the_scaled_command_at_the_bounds():
     np.testing.assert_array_equal(chain.policy_act(np.array([[0.3], [-0.7]])), [[0.6], [-1.0]])
     with pytest.raises(ValueError, match="gain must be a finite number > 0"):
         sensing.ActionGain(gain=0)
+
+
+def test_observation_history_stacks_the_last_frames_in_every_path():
+    """The wrapper's observation is the last three plain observations, oldest first, the first repeated before
+    there are three; the native VecEnv gives the same across its automatic reset; the analyses' own path
+    (Sensing.policy_observe over a batch, by the swimmers' clocks) gives the same again, and starts anew
+    where a clock restarts."""
+    from swimmer_env.vector import SwimmerVecEnv
+
+    plain_env = gym.make("SizeChangingSwimmer-v0", max_episode_steps=5)
+    stacked_env = ObservationHistory(gym.make("SizeChangingSwimmer-v0", max_episode_steps=5), frames=3)
+    assert stacked_env.observation_space.shape == (9,)
+    plain, stacked = _episode(plain_env, 4, steps=5), _episode(stacked_env, 4, steps=5)
+    expected = [np.concatenate([plain[max(k - j, 0)] for j in (2, 1, 0)]) for k in range(len(plain))]
+    np.testing.assert_array_equal(stacked, expected)
+
+    venv = SwimmerVecEnv(1, max_episode_steps=5, sensing=[{"ObservationHistory": {"frames": 3}}])
+    venv.seed(4)
+    observed = [venv.reset()[0]]
+    for k in range(7):  # one automatic reset after the fifth step: the new episode's first observation thrice
+        obs, _, dones, infos = venv.step(np.array([[np.cos(0.4 * k)]], np.float32))
+        observed.append(infos[0]["terminal_observation"] if dones[0] else obs[0])
+        if dones[0]:
+            np.testing.assert_array_equal(obs[0], np.tile(obs[0][6:], 3))
+    np.testing.assert_array_equal(observed[:6], stacked)
+
+    chain = sensing.Sensing([{"ObservationHistory": {"frames": 2}}])
+    first, second = np.array([[1.0, 2.0], [3.0, 4.0]]), np.array([[5.0, 6.0], [7.0, 8.0]])
+    np.testing.assert_array_equal(chain.policy_observe(first, np.zeros(2)), [[1, 2, 1, 2], [3, 4, 3, 4]])
+    np.testing.assert_array_equal(chain.policy_observe(second, np.ones(2)), [[1, 2, 5, 6], [3, 4, 7, 8]])
+    np.testing.assert_array_equal(chain.policy_observe(second, np.array([2.0, 0.0])), [[5, 6, 5, 6], [7, 8, 7, 8]])
+    with pytest.raises(ValueError, match="frames must be an integer >= 1"):
+        sensing.ObservationHistory(frames=0)
 
 
 def test_partial_observation_keeps_the_chosen_components_and_the_design():

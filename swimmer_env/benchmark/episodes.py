@@ -50,10 +50,28 @@ def checked_actions(actions: Any, seeds: Sequence[int], step: int) -> np.ndarray
     return values
 
 
+class _Predictor:
+    """SB3's deterministic ``predict`` as observations -> actions, by SB3's protocol for a policy with memory:
+    the state it returned handed back, ``episode_start`` true at each episode's first observation."""
+
+    def __init__(self, policy: Any) -> None:
+        self.policy, self.state, self.first = policy, None, True
+
+    def new_episode(self) -> None:
+        self.state, self.first = None, True
+
+    def __call__(self, observations: np.ndarray) -> Any:
+        starts = np.full(len(observations), self.first)
+        actions, self.state = self.policy.predict(observations, self.state, starts, deterministic=True)
+        self.first = False
+        return actions
+
+
 def as_callable(policy: Any) -> Callable[[np.ndarray], Any]:
-    """observations -> actions: SB3's deterministic ``predict`` for an object that has one, else the callable."""
+    """observations -> actions: SB3's deterministic ``predict`` for an object that has one (its memory carried
+    within an episode: ``_Predictor``), else the callable."""
     if hasattr(policy, "predict"):
-        return lambda observations: policy.predict(observations, deterministic=True)[0]
+        return _Predictor(policy)
     if callable(policy):
         return policy
     raise TypeError(
@@ -136,6 +154,8 @@ def run_gymnasium(policy: Any, bench: BenchmarkId, seeds: Sequence[int], start: 
 
 def _gym_episode(env: gym.Env, call: Callable, bench: BenchmarkId, seed: int, start: str) -> dict[str, np.ndarray]:
     observation, _ = env.reset(seed=seed, options={"start": start})
+    if isinstance(call, _Predictor):
+        call.new_episode()
     rows: dict[str, list[float]] = {}
     for step in range(bench.steps):
         try:
