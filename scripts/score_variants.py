@@ -1,7 +1,8 @@
 """Training variants of one family on one task id, scored side by side with the benchmark's score function: per
 run its config's differences from the first run's (the reference), and per start the normalised mean and IQM
-over the 16 evaluation episodes, the share of steps at +-psi_max and the episodes above the best known.
-docs/tasks.md shows each record of docs/variants/.
+over the 16 evaluation episodes, the share of steps at +-psi_max, the episodes above the best known and, where the
+task has one, the success rate; per run its training wall clock (train_time.txt). docs/tasks.md shows each record
+of docs/variants/.
 
     python scripts/score_variants.py --env SizeChangingSwimmerSprint-v0 --json docs/variants/printed_sprint_sac.json \\
         "ent_coef auto (as committed before)=trained/.../seed0" "ent_coef 0.001=runs/.../seed0" ...
@@ -20,7 +21,7 @@ import yaml
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from agents.runs import load_run
+from agents.runs import load_run, training_compute
 from evaluation.provenance import head_commit
 from evaluation.tasks.page import flat_config
 from swimmer_env.benchmark import score
@@ -44,6 +45,8 @@ def scored(run_dir: str, env_id: str) -> dict[str, Any]:
         out[start] = {"normalized_mean": float(np.mean(report.normalized_scores)), "iqm": float(report.iqm),
                       "share_at_bounds": float(report.measures[0]["share_at_bounds"]),
                       "beats_best_known": int(report.beats_best_known)}  # fmt: skip
+        if "success_rate" in report.measures[0]:
+            out[start]["success_rate"] = float(report.measures[0]["success_rate"])
     return out
 
 
@@ -60,7 +63,7 @@ def main() -> int:
     variants = []
     for (label, run_dir), config in zip(pairs, configs, strict=True):
         variants.append({"label": label, "run": run_dir, "changes": changes(config, configs[0]),
-                         "starts": scored(run_dir, args.env)})  # fmt: skip
+                         "starts": scored(run_dir, args.env), "training": training_compute(run_dir)})  # fmt: skip
         print(label, json.dumps(variants[-1]["starts"]))
     record = {"command": "python scripts/score_variants.py " + " ".join(f'"{a}"' if " " in a else a for a in sys.argv[1:]),
               "commit": head_commit(), "env_id": args.env, "variants": variants}  # fmt: skip

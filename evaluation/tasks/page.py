@@ -12,6 +12,7 @@ from typing import Any
 import numpy as np
 import yaml
 
+from agents.runs import training_compute
 from evaluation.claims import Claim, above, below, cell, targets_table
 from evaluation.references.command import benchmark_ids
 from swimmer_env.benchmark import EVALUATION_SEEDS, TUNING_SEEDS, Report, reference
@@ -130,24 +131,60 @@ def _changes_words(changes: dict[str, list]) -> str:
     return "; ".join(f"`{k}` {a} -> {b}" for k, (a, b) in changes.items()) or "the reference"
 
 
-def variant_lines() -> list[str]:
-    """Each record of docs/variants/: the training variants of one family on one task id, side by side."""
+def variant_lines(pattern: str = "*.json") -> list[str]:
+    """Each record of docs/variants/ matching ``pattern``: the training variants of one family on one task id,
+    side by side (the success rate where the task has one, the training wall clock where the record has it)."""
     lines = []
-    for path in sorted(VARIANTS.glob("*.json")):
+    for path in sorted(VARIANTS.glob(pattern)):
         record = json.loads(path.read_text())
         starts = list(record["variants"][0]["starts"])
+        success = all("success_rate" in v["starts"][s] for v in record["variants"] for s in starts)
+        timed = all(v.get("training") for v in record["variants"])
+        per_start = ["normalised mean", "share at +-psi_max", "above the best known"] + (
+            ["success rate"] if success else []
+        )
+        header = [f"{name}, {s}" for s in starts for name in per_start] + (["training wall clock (s)"] if timed else [])
         lines += [f"{record['env_id']}, from `{record['command']}` at {record['commit']} (one seed each):", "",
-                  "| variant | its config against the first | "
-                  + " | ".join(f"normalised mean, {s} | share at +-psi_max, {s} | above the best known, {s}" for s in starts)
-                  + " |", "|---|---|" + "---|---|---|" * len(starts)]  # fmt: skip
+                  "| variant | its config against the first | " + " | ".join(header) + " |",
+                  "|---|---|" + "---|" * len(header)]  # fmt: skip
         for v in record["variants"]:
             cells = [v["label"], _changes_words(v["changes"])]
             for s in starts:
                 m = v["starts"][s]
                 cells += [f"{m['normalized_mean']:.3f}", f"{m['share_at_bounds']:.2f}", str(m["beats_best_known"])]
+                cells += [f"{m['success_rate']:.3f}"] if success else []
+            cells += [f"{v['training']['wall_clock_s']:.0f}"] if timed else []
             lines.append("| " + " | ".join(cells) + " |")
         lines.append("")
     return lines
+
+
+def observation_lines() -> list[str]:
+    """What a station policy needs to see: the records docs/variants/*_observation.json (the same PPO without
+    memory, with a short history of observations and recurrent), and which variant scored best."""
+    lines = []
+    for path in sorted(VARIANTS.glob("*_observation.json")):
+        record = json.loads(path.read_text())
+        variants = record["variants"]
+        start = next(iter(variants[0]["starts"]))
+        best = max(variants, key=lambda v: v["starts"][start]["normalized_mean"])
+        steps = " or ".join(f"{n:,.0f}" for n in sorted({float(v["training"]["timesteps"]) for v in variants}))
+        committed = training_compute(TRAINED / f"{benchmark_id(record['env_id']).model}_station_ppo" / "seed0")
+        lines += [
+            f"The station's current is unobserved and the printed model's speed answers slowly, so a memoryless "
+            f"policy may not undo what it cannot see. The same PPO, one seed, {steps} env steps each: "
+            "the task's own observation, the last observations side by side (`ObservationHistory`, "
+            "swimmer_env/sensing.py) and RecurrentPPO (`algo: ppo_lstm`, sb3-contrib: an LSTM before PPO's "
+            f"networks). The committed station agents are memoryless and trained {float(committed['timesteps']):,.0f} "
+            "steps.",
+            "",
+            *variant_lines(path.name),
+            f"Best on {record['env_id']} by the normalised mean: {best['label']} "
+            f"({best['starts'][start]['normalized_mean']:.3f} against the first's "
+            f"{variants[0]['starts'][start]['normalized_mean']:.3f}).",
+            "",
+        ]
+    return ["## What the station policy needs to see", "", *lines] if lines else []
 
 
 TRAINED = Path(__file__).resolve().parents[2] / "trained" / "tasks"  # the committed task agents
@@ -162,7 +199,7 @@ def training_lines(trained: Path = TRAINED) -> list[str]:
         seeds = sorted(family.glob("seed*/train_time.txt"))
         if not seeds:
             continue
-        costs = [dict(line.split(": ") for line in s.read_text().splitlines()) for s in seeds]
+        costs = [training_compute(s.parent) for s in seeds]
         wall = float(np.median([float(c["wall_clock_s"]) for c in costs]))
         steps = float(np.median([float(c["timesteps"]) for c in costs]))
         distilled = [
@@ -461,7 +498,8 @@ def learning_lines(reports: list[Report]) -> list[str]:
         "of psi_max and never at the bounds (a larger `clip_mean` was not tried). TQC and CrossQ (sb3-contrib) "
         "were not tried.",
         "",
-        *variant_lines(),
+        *variant_lines("*_sac.json"),
+        *observation_lines(),
         "## Compute per control step",
         "",
         *compute_lines(),
