@@ -107,11 +107,7 @@ def winner_lines(reports: list[Report]) -> list[str]:
         "| task id | start | winner | margin over the next | ranking (worst run, normalised) | compute per step / MPPI's | share of steps at +-psi_max |",
         "|---|---|---|---|---|---|---|",
     ]
-    order = {env_id: i for i, env_id in enumerate(benchmark_ids())}
-    pairs = {(r.env_id, r.start) for r in reports}
-    for env_id, start in sorted(pairs, key=lambda k: (order[k[0]], k[1] != benchmark_id(k[0]).start)):
-        named = {r.policy: r for r in reports if (r.env_id, r.start) == (env_id, start) and r.policy in FAMILIES}
-        ranked = sorted(named.values(), key=lambda r: -worst_normalized(r))
+    for env_id, start, ranked in _ranked(reports):
         if len(ranked) < 2:
             continue
         margin = worst_normalized(ranked[0]) - worst_normalized(ranked[1])
@@ -121,6 +117,52 @@ def winner_lines(reports: list[Report]) -> list[str]:
         lines.append(
             f"| {env_id} | {start} | {ranked[0].policy.upper()} | {margin:.3f} | {ranking} | {compute} | {bounds} |"
         )
+    return lines
+
+
+LOSS_MARGIN = 0.05  # an episode counts as lost where the worst run's normalised score is this far below the winner's
+
+
+def _ranked(reports: list[Report]) -> list[tuple[str, str, list[Report]]]:
+    """Per (task id, start) in the page's order: the families' reports ranked by their worst run."""
+    order = {env_id: i for i, env_id in enumerate(benchmark_ids())}
+    pairs = {(r.env_id, r.start) for r in reports}
+    out = []
+    for env_id, start in sorted(pairs, key=lambda k: (order[k[0]], k[1] != benchmark_id(k[0]).start)):
+        named = {r.policy: r for r in reports if (r.env_id, r.start) == (env_id, start) and r.policy in FAMILIES}
+        out.append((env_id, start, sorted(named.values(), key=lambda r: -worst_normalized(r))))
+    return out
+
+
+def loss_sentence(loser: Report, winner: Report) -> str:
+    """Where a family loses to the winner, measured: its runs' spread (whether its best run reaches the winner's
+    worst: the seeds, or every run below: the family), on how many episodes its worst run is LOSS_MARGIN below
+    the winner's worst run, and the task's own measures of both (station: success and arrival)."""
+    means = [float(np.mean(n)) for n in loser.normalized_scores]
+    bar = worst_normalized(winner)
+    cause = (
+        "the seeds' spread: its best run reaches the winner's worst"
+        if max(means) >= bar
+        else "every run below the winner's worst"
+    )
+    mine, theirs = loser.normalized_scores[loser.worst_run()], winner.normalized_scores[winner.worst_run()]
+    lost = sum(a < b - LOSS_MARGIN for a, b in zip(mine, theirs, strict=True))
+    text = (f"{loser.policy.upper()} ({bar - worst_normalized(loser):.3f} below): {cause} (runs {min(means):.3f}-"
+            f"{max(means):.3f}); its worst run is {LOSS_MARGIN} or more below on {lost} of {len(mine)} episodes")  # fmt: skip
+    a, b = loser.measures[loser.worst_run()], winner.measures[winner.worst_run()]
+    if "success_rate" in a:
+        text += (f"; success {a['success_rate']:.2f} against {b['success_rate']:.2f}, arrival after "
+                 f"{a['arrival_periods']:.1f} periods against {b['arrival_periods']:.1f}")  # fmt: skip
+    return text + "."
+
+
+def loss_lines(reports: list[Report]) -> list[str]:
+    """Per (task id, start), why each family behind the winner loses, in measured sentences."""
+    lines = []
+    for env_id, start, ranked in _ranked(reports):
+        if len(ranked) >= 2:
+            words = " ".join(loss_sentence(r, ranked[0]) for r in ranked[1:])
+            lines.append(f"- {env_id}, {start} (winner {ranked[0].policy.upper()}): {words}")
     return lines
 
 
@@ -486,6 +528,12 @@ def learning_lines(reports: list[Report]) -> list[str]:
         "share of MPPI's (the section below) and the share of its worst run's steps at +-psi_max.",
         "",
         *winner_lines(reports),
+        "",
+        "Why the others lose, measured: whether a family's best run reaches the winner's worst (then its loss is "
+        "the spread of its seeds) or every run lies below, on how many evaluation episodes its worst run is "
+        f"{LOSS_MARGIN} or more below the winner's, and the task's own measures.",
+        "",
+        *loss_lines(reports),
         "",
         "## Letting SAC act at the bounds",
         "",
