@@ -21,6 +21,7 @@ import yaml
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from agents.config import EnvConfig
 from agents.runs import load_run, training_compute
 from evaluation.provenance import head_commit
 from evaluation.tasks.page import flat_config
@@ -30,9 +31,16 @@ from swimmer_env.benchmark.protocol import benchmark_id
 IGNORED = {"seeds"}  # the list of seeds a config names does not change the run of one seed
 
 
+def _resolved(config: dict[str, Any]) -> dict[str, Any]:
+    """The config with its env as the keywords it makes (its id's registered ones, then the file's), so that
+    ``SizeChangingSwimmer-v1`` with ``task: station`` and ``SizeChangingSwimmerStation-v1`` read alike."""
+    env = EnvConfig(**config["env"])
+    return {**config, "env": {"kwargs": env.env_kwargs, "max_episode_steps": env.max_episode_steps}}
+
+
 def changes(config: dict[str, Any], reference: dict[str, Any]) -> dict[str, list]:
     """{key: [the reference's value, this one's]} where the two resolved configs differ."""
-    a, b = flat_config(reference), flat_config(config)
+    a, b = flat_config(_resolved(reference)), flat_config(_resolved(config))
     keys = sorted((set(a) | set(b)) - IGNORED)
     return {k: [a.get(k), b.get(k)] for k in keys if a.get(k) != b.get(k)}
 

@@ -518,6 +518,13 @@ def protocol_lines() -> list[str]:
     ]
 
 
+def _mppi_bounds(reports: list[Report], tasks: tuple[str, ...]) -> str:
+    """MPPI's share of steps at +-psi_max on the task ids of ``tasks``, from its reports (their own starts)."""
+    mine = [r for r in reports if r.policy == "mppi" and benchmark_id(r.env_id).task in tasks
+            and r.start == benchmark_id(r.env_id).start]  # fmt: skip
+    return ", ".join(f"{r.env_id} {r.measures[0]['share_at_bounds']:.2f}" for r in mine)
+
+
 def learning_lines(reports: list[Report]) -> list[str]:
     """What learning bought: which family wins, what let SAC act at the bounds, and the compute of each."""
     return [
@@ -544,7 +551,9 @@ def learning_lines(reports: list[Report]) -> list[str]:
         "the command times the gain, saturated at the bounds). gSDE was not trained: with gSDE SB3's SAC clips its "
         f"mean at +-2 by default (`clip_mean`), so its deterministic action is at most tanh(2) = {np.tanh(2.0):.3f} "
         "of psi_max and never at the bounds (a larger `clip_mean` was not tried). TQC and CrossQ (sb3-contrib) "
-        "were not tried.",
+        "were not tried. On station keeping and speed tracking the task does not ask for the bounds (MPPI's "
+        f"share of steps at +-psi_max: {_mppi_bounds(reports, ('station', 'track'))}); there the low entropy "
+        "coefficient was tried on the consistent model.",
         "",
         *variant_lines("*_sac.json"),
         *observation_lines(),
