@@ -1,7 +1,7 @@
 """``evaluate.py leaderboard``: docs/leaderboard.md and its performance profile from the score reports under
 ``--entries`` (default docs/leaderboard), written into ``--out`` (default runs/pages; ``--out docs`` for the
 committed page). ``--build DIR`` first scores every committed policy (baselines, MPPI, the learned runs
-under ``--trained``) into reports under DIR."""
+under ``--trained``; only those ``--policy`` names) into reports under DIR."""
 
 from __future__ import annotations
 
@@ -25,22 +25,24 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--env", action="append", choices=benchmark_ids(), help="with --build: one task id (repeatable)"
     )
+    parser.add_argument("--policy", action="append",
+                        help="with --build: only this policy's report (a baseline, mppi or a learned family; repeatable)")  # fmt: skip
     parser.add_argument("--no-plots", action="store_true", help="the page without its performance profile")
 
 
-def build(folder: Path, trained: Path, env_ids: list[str]) -> None:
+def build(folder: Path, trained: Path, env_ids: list[str], policies: set[str] | None = None) -> None:
     if not trained.is_dir():
         raise FileNotFoundError(f"--trained {trained}: no such folder")
     for env_id in env_ids:
         for start in starts(env_id):
-            for report in committed_reports(env_id, start, trained):
+            for report in committed_reports(env_id, start, trained, policies):
                 path = report.write(entry_file(folder, report))
                 print(f"{path}: IQM {report.iqm:.4g}, {report.beats_best_known} above the best known")
 
 
 def run(args: argparse.Namespace) -> int:
     if args.build is not None:
-        build(args.build, args.trained, args.env or benchmark_ids())
+        build(args.build, args.trained, args.env or benchmark_ids(), set(args.policy) if args.policy else None)
     if not args.entries.is_dir():
         raise FileNotFoundError(f"--entries {args.entries}: no such folder")
     reports = read_entries(args.entries)

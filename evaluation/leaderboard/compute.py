@@ -33,12 +33,16 @@ def read_entries(entries: Path) -> list[Report]:
     return sorted(reports, key=lambda r: (r.env_id, r.start, r.policy))
 
 
-def baseline_reports(env_id: str, start: str) -> list[Report]:
+def _wanted(name: str, policies: set[str] | None) -> bool:
+    return policies is None or name in policies
+
+
+def baseline_reports(env_id: str, start: str, policies: set[str] | None = None) -> list[Report]:
     ends = reference(env_id, start)
     dt = control_interval(benchmark_id(env_id).model)
     out = []
     for name, candidate in ends.record["candidates"].items():
-        if candidate["kind"] == "baseline":
+        if candidate["kind"] == "baseline" and _wanted(name, policies):
             policy = BASELINES[name].make(dt, **candidate["parameters"])
             out.append(score(policy, env_id, name=name, start=start, labels=[name]))
     return out
@@ -54,19 +58,21 @@ def mppi_report(env_id: str, start: str) -> Report:
     return score(gait, env_id, name="mppi", start=start, labels=["mppi (its actions replayed)"])
 
 
-def learned_reports(env_id: str, start: str, trained: Path) -> list[Report]:
+def learned_reports(env_id: str, start: str, trained: Path, policies: set[str] | None = None) -> list[Report]:
     bench, out = benchmark_id(env_id), []
     for family in sorted(trained.glob(f"{bench.model}_{bench.task}_*")):
         paths = sorted(p.parent for p in family.glob("seed*/model.zip"))
-        if paths:
-            algo = family.name.rsplit("_", 1)[1]
+        algo = family.name.rsplit("_", 1)[1]
+        if paths and _wanted(algo, policies):
             runs = [load_run(p) for p in paths]
             out.append(score(runs, env_id, name=algo, start=start, labels=[str(p) for p in paths]))
     return out
 
 
-def committed_reports(env_id: str, start: str, trained: Path) -> list[Report]:
-    return [*baseline_reports(env_id, start), mppi_report(env_id, start), *learned_reports(env_id, start, trained)]
+def committed_reports(env_id: str, start: str, trained: Path, policies: set[str] | None = None) -> list[Report]:
+    """Every committed policy's report on (task id, start), or only those named in ``policies``."""
+    mppi = [mppi_report(env_id, start)] if _wanted("mppi", policies) else []
+    return [*baseline_reports(env_id, start, policies), *mppi, *learned_reports(env_id, start, trained, policies)]
 
 
 def starts(env_id: str) -> list[str]:
