@@ -2,7 +2,7 @@
 
 Shape (one file per experiment; hyperparameters as Stable-Baselines3 takes them, like rl-zoo's files)::
 
-    algo: ppo                      # ppo | sac | ppo_lstm (sb3-contrib's RecurrentPPO, policy MlpLstmPolicy)
+    algo: ppo                      # ppo | sac | ppo_lstm (sb3-contrib's RecurrentPPO, policy MlpLstmPolicy) | tqc
     env:
       id: SizeChangingSwimmer-v0
       kwargs: {reward: speed}      # any SizeChangingSwimmer-v0 keyword
@@ -112,7 +112,7 @@ class EvalSchedule:
 class Experiment:
     """The top level of a config file (its keys and their types are this dataclass's fields)."""
 
-    algo: Literal["ppo", "sac", "ppo_lstm"]
+    algo: Literal["ppo", "sac", "ppo_lstm", "tqc"]
     env: EnvConfig
     n_timesteps: int
     n_envs: int = 1
@@ -152,6 +152,7 @@ ALGORITHMS: dict[str, tuple[str, str, str]] = {
     "ppo": ("stable_baselines3", "PPO", "MlpPolicy"),
     "sac": ("stable_baselines3", "SAC", "MlpPolicy"),
     "ppo_lstm": ("sb3_contrib", "RecurrentPPO", "MlpLstmPolicy"),
+    "tqc": ("sb3_contrib", "TQC", "MlpPolicy"),  # SAC with a distributional critic, its top quantiles dropped
 }
 
 
