@@ -211,13 +211,14 @@ def observation_lines() -> list[str]:
         start = next(iter(variants[0]["starts"]))
         best = max(variants, key=lambda v: v["starts"][start]["normalized_mean"])
         steps = " or ".join(f"{n:,.0f}" for n in sorted({float(v["training"]["timesteps"]) for v in variants}))
-        committed = training_compute(TRAINED / f"{benchmark_id(record['env_id']).model}_station_ppo" / "seed0")
+        bench = benchmark_id(record["env_id"])
+        committed = training_compute(TRAINED / f"{bench.model}_{bench.task}_ppo" / "seed0")
         lines += [
             f"The station's current is unobserved and the printed model's speed answers slowly, so a memoryless "
             f"policy may not undo what it cannot see. The same PPO, one seed, {steps} env steps each: "
             "the task's own observation, the last observations side by side (`ObservationHistory`, "
             "swimmer_env/sensing.py) and RecurrentPPO (`algo: ppo_lstm`, sb3-contrib: an LSTM before PPO's "
-            f"networks). The committed station agents are memoryless and trained {float(committed['timesteps']):,.0f} "
+            f"networks). The committed PPO agents of the id are memoryless and trained {committed['timesteps']:,.0f} "
             "steps.",
             "",
             *variant_lines(path.name),
@@ -518,11 +519,16 @@ def protocol_lines() -> list[str]:
     ]
 
 
-def _mppi_bounds(reports: list[Report], tasks: tuple[str, ...]) -> str:
-    """MPPI's share of steps at +-psi_max on the task ids of ``tasks``, from its reports (their own starts)."""
-    mine = [r for r in reports if r.policy == "mppi" and benchmark_id(r.env_id).task in tasks
-            and r.start == benchmark_id(r.env_id).start]  # fmt: skip
-    return ", ".join(f"{r.env_id} {r.measures[0]['share_at_bounds']:.2f}" for r in mine)
+def _variant_ids(pattern: str) -> list[str]:
+    """The task ids of the records of docs/variants/ matching ``pattern``, in the page's order."""
+    ids = {json.loads(path.read_text())["env_id"] for path in VARIANTS.glob(pattern)}
+    return [env_id for env_id in benchmark_ids() if env_id in ids]
+
+
+def _mppi_bounds(reports: list[Report], env_ids: list[str]) -> str:
+    """MPPI's share of steps at +-psi_max on ``env_ids``, from its reports (their own starts)."""
+    mine = {r.env_id: r for r in reports if r.policy == "mppi" and r.start == benchmark_id(r.env_id).start}
+    return ", ".join(f"{env_id} {mine[env_id].measures[0]['share_at_bounds']:.2f}" for env_id in env_ids)
 
 
 def learning_lines(reports: list[Report]) -> list[str]:
@@ -551,9 +557,9 @@ def learning_lines(reports: list[Report]) -> list[str]:
         "the command times the gain, saturated at the bounds). gSDE was not trained: with gSDE SB3's SAC clips its "
         f"mean at +-2 by default (`clip_mean`), so its deterministic action is at most tanh(2) = {np.tanh(2.0):.3f} "
         "of psi_max and never at the bounds (a larger `clip_mean` was not tried). TQC and CrossQ (sb3-contrib) "
-        "were not tried. On station keeping and speed tracking the task does not ask for the bounds (MPPI's "
-        f"share of steps at +-psi_max: {_mppi_bounds(reports, ('station', 'track'))}); there the low entropy "
-        "coefficient was tried on the consistent model.",
+        "were not tried. On station keeping and speed tracking the task does not ask for the bounds as the "
+        "sprint does; there the low entropy coefficient was tried on the consistent model. MPPI's share of steps "
+        f"at +-psi_max on each id below: {_mppi_bounds(reports, _variant_ids('*_sac.json'))}.",
         "",
         *variant_lines("*_sac.json"),
         *observation_lines(),
