@@ -6,7 +6,7 @@
     python train.py --resume runs/NAME [--timesteps N]
     python train.py sweep --config CONFIG --search configs/search/ppo.yaml --trials N [--storage URL] [--study NAME] [--n-jobs K]
     python train.py seeds --config CONFIG --seeds 0-9 [--storage URL]
-    python train.py distill --config configs/tasks/NAME_dagger.yaml [--seed N] --out DIR   (MPPI by DAgger)
+    python train.py distill --config configs/tasks/NAME_dagger.yaml [--seed N] --out DIR [--finetune-only]   (MPPI by DAgger)
 
 The run directory receives model.zip, vecnormalize.pkl (when the config normalizes), config.yaml
 (resolved, overrides included), best_model.zip and eval/evaluations.npz (EvalCallback),
@@ -259,8 +259,10 @@ def _distill_main(argv: list[str]) -> int:
     parser.add_argument("--config", required=True, help="DAgger YAML (configs/tasks/*_dagger.yaml)")
     parser.add_argument("--seed", type=int, help="one seed (default: every seed of the config)")
     parser.add_argument("--out", help="run directory for --seed (default trained/tasks/<config>/seed<N>)")
+    parser.add_argument("--finetune-only", action="store_true",
+                        help="only PPO's fine-tuning (finetune_timesteps) of a run whose DAgger stage is done")  # fmt: skip
     args = parser.parse_args(argv)
-    from agents.distill import DistillConfig, distill
+    from agents.distill import DistillConfig, distill, finetune
 
     try:
         config = DistillConfig.load(args.config)
@@ -273,8 +275,12 @@ def _distill_main(argv: list[str]) -> int:
             if args.out and args.seed is not None
             else Path("trained/tasks") / Path(args.config).stem / f"seed{seed}"
         )
-        record = distill(config, seed, out)
-        print(f"saved {out}: {record['planner_steps']} labels in {record['wall_clock_s']:.0f} s")
+        if args.finetune_only and not config.finetune_timesteps:
+            print(f"error: {args.config}: --finetune-only needs finetune_timesteps > 0", file=sys.stderr)
+            return 2
+        record = finetune(config, seed, out) if args.finetune_only else distill(config, seed, out)
+        tuned = f", fine-tuned {record['finetune']['timesteps']} steps" if "finetune" in record else ""
+        print(f"saved {out}: {record['planner_steps']} labels in {record['wall_clock_s']:.0f} s{tuned}")
     return 0
 
 

@@ -6,9 +6,12 @@ iteration lets the network act (MPPI's own action at a share ``expert_share ** i
 network's), MPPI labelling every state the network visits; the network is fitted again on everything gathered.
 The network is the ``policy_net`` and ``action_net`` of an SB3 PPO model built from the PPO config of the same
 task, its observations normalised by the data's mean and variance (a VecNormalize), so the result is a run
-directory like any other (``agents.runs.load_run``, ``swimmer_env.benchmark.score``) and PPO can fine-tune it.
+directory like any other (``agents.runs.load_run``, ``swimmer_env.benchmark.score``). With ``finetune_timesteps``
+PPO then fine-tunes it on the task's reward (its actor from DAgger's network, its critic from scratch, the PPO
+config's hyperparameters): the run directory's model is the fine-tuned one, distill.json records both stages.
 
     python train.py distill --config configs/tasks/printed_track_dagger.yaml --seed 0 --out trained/tasks/printed_track_dagger/seed0
+    python train.py distill --config configs/tasks/printed_station_dagger.yaml --seed 0 --finetune-only   # stage 2 alone
 """
 
 from __future__ import annotations
@@ -48,6 +51,7 @@ class DistillConfig:
     learning_rate: float = 1e-3
     starts: tuple[str, ...] = ()  # the starts its episodes begin from (default: the env id's own)
     seeds: tuple[int, ...] = (0,)
+    finetune_timesteps: int = 0  # PPO's env steps of fine-tuning after DAgger (0: none)
 
     @classmethod
     def load(cls, path: str | Path) -> DistillConfig:
@@ -67,6 +71,10 @@ class DistillConfig:
         positive = ("iterations", "episodes", "epochs", "batch_size")
         if any(not isinstance(getattr(config, k), int) or getattr(config, k) < 1 for k in positive):
             raise ValueError(f"{path}: {', '.join(positive)} must be whole numbers >= 1")
+        if not isinstance(config.finetune_timesteps, int) or config.finetune_timesteps < 0:
+            raise ValueError(
+                f"{path}: finetune_timesteps must be a whole number >= 0, got {config.finetune_timesteps!r}"
+            )
         if not 0.0 <= config.expert_share <= 1.0:
             raise ValueError(f"{path}: expert_share must lie in [0, 1], got {config.expert_share!r}")
         return config
@@ -187,8 +195,30 @@ def distill(config: DistillConfig, seed: int, out: Path) -> dict[str, Any]:
     record = {"config": asdict(config), "seed": seed, "env_id": env_id, "starts": starts, "history": history,
               "planner_steps": sum(g.planner_steps for g in gathered),
               "planner_seconds": sum(g.seconds for g in gathered), "wall_clock_s": time.perf_counter() - started}  # fmt: skip
+    _write_record(out, record)
+    return finetune(config, seed, out) if config.finetune_timesteps else record
+
+
+def _write_record(out: Path, record: dict[str, Any]) -> None:
+    """distill.json, and train_time.txt: both stages' wall clock and env steps (MPPI's labels, PPO's steps)."""
     (out / "distill.json").write_text(json.dumps(record, indent=1) + "\n")
+    tuned = record.get("finetune", {})
+    wall = record["wall_clock_s"] + tuned.get("wall_clock_s", 0.0)
     (out / "train_time.txt").write_text(
-        f"wall_clock_s: {record['wall_clock_s']:.1f}\ntimesteps: {record['planner_steps']}\n"
+        f"wall_clock_s: {wall:.1f}\ntimesteps: {record['planner_steps'] + tuned.get('timesteps', 0)}\n"
     )
+
+
+def finetune(config: DistillConfig, seed: int, out: Path) -> dict[str, Any]:
+    """Stage 2: PPO fine-tunes the DAgger run in ``out`` for ``config.finetune_timesteps`` env steps (as
+    ``train.py --resume``: the run's model, statistics and config), and distill.json records it."""
+    from agents.training import train  # the train extra (SB3), needed only here
+
+    record = json.loads((out / "distill.json").read_text())
+    if "finetune" in record:
+        raise ValueError(f"{out}: already fine-tuned ({record['finetune']['timesteps']} steps)")
+    network = load_config(out / "config.yaml")
+    result = train(network, out, seed, config.finetune_timesteps, resume=True)
+    record["finetune"] = {"timesteps": result.num_timesteps, "wall_clock_s": result.wall_clock_s}
+    _write_record(out, record)
     return record

@@ -296,7 +296,9 @@ class StationTask(Task):
     observation_doc = (
         "position_error = x_ground - mark (L), the vehicle's position against the mark, not the current; from its "
         "history, what a PID law uses: error_rate, its change over the last control step / dt (0 at the reset), "
-        "and error_mean, its exponential moving average over MEMORY_PERIODS natural periods"
+        "and error_mean, its exponential moving average over MEMORY_PERIODS natural periods; the committed agents "
+        "act on these alone (memory, the last observations side by side or an LSTM, measured against them: "
+        "docs/tasks.md, What the station policy needs to see)"
     )
     reward_doc = (
         "dm_control's tolerance: 1 while |position_error| <= BAND (L), decaying outside it as its reciprocal "

@@ -19,6 +19,9 @@ def test_a_dagger_config_names_its_unknown_keys_and_bad_values(tmp_path):
     path.write_text("network: configs/tasks/printed_sprint_ppo.yaml\nexpert_share: 2\n")
     with pytest.raises(ValueError, match=r"expert_share must lie in \[0, 1\]"):
         DistillConfig.load(path)
+    path.write_text("network: configs/tasks/printed_sprint_ppo.yaml\nfinetune_timesteps: -1\n")
+    with pytest.raises(ValueError, match="finetune_timesteps must be a whole number >= 0"):
+        DistillConfig.load(path)
     with pytest.raises(FileNotFoundError, match="no such DAgger config"):
         DistillConfig.load(tmp_path / "none.yaml")
 
@@ -54,3 +57,18 @@ def test_distill_writes_a_run_the_score_function_takes(tmp_path):
     assert saved["history"] == record["history"]
     report = score(load_run(tmp_path / "run"), "SizeChangingSwimmerSprint-v0")
     assert np.all(np.isfinite(report.raw_scores))
+
+    # stage 2: PPO fine-tunes the distilled network; the record and train_time.txt count both stages
+    from dataclasses import replace
+
+    from agents.distill import finetune
+
+    tuned = finetune(replace(config, finetune_timesteps=4096), 0, tmp_path / "run")
+    assert tuned["finetune"]["timesteps"] >= 4096 and tuned["history"] == record["history"]
+    times = dict(line.split(": ") for line in (tmp_path / "run" / "train_time.txt").read_text().splitlines())
+    assert int(times["timesteps"]) == 128 + tuned["finetune"]["timesteps"]
+    assert float(times["wall_clock_s"]) >= record["wall_clock_s"]
+    after = score(load_run(tmp_path / "run"), "SizeChangingSwimmerSprint-v0")
+    assert after.raw_scores != report.raw_scores  # the fine-tuned model acts otherwise
+    with pytest.raises(ValueError, match="already fine-tuned"):
+        finetune(replace(config, finetune_timesteps=4096), 0, tmp_path / "run")

@@ -230,6 +230,22 @@ def observation_lines() -> list[str]:
     return ["## What the station policy needs to see", "", *lines] if lines else []
 
 
+def distilled_lines() -> list[str]:
+    """The planner distilled: DAgger's variants (docs/variants/*_dagger.json), e.g. PPO fine-tuning its network."""
+    records = variant_lines("*_dagger.json")
+    if not records:
+        return []
+    return [
+        "## The planner distilled",
+        "",
+        "DAgger (agents/distill.py) fits PPO's network to MPPI's action at every state the network visits; PPO "
+        "can then fine-tune it (`python train.py --resume RUN_DIR --timesteps N` on a copy of its run directory: "
+        "the actor starts from DAgger's, the critic from scratch). Each record: the DAgger run, then variants.",
+        "",
+        *records,
+    ]
+
+
 TRAINED = Path(__file__).resolve().parents[2] / "trained" / "tasks"  # the committed task agents
 
 
@@ -563,6 +579,7 @@ def learning_lines(reports: list[Report]) -> list[str]:
         "",
         *variant_lines("*_sac.json"),
         *observation_lines(),
+        *distilled_lines(),
         "## Compute per control step",
         "",
         *compute_lines(),
