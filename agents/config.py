@@ -2,7 +2,7 @@
 
 Shape (one file per experiment; hyperparameters as Stable-Baselines3 takes them, like rl-zoo's files)::
 
-    algo: ppo                      # ppo | sac | ppo_lstm (sb3-contrib's RecurrentPPO, policy MlpLstmPolicy) | tqc
+    algo: ppo                      # ppo | sac | ppo_lstm (sb3-contrib's RecurrentPPO, policy MlpLstmPolicy) | tqc | crossq
     env:
       id: SizeChangingSwimmer-v0
       kwargs: {reward: speed}      # any SizeChangingSwimmer-v0 keyword
@@ -112,7 +112,7 @@ class EvalSchedule:
 class Experiment:
     """The top level of a config file (its keys and their types are this dataclass's fields)."""
 
-    algo: Literal["ppo", "sac", "ppo_lstm", "tqc"]
+    algo: Literal["ppo", "sac", "ppo_lstm", "tqc", "crossq"]
     env: EnvConfig
     n_timesteps: int
     n_envs: int = 1
@@ -153,6 +153,7 @@ ALGORITHMS: dict[str, tuple[str, str, str]] = {
     "sac": ("stable_baselines3", "SAC", "MlpPolicy"),
     "ppo_lstm": ("sb3_contrib", "RecurrentPPO", "MlpLstmPolicy"),
     "tqc": ("sb3_contrib", "TQC", "MlpPolicy"),  # SAC with a distributional critic, its top quantiles dropped
+    "crossq": ("sb3_contrib", "CrossQ", "MlpPolicy"),  # SAC without target networks, batch-renormalised critics
 }
 
 

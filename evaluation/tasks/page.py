@@ -186,7 +186,7 @@ def variant_lines(pattern: str = "*.json") -> list[str]:
             ["success rate"] if success else []
         )
         header = [f"{name}, {s}" for s in starts for name in per_start] + (["training wall clock (s)"] if timed else [])
-        lines += [f"{record['env_id']}, from `{record['command']}` at {record['commit']} (one seed each):", "",
+        lines += [f"{record['env_id']}, from `{record['command']}` at {record['commit']} (each row one run):", "",
                   "| variant | its config against the first | " + " | ".join(header) + " |",
                   "|---|---|" + "---|" * len(header)]  # fmt: skip
         for v in record["variants"]:
@@ -210,12 +210,13 @@ def observation_lines() -> list[str]:
         variants = record["variants"]
         start = next(iter(variants[0]["starts"]))
         best = max(variants, key=lambda v: v["starts"][start]["normalized_mean"])
+        steady = max(variants, key=lambda v: v["starts"][start]["success_rate"])
         steps = " or ".join(f"{n:,.0f}" for n in sorted({float(v["training"]["timesteps"]) for v in variants}))
         bench = benchmark_id(record["env_id"])
         committed = training_compute(TRAINED / f"{bench.model}_{bench.task}_ppo" / "seed0")
         lines += [
             f"The station's current is unobserved and the printed model's speed answers slowly, so a memoryless "
-            f"policy may not undo what it cannot see. The same PPO, one seed, {steps} env steps each: "
+            f"policy may not undo what it cannot see. The same PPO at {steps} env steps each, seeds as labelled: "
             "the task's own observation, the last observations side by side (`ObservationHistory`, "
             "swimmer_env/sensing.py) and RecurrentPPO (`algo: ppo_lstm`, sb3-contrib: an LSTM before PPO's "
             f"networks). The committed PPO agents of the id are memoryless and trained {committed['timesteps']:,.0f} "
@@ -223,8 +224,9 @@ def observation_lines() -> list[str]:
             "",
             *variant_lines(path.name),
             f"Best on {record['env_id']} by the normalised mean: {best['label']} "
-            f"({best['starts'][start]['normalized_mean']:.3f} against the first's "
-            f"{variants[0]['starts'][start]['normalized_mean']:.3f}).",
+            f"({best['starts'][start]['normalized_mean']:.3f}); by the success rate: {steady['label']} "
+            f"({steady['starts'][start]['success_rate']:.3f}). Below the best fixed cosine (normalised < 0): "
+            f"{', '.join(v['label'] for v in variants if v['starts'][start]['normalized_mean'] < 0) or 'none'}.",
             "",
         ]
     return ["## What the station policy needs to see", "", *lines] if lines else []
