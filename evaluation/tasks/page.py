@@ -241,8 +241,9 @@ def distilled_lines() -> list[str]:
         "## The planner distilled",
         "",
         "DAgger (agents/distill.py) fits PPO's network to MPPI's action at every state the network visits; PPO "
-        "can then fine-tune it (`python train.py --resume RUN_DIR --timesteps N` on a copy of its run directory: "
-        "the actor starts from DAgger's, the critic from scratch). Each record: the DAgger run, then variants.",
+        "can then fine-tune it on the task's reward (`finetune_timesteps` in the DAgger config; "
+        "`train.py distill --finetune-only` on a finished DAgger run): the actor starts from DAgger's, the critic "
+        "from scratch. Each record: DAgger alone, then the variants (a wall clock counts every stage of its run).",
         "",
         *records,
     ]
