@@ -7,7 +7,7 @@ import yaml
 
 pytest.importorskip("stable_baselines3")
 
-from agents.config import ConfigError, load_config
+from agents.config import ALGORITHMS, ConfigError, load_config
 
 ROOT = Path(__file__).parents[1]
 CONFIGS = sorted((ROOT / "configs").glob("*.yaml"))
@@ -33,7 +33,7 @@ def test_task_and_observation_configs_are_valid(path):
 
         path = ROOT / DistillConfig.load(path).network
     config = load_config(path)
-    assert config.env.id.startswith("SizeChangingSwimmer") and config.algo in ("ppo", "sac", "ppo_lstm", "tqc", "crossq")
+    assert config.env.id.startswith("SizeChangingSwimmer") and config.algo in ALGORITHMS
 
 
 def test_the_four_benchmark_configs_exist():
@@ -85,7 +85,10 @@ BAD = {
         "hyperparams.target_kl: got str 'small'",
     ),
     "normalize gamma": (lambda r: r["normalize"].update(gamma=2.0), "normalize.gamma: 2.0 is out of range"),
-    "unknown algorithm": (lambda r: r.update(algo="dqn"), "algo: got str 'dqn'; allowed: ppo, sac, ppo_lstm, tqc, crossq"),
+    "unknown algorithm": (
+        lambda r: r.update(algo="dqn"),
+        "algo: got str 'dqn'; allowed: ppo, sac, ppo_lstm, tqc, crossq",
+    ),
     "recurrent algorithm, MLP policy": (
         lambda r: r.update(algo="ppo_lstm", policy="MlpPolicy"),
         "policy: ppo_lstm takes MlpLstmPolicy, got 'MlpPolicy'",

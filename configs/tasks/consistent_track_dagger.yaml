@@ -3,8 +3,11 @@
 # Iteration 0 runs MPPI alone (at the references' options) on 16 fresh training episodes; each later one lets the
 # network act on 16 more (MPPI at half the share of the steps of the iteration before) and MPPI labels every
 # state; the network is fitted on everything gathered. Not tuned: the settings of printed_track_dagger.yaml.
+# Then PPO fine-tunes it for 2 M env steps (its actor from DAgger's network, its critic from scratch, the PPO
+# config's hyperparameters): it raised the worst seed here (docs/tasks.md, The planner distilled).
 network: configs/tasks/consistent_track_ppo.yaml
 iterations: 6
 episodes: 16
 epochs: 20
 seeds: [0, 1, 2]
+finetune_timesteps: 2000000

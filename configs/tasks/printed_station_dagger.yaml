@@ -4,7 +4,8 @@
 # network act on 16 more (MPPI at half the share of the steps of the iteration before) and MPPI labels every
 # state; the network is fitted on everything gathered. Not tuned: the settings of printed_track_dagger.yaml.
 # Then PPO fine-tunes it for 2 M env steps (its actor from DAgger's network, its critic from scratch, the PPO
-# config's hyperparameters): DAgger alone did not hold the mark (docs/tasks.md, The planner distilled).
+# config's hyperparameters): DAgger alone did not hold the mark (docs/tasks.md, The planner distilled); one seed
+# measured, and on the consistent station the same fine-tuning collapsed one seed of two.
 network: configs/tasks/printed_station_ppo.yaml
 iterations: 6
 episodes: 16

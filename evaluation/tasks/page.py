@@ -575,8 +575,9 @@ def learning_lines(reports: list[Report]) -> list[str]:
         "coefficient fixed low, and the action's scale inside the squashing (`ActionGain`, swimmer_env/sensing.py: "
         "the command times the gain, saturated at the bounds). gSDE was not trained: with gSDE SB3's SAC clips its "
         f"mean at +-2 by default (`clip_mean`), so its deterministic action is at most tanh(2) = {np.tanh(2.0):.3f} "
-        "of psi_max and never at the bounds (a larger `clip_mean` was not tried). TQC and CrossQ (sb3-contrib) "
-        "were not tried. On station keeping and speed tracking the task does not ask for the bounds as the "
+        "of psi_max and never at the bounds (a larger `clip_mean` was not tried). TQC and CrossQ (sb3-contrib, "
+        "`algo: tqc` and `crossq`), whose actors are squashed as SAC's, are rows of the printed sprint's record, "
+        "with the committed SAC's settings (CrossQ has no target network, so no `tau`). On station keeping and speed tracking the task does not ask for the bounds as the "
         "sprint does; there the low entropy coefficient was tried on the consistent model. MPPI's share of steps "
         f"at +-psi_max on each id below: {_mppi_bounds(reports, _variant_ids('*_sac.json'))}.",
         "",
