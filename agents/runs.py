@@ -20,7 +20,7 @@ import swimmer_env  # noqa: F401  (registers the env ids)
 from swimmer_env.core import DEFAULT_STEPS_PER_PERIOD
 from swimmer_env.design import DesignSpace
 from swimmer_env.params import PARAM_NAMES, SwimmerParams
-from swimmer_env.sensing import Sensing
+from swimmer_env.sensing import Sensing, new_episodes
 from swimmer_env.vector import SwimmerVecEnv
 from swimmer_env.wrappers import WRAPPERS
 
@@ -145,7 +145,7 @@ class TrainedRun:
         last, state = self._recurrent
         if len(last) != len(time):
             last, state = np.full(len(time), np.nan), None
-        starts = ~(time > last)
+        starts = new_episodes(time, last)
         actions, state = self.model.predict(observations, state=state, episode_start=starts, deterministic=True)
         self._recurrent = (time.copy(), state)
         return actions

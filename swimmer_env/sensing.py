@@ -50,6 +50,12 @@ def standard_normal(rngs: np.random.Generator | Sequence[np.random.Generator], n
     return np.stack([rng.standard_normal(3) for rng in rngs]) if n else np.zeros((0, 3))
 
 
+def new_episodes(time: np.ndarray, last: np.ndarray) -> np.ndarray:
+    """Where a swimmer's episode starts anew between two observations: it had no clock before (nan), or its
+    clock ``time`` has not advanced past ``last`` (a reset; memory keyed to the clock starts over there)."""
+    return ~(np.asarray(time, dtype=np.float64) > last)
+
+
 @dataclass(frozen=True)
 class SensingContext:
     """What a stage may read besides the observations: the rows' swimmers (``indices`` of the batch), their
@@ -203,7 +209,7 @@ class ObservationHistory(SensingStage):
             self.start(np.zeros(max(needed, len(self._time))))
             self._stack = np.zeros((len(self._time), self.frames, size))
         stack = np.concatenate([self._stack[rows, 1:], observations[:, None, :]], axis=1)
-        fresh = ~(np.asarray(context.time) > self._time[rows])  # nan (new) or a clock that did not advance
+        fresh = new_episodes(context.time, self._time[rows])
         stack[fresh] = observations[fresh, None, :]
         self._stack[rows], self._time[rows] = stack, context.time
         return stack.reshape(len(rows), self.frames * size)
