@@ -591,9 +591,9 @@ def learning_lines(reports: list[Report]) -> list[str]:
         "### Training compute",
         "",
         "Each committed learned family's training cost on this project's 2-core machine (its runs' "
-        "train_time.txt): PPO and SAC count env steps; DAgger's steps are the states MPPI labelled, its time "
-        "includes the planning. The runs shared the machine with other jobs (two at a time, the sprint's SAC and "
-        "DAgger with up to four), so a wall clock is an upper bound.",
+        "train_time.txt): PPO and SAC count env steps; DAgger's steps are the states MPPI labelled plus, where "
+        "PPO fine-tuned it, PPO's env steps, and its time includes the planning. The runs shared the machine with "
+        "other jobs (two to four at a time), so a wall clock is an upper bound.",
         "",
         *training_lines(),
         "",
