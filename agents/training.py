@@ -9,6 +9,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from stable_baselines3.common.callbacks import BaseCallback
+
 from swimmer_env.benchmark.protocol import training_seed
 
 from .checkpoints import (
@@ -33,6 +35,37 @@ class TrainResult:
     last_mean_reward: float  # the last periodic evaluation's mean return (nan before the first)
     wall_clock_s: float
     stop: Any = None  # with a stop target: its agents.solve.StopRecord (every check, whether reached)
+
+
+class CriticWarmup(BaseCallback):
+    """The actor (``policy_net``, ``action_net``, ``log_std``) frozen for the first ``steps`` env steps of a
+    learn call, so that an on-policy fine-tune of a policy trained elsewhere (DAgger's) first fits its new
+    critic and only then moves the policy by that critic's advantages."""
+
+    def __init__(self, steps: int):
+        super().__init__()
+        self.steps, self.until = steps, 0
+
+    def _actor(self) -> list[Any]:
+        policy = self.model.policy
+        return [*policy.mlp_extractor.policy_net.parameters(), *policy.action_net.parameters(), policy.log_std]
+
+    def _on_training_start(self) -> None:
+        self.until = self.num_timesteps + self.steps
+        for parameter in self._actor():
+            parameter.requires_grad_(False)
+
+    def _on_rollout_start(self) -> None:
+        if self.num_timesteps >= self.until:
+            for parameter in self._actor():
+                parameter.requires_grad_(True)
+
+    def _on_training_end(self) -> None:
+        for parameter in self._actor():
+            parameter.requires_grad_(True)
+
+    def _on_step(self) -> bool:
+        return True
 
 
 def _policy_kwargs(config: Experiment) -> dict[str, Any]:
@@ -105,7 +138,8 @@ def _keep_history(eval_callback, run_dir: Path) -> None:
             eval_callback.evaluations_length = [list(r) for r in history["ep_lengths"]]
 
 
-def _callbacks(config: Experiment, run_dir: Path, eval_env, after_eval: Any, stop: Any, verbose: int = 0):
+def _callbacks(config: Experiment, run_dir: Path, eval_env, after_eval: Any, stop: Any, verbose: int = 0,
+               critic_warmup: int = 0):  # fmt: skip
     from stable_baselines3.common.callbacks import CallbackList, EvalCallback
 
     n_envs = config.n_envs
@@ -120,7 +154,7 @@ def _callbacks(config: Experiment, run_dir: Path, eval_env, after_eval: Any, sto
         callback_after_eval=after_eval,
     )
     checkpoints = Checkpoints(run_dir, config.checkpoint_freq, config.checkpoint_keep, config.n_timesteps)
-    callbacks = [eval_callback, checkpoints]
+    callbacks = [eval_callback, checkpoints] + ([CriticWarmup(critic_warmup)] if critic_warmup else [])
     stopper = None
     if stop is not None:
         stopper = stop_callback(stop, config, run_dir)
@@ -173,17 +207,19 @@ def train(
     resume: bool = False,
     after_eval: Any = None,
     stop: Any = None,
+    critic_warmup: int = 0,
 ) -> TrainResult:
     """Train (or with ``resume`` continue) the run in ``run_dir``; ``after_eval`` is an SB3 callback
     run after every periodic evaluation (the Optuna pruning hook); ``stop`` (an ``agents.solve.StopTarget``)
-    ends training once the policy reaches it. KeyboardInterrupt saves and returns status 130;
+    ends training once the policy reaches it; ``critic_warmup`` env steps train the critic alone first (PPO's
+    fine-tune of a distilled actor: ``CriticWarmup``). KeyboardInterrupt saves and returns status 130;
     ``optuna.TrialPruned`` raised by the hook saves and propagates."""
     import torch  # the train extra
 
     torch.set_num_threads(1)
     (run_dir / "monitor").mkdir(parents=True, exist_ok=True)
     config, state, venv, eval_env, model = _start(config, run_dir, seed, total_timesteps, resume, verbose)
-    eval_callback, stopper, callbacks = _callbacks(config, run_dir, eval_env, after_eval, stop, verbose)
+    eval_callback, stopper, callbacks = _callbacks(config, run_dir, eval_env, after_eval, stop, verbose, critic_warmup)
     if state is not None:
         _keep_history(eval_callback, run_dir)
     write_state(run_dir, "running", model.num_timesteps, config.n_timesteps)

@@ -62,18 +62,26 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--env", required=True, help="the task id")
     parser.add_argument("--json", type=Path, required=True, help="the record to write")
+    parser.add_argument("--append", action="store_true",
+                        help="keep the record's variants (their reference stays the first) and add these")  # fmt: skip
     parser.add_argument("runs", nargs="+", metavar="LABEL=RUN_DIR", help="the first is the reference")
     args = parser.parse_args()
     pairs = [item.split("=", 1) for item in args.runs]
     if any(len(p) != 2 for p in pairs):
         parser.error("each run is LABEL=RUN_DIR")
-    configs = [yaml.safe_load((Path(d) / "config.yaml").read_text()) for _, d in pairs]
-    variants = []
-    for (label, run_dir), config in zip(pairs, configs, strict=True):
-        variants.append({"label": label, "run": run_dir, "changes": changes(config, configs[0]),
+    kept = json.loads(args.json.read_text()) if args.append else {"variants": []}
+    if args.append and kept["env_id"] != args.env:
+        parser.error(f"--append: {args.json} is a record of {kept['env_id']}, not of {args.env}")
+    reference_dir = kept["variants"][0]["run"] if kept["variants"] else pairs[0][1]
+    reference_config = yaml.safe_load((Path(reference_dir) / "config.yaml").read_text())
+    variants = kept["variants"]
+    for label, run_dir in pairs:
+        config = yaml.safe_load((Path(run_dir) / "config.yaml").read_text())
+        variants.append({"label": label, "run": run_dir, "changes": changes(config, reference_config),
                          "starts": scored(run_dir, args.env), "training": training_compute(run_dir)})  # fmt: skip
         print(label, json.dumps(variants[-1]["starts"]))
-    record = {"command": "python scripts/score_variants.py " + " ".join(f'"{a}"' if " " in a else a for a in sys.argv[1:]),
+    command = "python scripts/score_variants.py " + " ".join(f'"{a}"' if " " in a else a for a in sys.argv[1:])
+    record = {"command": f"{kept['command']}; then {command}" if args.append else command,
               "commit": head_commit(), "env_id": args.env, "variants": variants}  # fmt: skip
     args.json.parent.mkdir(parents=True, exist_ok=True)
     args.json.write_text(json.dumps(record, indent=1) + "\n")

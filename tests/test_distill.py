@@ -22,6 +22,12 @@ def test_a_dagger_config_names_its_unknown_keys_and_bad_values(tmp_path):
     path.write_text("network: configs/tasks/printed_sprint_ppo.yaml\nfinetune_timesteps: -1\n")
     with pytest.raises(ValueError, match="finetune_timesteps must be a whole number >= 0"):
         DistillConfig.load(path)
+    path.write_text("network: configs/tasks/printed_sprint_ppo.yaml\nfinetune_timesteps: 10\ncritic_warmup: 20\n")
+    with pytest.raises(ValueError, match=r"critic_warmup \(20\) exceeds finetune_timesteps \(10\)"):
+        DistillConfig.load(path)
+    path.write_text("network: configs/tasks/printed_sprint_ppo.yaml\nfinetune_log_std: low\n")
+    with pytest.raises(ValueError, match="finetune_log_std must be a number"):
+        DistillConfig.load(path)
     with pytest.raises(FileNotFoundError, match="no such DAgger config"):
         DistillConfig.load(tmp_path / "none.yaml")
 
@@ -41,6 +47,37 @@ def test_mppi_labels_every_state_and_the_plant_follows_the_learner_where_asked()
     np.testing.assert_array_equal(still.observations[:2], alone.observations[:2])  # the same first states
     assert not np.array_equal(still.observations, alone.observations)  # psi = 0 from then on: other states
     assert np.all(np.abs(still.actions) <= 1)
+
+
+def test_the_critic_warmup_moves_the_critic_alone_and_then_frees_the_actor():
+    """CriticWarmup(n): PPO's first n env steps change the value network and leave the actor (policy_net,
+    action_net, log_std) bit for bit; the rollouts after them move the actor again."""
+    pytest.importorskip("stable_baselines3")
+    import gymnasium as gym
+    import torch
+    from stable_baselines3 import PPO
+
+    from agents.training import CriticWarmup
+
+    model = PPO("MlpPolicy", gym.make("SizeChangingSwimmerSprint-v0"), n_steps=64, batch_size=32, n_epochs=2, seed=0)
+    policy = model.policy
+
+    def snapshot(module_names):
+        return [p.detach().clone() for name in module_names for p in _parameters(policy, name)]
+
+    actor, critic = ("mlp_extractor.policy_net", "action_net", "log_std"), ("mlp_extractor.value_net", "value_net")
+    before_actor, before_critic = snapshot(actor), snapshot(critic)
+    model.learn(128, callback=CriticWarmup(128))
+    assert all(torch.equal(a, b) for a, b in zip(before_actor, snapshot(actor), strict=True))
+    assert not all(torch.equal(a, b) for a, b in zip(before_critic, snapshot(critic), strict=True))
+    assert all(p.requires_grad for name in actor for p in _parameters(policy, name))  # freed at the end
+    model.learn(128, callback=CriticWarmup(64), reset_num_timesteps=False)  # one frozen rollout, then free
+    assert not all(torch.equal(a, b) for a, b in zip(before_actor, snapshot(actor), strict=True))
+
+
+def _parameters(policy, name: str) -> list:
+    target = policy.get_parameter(name) if name == "log_std" else policy.get_submodule(name)
+    return [target] if name == "log_std" else list(target.parameters())
 
 
 @pytest.mark.slow
@@ -63,8 +100,14 @@ def test_distill_writes_a_run_the_score_function_takes(tmp_path):
 
     from agents.distill import finetune
 
-    tuned = finetune(replace(config, finetune_timesteps=4096), 0, tmp_path / "run")
-    assert tuned["finetune"]["timesteps"] >= 4096 and tuned["history"] == record["history"]
+    stage = replace(config, finetune_timesteps=8192, critic_warmup=2048, finetune_log_std=-2.0)
+    tuned = finetune(stage, 0, tmp_path / "run")
+    assert tuned["finetune"]["timesteps"] >= 8192 and tuned["history"] == record["history"]
+    assert tuned["finetune"]["critic_warmup"] == 2048 and tuned["finetune"]["log_std"] == -2.0
+    from stable_baselines3 import PPO
+
+    log_std = float(PPO.load(tmp_path / "run" / "model.zip", device="cpu").policy.log_std.item())
+    assert abs(log_std + 2.0) < 0.1  # started at -2 (not the PPO config's -0.5): one frozen rollout, one free
     times = dict(line.split(": ") for line in (tmp_path / "run" / "train_time.txt").read_text().splitlines())
     assert int(times["timesteps"]) == 128 + tuned["finetune"]["timesteps"]
     assert float(times["wall_clock_s"]) >= record["wall_clock_s"]
