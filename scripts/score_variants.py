@@ -27,6 +27,7 @@ from evaluation.provenance import head_commit
 from evaluation.tasks.page import flat_config
 from swimmer_env.benchmark import score
 from swimmer_env.benchmark.protocol import benchmark_id
+from swimmer_env.benchmark.references import REFERENCES_VERSION
 
 IGNORED = {"seeds"}  # the list of seeds a config names does not change the run of one seed
 
@@ -72,6 +73,9 @@ def main() -> int:
     kept = json.loads(args.json.read_text()) if args.append else {"variants": []}
     if args.append and kept["env_id"] != args.env:
         parser.error(f"--append: {args.json} is a record of {kept['env_id']}, not of {args.env}")
+    if args.append and kept["references_version"] != REFERENCES_VERSION:
+        parser.error(f"--append: {args.json} was scored on references v{kept['references_version']}, these would be "
+                     f"on v{REFERENCES_VERSION}")  # fmt: skip
     reference_dir = kept["variants"][0]["run"] if kept["variants"] else pairs[0][1]
     reference_config = yaml.safe_load((Path(reference_dir) / "config.yaml").read_text())
     variants = kept["variants"]
@@ -82,7 +86,8 @@ def main() -> int:
         print(label, json.dumps(variants[-1]["starts"]))
     command = "python scripts/score_variants.py " + " ".join(f'"{a}"' if " " in a else a for a in sys.argv[1:])
     record = {"command": f"{kept['command']}; then {command}" if args.append else command,
-              "commit": head_commit(), "env_id": args.env, "variants": variants}  # fmt: skip
+              "commit": head_commit(), "env_id": args.env, "references_version": REFERENCES_VERSION,
+              "variants": variants}  # fmt: skip
     args.json.parent.mkdir(parents=True, exist_ok=True)
     args.json.write_text(json.dumps(record, indent=1) + "\n")
     return 0

@@ -138,6 +138,44 @@ def test_the_best_known_is_at_least_the_previous_bound_where_the_task_is_unchang
     assert compared == 4  # tracking and the sprint from rest, both models
 
 
+def test_each_version_s_best_known_is_at_least_the_last_one_s_where_the_task_is_unchanged():
+    """A new references version improves on the last, never loses an episode: per (id, start) of the same task
+    revision, its best known is at least the previous version's on every evaluation episode."""
+    if REFERENCES_VERSION == 1:
+        pytest.skip("no earlier version")
+    last, now = load_references(REFERENCES_VERSION - 1), load_references()
+    earlier = {(e["env_id"], e["start"]): e for e in last["entries"]}
+    compared = 0
+    for entry in now["entries"]:
+        old = earlier.get((entry["env_id"], entry["start"]))
+        if old is None or old["task_revision"] != entry["task_revision"]:
+            continue
+        sign = 1.0 if entry["higher_is_better"] else -1.0
+        gain = sign * (np.array(entry["best_known"]["episode_scores"]) - old["best_known"]["episode_scores"])
+        assert np.all(gain >= 0), f"{entry['env_id']} from {entry['start']}: below v{REFERENCES_VERSION - 1}"
+        compared += 1
+    assert compared >= 1
+
+
+def test_an_update_of_a_version_not_yet_written_starts_from_the_last(tmp_path):
+    import shutil
+
+    from evaluation.references.command import _starting_point
+    from swimmer_env.benchmark.references import actions_file, references_file
+
+    previous = REFERENCES_VERSION - 1
+    if previous < 1:
+        pytest.skip("no earlier version")
+    with pytest.raises(FileNotFoundError, match=f"neither version {REFERENCES_VERSION} nor {previous}"):
+        _starting_point(tmp_path, update=True)
+    assert _starting_point(tmp_path, update=False) == (None, {})  # a full measurement starts empty
+    shutil.copy(references_file(previous), tmp_path)
+    shutil.copy(actions_file(previous), tmp_path)
+    old, arrays = _starting_point(tmp_path, update=True)
+    assert old["entries"] == load_references(previous)["entries"] and old["made"]["references_version"] == previous
+    assert set(arrays) == {f"{e['env_id']}|{e['start']}" for e in old["entries"]}
+
+
 def test_score_refuses_references_of_another_revision_or_version():
     data = copy.deepcopy(load_references())
     data["entries"][0]["task_revision"] += 1

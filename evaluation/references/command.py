@@ -116,12 +116,25 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         "committed runs now) without re-running the searches")  # fmt: skip
 
 
-def _existing(out: Path) -> tuple[dict[str, Any] | None, dict[str, np.ndarray]]:
-    file = out / f"references-v{REFERENCES_VERSION}.json"
+def _existing(out: Path, version: int = REFERENCES_VERSION) -> tuple[dict[str, Any] | None, dict[str, np.ndarray]]:
+    file = out / f"references-v{version}.json"
     if not file.is_file():
         return None, {}
-    with np.load(out / f"best-known-actions-v{REFERENCES_VERSION}.npz") as npz:
+    with np.load(out / f"best-known-actions-v{version}.npz") as npz:
         return json.loads(file.read_text()), {k: npz[k] for k in npz.files}
+
+
+def _starting_point(out: Path, update: bool) -> tuple[dict[str, Any] | None, dict[str, np.ndarray]]:
+    """The file this version's entries start from: its own where it exists; for ``--update`` of a version not
+    yet written, the previous version's (a new version is the last one with some entries brought up to date)."""
+    old, arrays = _existing(out)
+    if old is None and update and REFERENCES_VERSION > 1:
+        old, arrays = _existing(out, REFERENCES_VERSION - 1)
+        if old is None:
+            raise FileNotFoundError(f"--update: neither version {REFERENCES_VERSION} nor {REFERENCES_VERSION - 1} "
+                                    f"of the references in {out}")  # fmt: skip
+        old = {**old, "made": {**old["made"], "references_version": old["references_version"]}}
+    return old, arrays
 
 
 def run(args: argparse.Namespace) -> int:
@@ -129,7 +142,7 @@ def run(args: argparse.Namespace) -> int:
         raise FileNotFoundError(f"--trained {args.trained}: no such folder")
     out = DATA if args.write else args.out
     commit = head_commit()
-    old, arrays = _existing(out)
+    old, arrays = _starting_point(out, args.update)
     entries = {(e["env_id"], e["start"]): e for e in (old or {}).get("entries", [])}
     made = [] if old is None else [old["made"]]
     for folder in args.merge:

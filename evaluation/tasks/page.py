@@ -186,7 +186,8 @@ def variant_lines(pattern: str = "*.json") -> list[str]:
             ["success rate"] if success else []
         )
         header = [f"{name}, {s}" for s in starts for name in per_start] + (["training wall clock (s)"] if timed else [])
-        lines += [f"{record['env_id']}, from `{record['command']}` at {record['commit']} (each row one run):", "",
+        lines += [f"{record['env_id']}, from `{record['command']}` at {record['commit']}, on references "
+                  f"v{record['references_version']} (each row one run):", "",
                   "| variant | its config against the first | " + " | ".join(header) + " |",
                   "|---|---|" + "---|" * len(header)]  # fmt: skip
         for v in record["variants"]:
