@@ -9,7 +9,8 @@ task, its observations normalised by the data's mean and variance (a VecNormaliz
 directory like any other (``agents.runs.load_run``, ``swimmer_env.benchmark.score``). With ``finetune_timesteps``
 PPO then fine-tunes it on the task's reward (its actor from DAgger's network, its critic from scratch, the PPO
 config's hyperparameters; ``critic_warmup`` steps fitting the critic alone first, the actor's exploration from
-``finetune_log_std``): the run directory's model is the fine-tuned one, distill.json records both stages.
+``finetune_log_std``, its learning rate ``finetune_learning_rate``): the run directory's model is the fine-tuned
+one, distill.json records both stages.
 
     python train.py distill --config configs/tasks/printed_track_dagger.yaml --seed 0 --out trained/tasks/printed_track_dagger/seed0
     python train.py distill --config configs/tasks/printed_station_dagger.yaml --seed 0 --finetune-only   # stage 2 alone
@@ -55,6 +56,7 @@ class DistillConfig:
     finetune_timesteps: int = 0  # PPO's env steps of fine-tuning after DAgger (0: none)
     critic_warmup: int = 0  # the first of them train PPO's new critic alone, the actor frozen (CriticWarmup)
     finetune_log_std: float | None = None  # the actor's log std as fine-tuning starts (None: the PPO config's)
+    finetune_learning_rate: float | None = None  # PPO's learning rate while fine-tuning (None: the PPO config's)
 
     @classmethod
     def load(cls, path: str | Path) -> DistillConfig:
@@ -80,9 +82,12 @@ class DistillConfig:
         if config.critic_warmup > config.finetune_timesteps:
             raise ValueError(f"{path}: critic_warmup ({config.critic_warmup}) exceeds finetune_timesteps "
                              f"({config.finetune_timesteps}): it is the first part of them")  # fmt: skip
-        log_std = config.finetune_log_std
-        if log_std is not None and (isinstance(log_std, bool) or not isinstance(log_std, (int, float))):
-            raise ValueError(f"{path}: finetune_log_std must be a number (the log of a std), got {log_std!r}")
+        for key in ("finetune_log_std", "finetune_learning_rate"):
+            value = getattr(config, key)
+            if value is not None and (isinstance(value, bool) or not isinstance(value, (int, float))):
+                raise ValueError(f"{path}: {key} must be a number, got {value!r}")
+        if config.finetune_learning_rate is not None and not config.finetune_learning_rate > 0:
+            raise ValueError(f"{path}: finetune_learning_rate must be > 0, got {config.finetune_learning_rate!r}")
         if not 0.0 <= config.expert_share <= 1.0:
             raise ValueError(f"{path}: expert_share must lie in [0, 1], got {config.expert_share!r}")
         return config
@@ -226,23 +231,28 @@ def finetune(config: DistillConfig, seed: int, out: Path) -> dict[str, Any]:
     if "finetune" in record:
         raise ValueError(f"{out}: already fine-tuned ({record['finetune']['timesteps']} steps)")
     network = load_config(out / "config.yaml")
-    if config.finetune_log_std is not None:
-        _start_log_std(out, float(config.finetune_log_std))
+    if config.finetune_log_std is not None or config.finetune_learning_rate is not None:
+        _finetune_start(out, config.finetune_log_std, config.finetune_learning_rate)
     result = train(network, out, seed, config.finetune_timesteps, resume=True, critic_warmup=config.critic_warmup)
     record["finetune"] = {"timesteps": result.num_timesteps, "critic_warmup": config.critic_warmup,
-                          "log_std": config.finetune_log_std, "wall_clock_s": result.wall_clock_s}  # fmt: skip
+                          "log_std": config.finetune_log_std, "learning_rate": config.finetune_learning_rate,
+                          "wall_clock_s": result.wall_clock_s}  # fmt: skip
     _write_record(out, record)
     return record
 
 
-def _start_log_std(out: Path, value: float) -> None:
-    """The run's PPO model with its actor's log std set to ``value`` (DAgger fits only the mean; the PPO config's
-    log_std_init may explore far more widely than the distilled mean needs)."""
+def _finetune_start(out: Path, log_std: float | None, learning_rate: float | None) -> None:
+    """The run's PPO model with its actor's log std and its learning rate set where given (DAgger fits only the
+    mean; the PPO config's log_std_init and learning rate are a from-scratch run's)."""
     from stable_baselines3 import PPO
 
     from agents.checkpoints import atomic_write
     from agents.runs import MODEL_FILE
 
     model = PPO.load(out / MODEL_FILE, device="cpu")
-    model.policy.log_std.data.fill_(value)
+    if log_std is not None:
+        model.policy.log_std.data.fill_(float(log_std))
+    if learning_rate is not None:
+        model.learning_rate = float(learning_rate)
+        model._setup_lr_schedule()
     atomic_write(out / MODEL_FILE, model.save)

@@ -28,6 +28,9 @@ def test_a_dagger_config_names_its_unknown_keys_and_bad_values(tmp_path):
     path.write_text("network: configs/tasks/printed_sprint_ppo.yaml\nfinetune_log_std: low\n")
     with pytest.raises(ValueError, match="finetune_log_std must be a number"):
         DistillConfig.load(path)
+    path.write_text("network: configs/tasks/printed_sprint_ppo.yaml\nfinetune_learning_rate: 0\n")
+    with pytest.raises(ValueError, match="finetune_learning_rate must be > 0"):
+        DistillConfig.load(path)
     with pytest.raises(FileNotFoundError, match="no such DAgger config"):
         DistillConfig.load(tmp_path / "none.yaml")
 
@@ -100,13 +103,16 @@ def test_distill_writes_a_run_the_score_function_takes(tmp_path):
 
     from agents.distill import finetune
 
-    stage = replace(config, finetune_timesteps=8192, critic_warmup=2048, finetune_log_std=-2.0)
+    stage = replace(config, finetune_timesteps=8192, critic_warmup=2048, finetune_log_std=-2.0,
+                    finetune_learning_rate=1e-5)  # fmt: skip
     tuned = finetune(stage, 0, tmp_path / "run")
     assert tuned["finetune"]["timesteps"] >= 8192 and tuned["history"] == record["history"]
     assert tuned["finetune"]["critic_warmup"] == 2048 and tuned["finetune"]["log_std"] == -2.0
     from stable_baselines3 import PPO
 
-    log_std = float(PPO.load(tmp_path / "run" / "model.zip", device="cpu").policy.log_std.item())
+    tuned_model = PPO.load(tmp_path / "run" / "model.zip", device="cpu")
+    assert tuned_model.learning_rate == 1e-5 and tuned_model.policy.optimizer.param_groups[0]["lr"] == 1e-5
+    log_std = float(tuned_model.policy.log_std.item())
     assert abs(log_std + 2.0) < 0.1  # started at -2 (not the PPO config's -0.5): one frozen rollout, one free
     times = dict(line.split(": ") for line in (tmp_path / "run" / "train_time.txt").read_text().splitlines())
     assert int(times["timesteps"]) == 128 + tuned["finetune"]["timesteps"]
