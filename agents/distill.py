@@ -18,9 +18,10 @@ one, distill.json records both stages.
 
 from __future__ import annotations
 
+import inspect
 import json
 import time
-from dataclasses import asdict, dataclass, fields
+from dataclasses import MISSING, asdict, dataclass, fields
 from pathlib import Path
 from typing import Any
 
@@ -30,7 +31,7 @@ import yaml
 from agents.config import Experiment, load_config
 from agents.inference import numpy_actor
 from agents.planning import MPPISettings, mppi_cores, plan_step
-from agents.runs import make_vec_env_from_config, save_config
+from agents.runs import MODEL_FILE, make_vec_env_from_config, save_config
 from swimmer_env.benchmark import reference
 from swimmer_env.benchmark.episodes import env_actions
 from swimmer_env.benchmark.protocol import benchmark_id
@@ -49,10 +50,10 @@ class DistillConfig:
     episodes: int = 16  # training episodes per iteration and start
     expert_share: float = 0.5  # MPPI acts at this share ** iteration of the steps
     epochs: int = 30  # passes over the data gathered so far, per iteration
-    batch_size: int = 256
-    learning_rate: float = 1e-3
+    batch_size: int = 256  # labels per gradient step of the fit
+    learning_rate: float = 1e-3  # Adam's step size for the fit (mean squared error to MPPI's action)
     starts: tuple[str, ...] = ()  # the starts its episodes begin from (default: the env id's own)
-    seeds: tuple[int, ...] = (0,)
+    seeds: tuple[int, ...] = (0,)  # the runs `train.py distill` makes without --seed
     finetune_timesteps: int = 0  # PPO's env steps of fine-tuning after DAgger (0: none)
     critic_warmup: int = 0  # the first of them train PPO's new critic alone, the actor frozen (CriticWarmup)
     finetune_log_std: float | None = None  # the actor's log std as fine-tuning starts (None: the PPO config's)
@@ -91,6 +92,22 @@ class DistillConfig:
         if not 0.0 <= config.expert_share <= 1.0:
             raise ValueError(f"{path}: expert_share must lie in [0, 1], got {config.expert_share!r}")
         return config
+
+
+def config_keys_markdown() -> str:
+    """The DAgger config's keys as a Markdown table, from ``DistillConfig``'s fields and their comments (the
+    generated section of docs/training.md)."""
+
+    notes = {}
+    for line in inspect.getsource(DistillConfig).splitlines():
+        name, _, comment = line.strip().partition("#")
+        if ":" in name and comment and not name.startswith(("def", "@", "class", '"')):
+            notes[name.split(":")[0].strip()] = comment.strip()
+    rows = ["| key | default | what it sets |", "|---|---|---|"]
+    for f in fields(DistillConfig):
+        default = "required" if f.default is MISSING else f"`{f.default!r}`"
+        rows.append(f"| `{f.name}` | {default} | {notes.get(f.name, '')} |")
+    return "\n".join(rows)
 
 
 @dataclass
@@ -246,8 +263,7 @@ def _finetune_start(out: Path, log_std: float | None, learning_rate: float | Non
     mean; the PPO config's log_std_init and learning rate are a from-scratch run's)."""
     from stable_baselines3 import PPO
 
-    from agents.checkpoints import atomic_write
-    from agents.runs import MODEL_FILE
+    from agents.checkpoints import atomic_write  # imports SB3 (the train extra), needed only here
 
     model = PPO.load(out / MODEL_FILE, device="cpu")
     if log_std is not None:

@@ -15,6 +15,7 @@ from pathlib import Path
 import gymnasium as gym
 import yaml
 
+from agents.distill import config_keys_markdown
 from agents.gaits import GAITS
 from agents.zoo import write_zoo_file
 from evaluation.claims import TARGET_WORDS
@@ -31,9 +32,10 @@ from swimmer_env.quantities import info_keys_markdown
 from swimmer_env.tasks import DEFAULT_TASK, TASKS
 
 README = Path(__file__).resolve().parents[2] / "README.md"
-# the files with generated sections: the README (the front door), the environment reference and the
-# contributors' page (the records the README's figures come from, with their commits)
-GENERATED_FILES = (README, README.parent / "docs" / "env.md", README.parent / "CONTRIBUTING.md")
+# the files with generated sections: the README (the front door), the environment reference, the training
+# page (the DAgger config's keys) and the contributors' page (the records the README's figures come from, with their commits)
+GENERATED_FILES = (README, README.parent / "docs" / "env.md", README.parent / "CONTRIBUTING.md",
+                   README.parent / "docs" / "training.md")  # fmt: skip
 
 
 def env_ids_table() -> str:
@@ -279,6 +281,7 @@ SECTIONS: dict[str, Callable[[], str]] = {
     "timings": timings_section,
     "first-step": first_step_section,
     "clients": clients_table,
+    "dagger-keys": config_keys_markdown,
     "arguments": lambda: env_reference.arguments_markdown(SizeChangingSwimmerEnv),
     "attributes": env_reference.attributes_markdown,
     "reset-options": env_reference.reset_options_markdown,

@@ -244,7 +244,10 @@ def distilled_lines() -> list[str]:
         "DAgger (agents/distill.py) fits PPO's network to MPPI's action at every state the network visits; PPO "
         "can then fine-tune it on the task's reward (`finetune_timesteps` in the DAgger config; "
         "`train.py distill --finetune-only` on a finished DAgger run): the actor starts from DAgger's, the critic "
-        "from scratch. Each record: DAgger alone, then the variants (a wall clock counts every stage of its run).",
+        "from scratch; `critic_warmup` trains the critic alone for the first steps (the actor frozen), and "
+        "`finetune_log_std` / `finetune_learning_rate` set the exploration and step size the fine-tune starts "
+        "from (each record's labels name them). Each record: DAgger alone, then the variants (a wall clock counts "
+        "every stage of its run).",
         "",
         *records,
     ]
