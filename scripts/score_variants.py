@@ -76,8 +76,13 @@ def main() -> int:
     if args.append and kept["references_version"] != REFERENCES_VERSION:
         parser.error(f"--append: {args.json} was scored on references v{kept['references_version']}, these would be "
                      f"on v{REFERENCES_VERSION}")  # fmt: skip
-    reference_dir = kept["variants"][0]["run"] if kept["variants"] else pairs[0][1]
-    reference_config = yaml.safe_load((Path(reference_dir) / "config.yaml").read_text())
+    reference_config = kept.get("reference_config")
+    if reference_config is None:
+        reference_dir = Path(kept["variants"][0]["run"] if kept["variants"] else pairs[0][1])
+        if not (reference_dir / "config.yaml").is_file():
+            parser.error(f"--append: the record's reference run {reference_dir} is gone and the record holds no "
+                         "reference_config")  # fmt: skip
+        reference_config = yaml.safe_load((reference_dir / "config.yaml").read_text())
     variants = kept["variants"]
     for label, run_dir in pairs:
         config = yaml.safe_load((Path(run_dir) / "config.yaml").read_text())
@@ -87,7 +92,7 @@ def main() -> int:
     command = "python scripts/score_variants.py " + " ".join(f'"{a}"' if " " in a else a for a in sys.argv[1:])
     record = {"command": f"{kept['command']}; then {command}" if args.append else command,
               "commit": head_commit(), "env_id": args.env, "references_version": REFERENCES_VERSION,
-              "variants": variants}  # fmt: skip
+              "reference_config": reference_config, "variants": variants}  # fmt: skip
     args.json.parent.mkdir(parents=True, exist_ok=True)
     args.json.write_text(json.dumps(record, indent=1) + "\n")
     return 0

@@ -4,11 +4,14 @@
 # network act on 16 more (MPPI at half the share of the steps of the iteration before) and MPPI labels every
 # state; the network is fitted on everything gathered. Not tuned: the settings of printed_track_dagger.yaml.
 # Then PPO fine-tunes it for 2 M env steps (its actor from DAgger's network, its critic from scratch, the PPO
-# config's hyperparameters): DAgger alone did not hold the mark (docs/tasks.md, The planner distilled); on the
-# consistent station the same fine-tuning collapsed one seed of two.
+# config's hyperparameters), the first 250 k training the critic alone (critic_warmup): DAgger alone did not hold
+# the mark (docs/tasks.md, The planner distilled), and without the warm-up the fine-tune left seed 1 at 0.962.
+# The DAgger stage does not repeat bit for bit (its first fit differs in the 9th digit, and the learner's episodes
+# then part): rerun, seed 0's DAgger alone scored 0.579 where the first run had 0.866.
 network: configs/tasks/printed_station_ppo.yaml
 iterations: 6
 episodes: 16
 epochs: 20
-seeds: [0, 1]  # two seeds: their DAgger stages took 1506 s and 865 s of planning on 2 shared cores
+seeds: [0, 1]  # two seeds: their DAgger stages took 1442 s and 1503 s of planning on 2 shared cores
 finetune_timesteps: 2000000
+critic_warmup: 250000
