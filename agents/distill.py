@@ -200,9 +200,14 @@ def _learner(model: Any, venv: Any):
 
 def distill(config: DistillConfig, seed: int, out: Path) -> dict[str, Any]:
     """DAgger for one seed into the run directory ``out``: model.zip, vecnormalize.pkl, config.yaml (the PPO
-    network's, its seed set), distill.json (the iterations, the planner's labels and time) and train_time.txt."""
+    network's, its seed set), distill.json (the iterations, the planner's labels and time) and train_time.txt.
+    Torch fits on one thread, as training does: two runs side by side on two cores otherwise oversubscribe them
+    (the printed tracking's 10 iterations: 285 s with a core to itself, 941-1248 s beside another run)."""
+    import torch  # the train extra, needed only here
+
     from agents.checkpoints import FINAL_NAMES, save_model  # the train extra (SB3), needed only here
 
+    torch.set_num_threads(1)
     network = load_config(config.network).with_seed(seed, load_config(config.network).n_timesteps)
     env_id, started = network.env.id, time.perf_counter()
     starts = list(config.starts) or [benchmark_id(env_id).start]

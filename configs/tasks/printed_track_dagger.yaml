@@ -2,11 +2,13 @@
 # python train.py distill --config configs/tasks/printed_track_dagger.yaml
 # Iteration 0 runs MPPI alone (at the references' options) on 16 fresh training episodes; each later one lets the
 # network act on 16 more (MPPI at half the share of the steps of the iteration before) and MPPI labels every
-# state; the network is fitted on everything gathered. Not tuned: the first settings tried.
-# DAgger alone: PPO's fine-tuning for 2 M steps (finetune_timesteps) lowered every seed's score here
-# (docs/tasks.md, The planner distilled).
+# state; the network is fitted on everything gathered. 10 iterations (0.9485 / 0.9448 / 0.9453 normalised, seeds
+# 0-2, labelled by MPPI at references v2's options) rather than the first settings' 6 (0.947 / 0.942 / 0.946,
+# labelled at v1's).
+# DAgger alone: every PPO fine-tune tried lowered the score here (2 M steps, with and without a critic warm-up, a
+# smaller log std and learning rate: docs/tasks.md, The planner distilled).
 network: configs/tasks/printed_track_ppo.yaml
-iterations: 6
+iterations: 10
 episodes: 16
 epochs: 20
 seeds: [0, 1, 2]
