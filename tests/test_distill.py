@@ -10,27 +10,25 @@ import pytest
 
 from agents.distill import DistillConfig, label_episodes
 
+BAD_CONFIGS = [  # (the YAML after `network:`, the one-line error it gets)
+    ("itrations: 3", "itrations: unknown key; did you mean 'iterations'"),
+    ("expert_share: 2", r"expert_share must lie in \[0, 1\]"),
+    ("finetune_timesteps: -1", "finetune_timesteps must be a whole number >= 0"),
+    ("finetune_timesteps: 10\ncritic_warmup: 20", r"critic_warmup \(20\) exceeds finetune_timesteps \(10\)"),
+    ("finetune_log_std: low", "finetune_log_std must be a number"),
+    ("finetune_learning_rate: 0", "finetune_learning_rate must be > 0"),
+]
 
-def test_a_dagger_config_names_its_unknown_keys_and_bad_values(tmp_path):
+
+@pytest.mark.parametrize(("body", "error"), BAD_CONFIGS)
+def test_a_dagger_config_names_its_unknown_keys_and_bad_values(tmp_path, body, error):
     path = tmp_path / "d.yaml"
-    path.write_text("network: configs/tasks/printed_sprint_ppo.yaml\nitrations: 3\n")
-    with pytest.raises(ValueError, match="itrations: unknown key; did you mean 'iterations'"):
+    path.write_text(f"network: configs/tasks/printed_sprint_ppo.yaml\n{body}\n")
+    with pytest.raises(ValueError, match=error):
         DistillConfig.load(path)
-    path.write_text("network: configs/tasks/printed_sprint_ppo.yaml\nexpert_share: 2\n")
-    with pytest.raises(ValueError, match=r"expert_share must lie in \[0, 1\]"):
-        DistillConfig.load(path)
-    path.write_text("network: configs/tasks/printed_sprint_ppo.yaml\nfinetune_timesteps: -1\n")
-    with pytest.raises(ValueError, match="finetune_timesteps must be a whole number >= 0"):
-        DistillConfig.load(path)
-    path.write_text("network: configs/tasks/printed_sprint_ppo.yaml\nfinetune_timesteps: 10\ncritic_warmup: 20\n")
-    with pytest.raises(ValueError, match=r"critic_warmup \(20\) exceeds finetune_timesteps \(10\)"):
-        DistillConfig.load(path)
-    path.write_text("network: configs/tasks/printed_sprint_ppo.yaml\nfinetune_log_std: low\n")
-    with pytest.raises(ValueError, match="finetune_log_std must be a number"):
-        DistillConfig.load(path)
-    path.write_text("network: configs/tasks/printed_sprint_ppo.yaml\nfinetune_learning_rate: 0\n")
-    with pytest.raises(ValueError, match="finetune_learning_rate must be > 0"):
-        DistillConfig.load(path)
+
+
+def test_a_missing_dagger_config_is_named(tmp_path):
     with pytest.raises(FileNotFoundError, match="no such DAgger config"):
         DistillConfig.load(tmp_path / "none.yaml")
 
