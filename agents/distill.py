@@ -97,7 +97,6 @@ class DistillConfig:
 def config_keys_markdown() -> str:
     """The DAgger config's keys as a Markdown table, from ``DistillConfig``'s fields and their comments (the
     generated section of docs/training.md)."""
-
     notes = {}
     for line in inspect.getsource(DistillConfig).splitlines():
         name, _, comment = line.strip().partition("#")
