@@ -53,6 +53,7 @@ class DistillConfig:
     batch_size: int = 256  # labels per gradient step of the fit
     learning_rate: float = 1e-3  # Adam's step size for the fit (mean squared error to MPPI's action)
     starts: tuple[str, ...] = ()  # the starts its episodes begin from (default: the env id's own)
+    planner_samples: int | None = None  # MPPI's samples per step as it labels (None: the references' options)
     seeds: tuple[int, ...] = (0,)  # the runs `train.py distill` makes without --seed
     finetune_timesteps: int = 0  # PPO's env steps of fine-tuning after DAgger (0: none)
     critic_warmup: int = 0  # the first of them train PPO's new critic alone, the actor frozen (CriticWarmup)
@@ -77,6 +78,9 @@ class DistillConfig:
         positive = ("iterations", "episodes", "epochs", "batch_size")
         if any(not isinstance(getattr(config, k), int) or getattr(config, k) < 1 for k in positive):
             raise ValueError(f"{path}: {', '.join(positive)} must be whole numbers >= 1")
+        samples = config.planner_samples
+        if samples is not None and (isinstance(samples, bool) or not isinstance(samples, int) or samples < 2):
+            raise ValueError(f"{path}: planner_samples must be a whole number >= 2 or null, got {samples!r}")
         for key in ("finetune_timesteps", "critic_warmup"):
             if not isinstance(getattr(config, key), int) or getattr(config, key) < 0:
                 raise ValueError(f"{path}: {key} must be a whole number >= 0, got {getattr(config, key)!r}")
@@ -120,12 +124,13 @@ class Labels:
 
 
 def label_episodes(env_id: str, start: str, seeds: list[int], follow=None, share: float = 1.0,
-                   seed: int = 0) -> Labels:  # fmt: skip
-    """One episode per seed of the task id: MPPI (at the references' options) plans at every step and labels
-    the state; the plant follows MPPI at ``share`` of the steps and ``follow(observations)`` at the rest."""
+                   seed: int = 0, samples: int | None = None) -> Labels:  # fmt: skip
+    """One episode per seed of the task id: MPPI (at the references' options, with ``samples`` per step where
+    given) plans at every step and labels the state; the plant follows MPPI at ``share`` of the steps and
+    ``follow(observations)`` at the rest."""
     bench = benchmark_id(env_id)
     options = reference(env_id, bench.start).record["candidates"]["mppi"]["parameters"]
-    settings = MPPISettings(**options)
+    settings = MPPISettings(**{**options, **({"samples": samples} if samples else {})})
     plant, planner = mppi_cores(SwimmerParams(model=bench.model), bench.task, seeds, start, "speed", settings.samples)
     rng, mix = np.random.default_rng(seed), np.random.default_rng(seed + 1)
     plan = np.zeros((len(seeds), settings.horizon))
@@ -218,7 +223,8 @@ def distill(config: DistillConfig, seed: int, out: Path) -> dict[str, Any]:
         for j, start in enumerate(starts):
             base = EPISODE_SEED_BASE + 10_000 * seed + (i * len(starts) + j) * config.episodes
             seeds = list(range(base, base + config.episodes))
-            gathered.append(label_episodes(env_id, start, seeds, follow, config.expert_share**i, seed=base))
+            gathered.append(label_episodes(env_id, start, seeds, follow, config.expert_share**i, seed=base,
+                                          samples=config.planner_samples))
         observations = np.concatenate([g.observations for g in gathered])
         actions = np.concatenate([g.actions for g in gathered])
         loss = fit(model, _normalized(venv, observations), actions, config, seed + i)

@@ -17,6 +17,8 @@ BAD_CONFIGS = [  # (the YAML after `network:`, the one-line error it gets)
     ("finetune_timesteps: 10\ncritic_warmup: 20", r"critic_warmup \(20\) exceeds finetune_timesteps \(10\)"),
     ("finetune_log_std: low", "finetune_log_std must be a number"),
     ("finetune_learning_rate: 0", "finetune_learning_rate must be > 0"),
+    ("planner_samples: 1", "planner_samples must be a whole number >= 2 or null, got 1"),
+    ("planner_samples: 64.5", "planner_samples must be a whole number >= 2 or null, got 64.5"),
 ]
 
 
@@ -48,6 +50,21 @@ def test_mppi_labels_every_state_and_the_plant_follows_the_learner_where_asked()
     np.testing.assert_array_equal(still.observations[:2], alone.observations[:2])  # the same first states
     assert not np.array_equal(still.observations, alone.observations)  # psi = 0 from then on: other states
     assert np.all(np.abs(still.actions) <= 1)
+
+
+def test_labels_at_other_planner_samples_are_mppis_own_actions_at_them():
+    """``samples`` (a DAgger config's planner_samples) labels as MPPI itself acts with that many samples: with
+    the plant following the labels, they are run_mppi's actions at the same options and seed, step by step."""
+    from agents.planning import run_mppi
+    from swimmer_env.benchmark import reference
+    from swimmer_env.params import SwimmerParams
+
+    env_id, seeds = "SizeChangingSwimmerSprint-v0", [200_000, 200_001]
+    options = {**reference(env_id, "rest").record["candidates"]["mppi"]["parameters"], "samples": 8}
+    labels = label_episodes(env_id, "rest", seeds, seed=5, samples=8)
+    mppi = run_mppi(SwimmerParams(model="printed"), "sprint", seeds, 32, "rest", seed=5, **options)
+    np.testing.assert_array_equal(labels.actions, mppi.records["action"].ravel())
+    assert not np.array_equal(labels.actions, label_episodes(env_id, "rest", seeds, seed=5).actions)  # 256: others
 
 
 def test_the_critic_warmup_moves_the_critic_alone_and_then_frees_the_actor():
