@@ -223,8 +223,8 @@ def distill(config: DistillConfig, seed: int, out: Path) -> dict[str, Any]:
         for j, start in enumerate(starts):
             base = EPISODE_SEED_BASE + 10_000 * seed + (i * len(starts) + j) * config.episodes
             seeds = list(range(base, base + config.episodes))
-            gathered.append(label_episodes(env_id, start, seeds, follow, config.expert_share**i, seed=base,
-                                          samples=config.planner_samples))
+            share, samples = config.expert_share**i, config.planner_samples
+            gathered.append(label_episodes(env_id, start, seeds, follow, share, seed=base, samples=samples))
         observations = np.concatenate([g.observations for g in gathered])
         actions = np.concatenate([g.actions for g in gathered])
         loss = fit(model, _normalized(venv, observations), actions, config, seed + i)
