@@ -4,7 +4,9 @@
 # network act on 16 more (MPPI at half the share of the steps of the iteration before) and MPPI labels every
 # state; the network is fitted on everything gathered. 10 iterations (0.9485 / 0.9448 / 0.9453 normalised, seeds
 # 0-2, labelled by MPPI at references v2's options) rather than the first settings' 6 (0.947 / 0.942 / 0.946,
-# labelled at v1's).
+# labelled at v1's). MPPI labels at 1024 samples per step rather than the references' 256 (planner_samples: a
+# stronger teacher; MPPI itself at 1024 scored 0.957 against 0.950 at 256 on references v3): 0.953 / 0.951 / 0.951
+# against 0.948 / 0.945 / 0.945, at four times the planning (docs/variants/printed_track_teacher_dagger.json).
 # DAgger alone: every PPO fine-tune tried lowered the score here (2 M steps, with and without a critic warm-up, a
 # smaller log std and learning rate: docs/tasks.md, The planner distilled).
 network: configs/tasks/printed_track_ppo.yaml
@@ -12,3 +14,4 @@ iterations: 10
 episodes: 16
 epochs: 20
 seeds: [0, 1, 2]
+planner_samples: 1024
