@@ -246,8 +246,11 @@ def distilled_lines() -> list[str]:
         "`train.py distill --finetune-only` on a finished DAgger run): the actor starts from DAgger's, the critic "
         "from scratch; `critic_warmup` trains the critic alone for the first steps (the actor frozen), and "
         "`finetune_log_std` / `finetune_learning_rate` set the exploration and step size the fine-tune starts "
-        "from (each record's labels name them). Each record: DAgger alone, then the variants (a wall clock counts "
-        "every stage of its run).",
+        "from (each record's labels name them). `planner_samples` labels with a stronger MPPI than the "
+        "references' (more samples per step: a better teacher at the same student's cost) and `starts` gathers "
+        "episodes from each start named (the sprint's network is scored from mid-stroke and from rest). Each "
+        "record: DAgger alone, then the variants (a wall clock counts every stage of its run; every committed "
+        "family's training compute: Training compute, below).",
         "",
         *records,
     ]
