@@ -30,9 +30,8 @@ import yaml
 
 from agents.config import Experiment, load_config
 from agents.inference import numpy_actor
-from agents.planning import MPPISettings, mppi_cores, plan_step
+from agents.planning import MPPISettings, mppi_cores, plan_step, reference_options
 from agents.runs import MODEL_FILE, make_vec_env_from_config, save_config
-from swimmer_env.benchmark import reference
 from swimmer_env.benchmark.episodes import env_actions
 from swimmer_env.benchmark.protocol import benchmark_id
 from swimmer_env.params import SwimmerParams
@@ -129,8 +128,7 @@ def label_episodes(env_id: str, start: str, seeds: list[int], follow=None, share
     given) plans at every step and labels the state; the plant follows MPPI at ``share`` of the steps and
     ``follow(observations)`` at the rest."""
     bench = benchmark_id(env_id)
-    options = reference(env_id, bench.start).record["candidates"]["mppi"]["parameters"]
-    settings = MPPISettings(**{**options, **({"samples": samples} if samples else {})})
+    settings = MPPISettings(**reference_options(env_id, bench.start, samples))
     plant, planner = mppi_cores(SwimmerParams(model=bench.model), bench.task, seeds, start, "speed", settings.samples)
     rng, mix = np.random.default_rng(seed), np.random.default_rng(seed + 1)
     plan = np.zeros((len(seeds), settings.horizon))

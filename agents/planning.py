@@ -22,6 +22,7 @@ from gymnasium.utils import seeding
 
 from agents.task_policies import SequenceGait
 from swimmer_env.benchmark.episodes import env_actions
+from swimmer_env.benchmark.references import reference
 from swimmer_env.core import SwimmerCore
 from swimmer_env.params import SwimmerParams
 from swimmer_env.runner import run_gait
@@ -79,6 +80,13 @@ class MPPISettings:
     temperature: float = 0.05
     preview: bool = False
     terminal: bool = True
+
+
+def reference_options(env_id: str, start: str, samples: int | None = None) -> dict:
+    """MPPI's options in the benchmark references for the task id and start (``run_mppi``'s keywords), with
+    ``samples`` per step instead of theirs where given (a DAgger config's planner_samples)."""
+    options = dict(reference(env_id, start).record["candidates"]["mppi"]["parameters"])
+    return {**options, "samples": samples} if samples else options
 
 
 def _planner_core(params: SwimmerParams, task: str, n: int, reward: str) -> SwimmerCore:

@@ -67,6 +67,25 @@ def test_labels_at_other_planner_samples_are_mppis_own_actions_at_them():
     assert not np.array_equal(labels.actions, label_episodes(env_id, "rest", seeds, seed=5).actions)  # 256: others
 
 
+def test_reference_options_are_the_references_mppi_with_the_samples_asked_for_and_the_script_checks_them(capsys):
+    import sys
+    from pathlib import Path
+
+    from agents.planning import reference_options
+    from swimmer_env.benchmark import reference
+
+    env_id = "SizeChangingSwimmerSprint-v0"
+    stored = reference(env_id, "rest").record["candidates"]["mppi"]["parameters"]
+    assert reference_options(env_id, "rest") == stored
+    assert reference_options(env_id, "rest", 8) == {**stored, "samples": 8}
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
+    from score_mppi import main
+
+    with pytest.raises(SystemExit):
+        main(["--env", env_id, "--samples", "1"])
+    assert "--samples must be at least 2, got 1" in capsys.readouterr().err
+
+
 def test_the_critic_warmup_moves_the_critic_alone_and_then_frees_the_actor():
     """CriticWarmup(n): PPO's first n env steps change the value network and leave the actor (policy_net,
     action_net, log_std) bit for bit; the rollouts after them move the actor again."""

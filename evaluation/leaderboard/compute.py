@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from agents.planning import run_mppi
+from agents.planning import reference_options, run_mppi
 from agents.runs import load_run
 from agents.task_policies import BASELINES, SequenceGait
 from evaluation.references.compute import control_interval
@@ -48,10 +48,10 @@ def baseline_reports(env_id: str, start: str, policies: set[str] | None = None) 
     return out
 
 
-def mppi_report(env_id: str, start: str) -> Report:
-    """MPPI at the references' options; its actions, replayed through the score function, are its episodes."""
-    bench, ends = benchmark_id(env_id), reference(env_id, start)
-    options = ends.record["candidates"]["mppi"]["parameters"]
+def mppi_report(env_id: str, start: str, samples: int | None = None) -> Report:
+    """MPPI at the references' options (with ``samples`` per step where given, as a DAgger config's
+    planner_samples labels); its actions, replayed through the score function, are its episodes."""
+    bench, options = benchmark_id(env_id), reference_options(env_id, start, samples)
     result = run_mppi(SwimmerParams(model=bench.model), bench.task, list(EVALUATION_SEEDS), bench.steps, start,
                       **options)  # fmt: skip
     gait = SequenceGait(result.records["action"].T, control_interval(bench.model))
