@@ -21,7 +21,7 @@ from __future__ import annotations
 import inspect
 import json
 import time
-from dataclasses import MISSING, asdict, dataclass, fields
+from dataclasses import MISSING, asdict, dataclass, fields, replace
 from pathlib import Path
 from typing import Any
 
@@ -32,6 +32,7 @@ from agents.config import Experiment, load_config
 from agents.inference import numpy_actor
 from agents.planning import MPPISettings, mppi_cores, plan_step, reference_options
 from agents.runs import MODEL_FILE, make_vec_env_from_config, save_config
+from swimmer_env.batch import START_CHOICES
 from swimmer_env.benchmark.episodes import env_actions
 from swimmer_env.benchmark.protocol import benchmark_id
 from swimmer_env.params import SwimmerParams
@@ -58,6 +59,7 @@ class DistillConfig:
     critic_warmup: int = 0  # the first of them train PPO's new critic alone, the actor frozen (CriticWarmup)
     finetune_log_std: float | None = None  # the actor's log std as fine-tuning starts (None: the PPO config's)
     finetune_learning_rate: float | None = None  # PPO's learning rate while fine-tuning (None: the PPO config's)
+    finetune_start: str | None = None  # the env's start while fine-tuning, e.g. stroke_or_rest (None: the PPO config's)
 
     @classmethod
     def load(cls, path: str | Path) -> DistillConfig:
@@ -74,27 +76,36 @@ class DistillConfig:
         if "network" not in raw:
             raise ValueError(f"{path}: network: missing (the PPO config whose network it fills)")
         config = cls(**{k: tuple(v) if isinstance(v, list) else v for k, v in raw.items()})
-        positive = ("iterations", "episodes", "epochs", "batch_size")
-        if any(not isinstance(getattr(config, k), int) or getattr(config, k) < 1 for k in positive):
-            raise ValueError(f"{path}: {', '.join(positive)} must be whole numbers >= 1")
-        samples = config.planner_samples
-        if samples is not None and (isinstance(samples, bool) or not isinstance(samples, int) or samples < 2):
-            raise ValueError(f"{path}: planner_samples must be a whole number >= 2 or null, got {samples!r}")
-        for key in ("finetune_timesteps", "critic_warmup"):
-            if not isinstance(getattr(config, key), int) or getattr(config, key) < 0:
-                raise ValueError(f"{path}: {key} must be a whole number >= 0, got {getattr(config, key)!r}")
-        if config.critic_warmup > config.finetune_timesteps:
-            raise ValueError(f"{path}: critic_warmup ({config.critic_warmup}) exceeds finetune_timesteps "
-                             f"({config.finetune_timesteps}): it is the first part of them")  # fmt: skip
-        for key in ("finetune_log_std", "finetune_learning_rate"):
-            value = getattr(config, key)
-            if value is not None and (isinstance(value, bool) or not isinstance(value, (int, float))):
-                raise ValueError(f"{path}: {key} must be a number, got {value!r}")
-        if config.finetune_learning_rate is not None and not config.finetune_learning_rate > 0:
-            raise ValueError(f"{path}: finetune_learning_rate must be > 0, got {config.finetune_learning_rate!r}")
-        if not 0.0 <= config.expert_share <= 1.0:
-            raise ValueError(f"{path}: expert_share must lie in [0, 1], got {config.expert_share!r}")
+        _check_values(config, path)
         return config
+
+
+def _check_values(config: DistillConfig, path: str | Path) -> None:
+    """A one-line ValueError for the first value out of its range."""
+    positive = ("iterations", "episodes", "epochs", "batch_size")
+    if any(not isinstance(getattr(config, k), int) or getattr(config, k) < 1 for k in positive):
+        raise ValueError(f"{path}: {', '.join(positive)} must be whole numbers >= 1")
+    samples = config.planner_samples
+    if samples is not None and (isinstance(samples, bool) or not isinstance(samples, int) or samples < 2):
+        raise ValueError(f"{path}: planner_samples must be a whole number >= 2 or null, got {samples!r}")
+    for key in ("finetune_timesteps", "critic_warmup"):
+        if not isinstance(getattr(config, key), int) or getattr(config, key) < 0:
+            raise ValueError(f"{path}: {key} must be a whole number >= 0, got {getattr(config, key)!r}")
+    if config.critic_warmup > config.finetune_timesteps:
+        raise ValueError(f"{path}: critic_warmup ({config.critic_warmup}) exceeds finetune_timesteps "
+                         f"({config.finetune_timesteps}): it is the first part of them")  # fmt: skip
+    for key in ("finetune_log_std", "finetune_learning_rate"):
+        value = getattr(config, key)
+        if value is not None and (isinstance(value, bool) or not isinstance(value, (int, float))):
+            raise ValueError(f"{path}: {key} must be a number, got {value!r}")
+    if config.finetune_learning_rate is not None and not config.finetune_learning_rate > 0:
+        raise ValueError(f"{path}: finetune_learning_rate must be > 0, got {config.finetune_learning_rate!r}")
+    if not 0.0 <= config.expert_share <= 1.0:
+        raise ValueError(f"{path}: expert_share must lie in [0, 1], got {config.expert_share!r}")
+    if config.finetune_start is not None and config.finetune_start not in START_CHOICES:
+        raise ValueError(
+            f"{path}: finetune_start must be one of {START_CHOICES} or null, got {config.finetune_start!r}"
+        )
 
 
 def config_keys_markdown() -> str:
@@ -256,11 +267,15 @@ def finetune(config: DistillConfig, seed: int, out: Path) -> dict[str, Any]:
     if "finetune" in record:
         raise ValueError(f"{out}: already fine-tuned ({record['finetune']['timesteps']} steps)")
     network = load_config(out / "config.yaml")
+    if config.finetune_start is not None:
+        kwargs = {**network.env.kwargs, "start": config.finetune_start}
+        network = replace(network, env=replace(network.env, kwargs=kwargs))
     if config.finetune_log_std is not None or config.finetune_learning_rate is not None:
         _finetune_start(out, config.finetune_log_std, config.finetune_learning_rate)
     result = train(network, out, seed, config.finetune_timesteps, resume=True, critic_warmup=config.critic_warmup)
     record["finetune"] = {"timesteps": result.num_timesteps, "critic_warmup": config.critic_warmup,
                           "log_std": config.finetune_log_std, "learning_rate": config.finetune_learning_rate,
+                          "start": network.env.env_kwargs.get("start"),
                           "wall_clock_s": result.wall_clock_s}  # fmt: skip
     _write_record(out, record)
     return record

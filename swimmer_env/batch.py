@@ -18,8 +18,9 @@ from .quantities import MEAN_COLUMN
 
 START_STATES = ("rest", "inflated")
 # "either": rest or inflated, drawn at each reset with equal odds; "stroke": mid-stroke, the state a cosine of
-# random amplitude reaches from rest after a random time (``swimmer_env.core.STROKE_START``)
-START_CHOICES = (*START_STATES, "either", "stroke")
+# random amplitude reaches from rest after a random time (``swimmer_env.core.STROKE_START``); "stroke_or_rest":
+# mid-stroke or rest, drawn at each reset with equal odds (a sprint policy trained on both of its starts)
+START_CHOICES = (*START_STATES, "either", "stroke", "stroke_or_rest")
 DEFAULT_RESET_NOISE = 1e-3
 STATE_FIELDS = ("x", "u", "b", "bdot")  # a swimmer's state, in this order wherever it is one array
 _STATE_COLUMN = {"x": kernel.X, "u": kernel.U, "b": kernel.B, "bdot": kernel.BDOT}

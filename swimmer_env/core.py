@@ -419,6 +419,10 @@ class SwimmerCore:
             inflated = uniform_draws(rng, idx, 1)[:, 0] < 0.5
             self.batch.reset(idx[~inflated], rng, start="rest", noise=noise)
             self.batch.reset(idx[inflated], rng, start="inflated", noise=noise)
+        elif start == "stroke_or_rest":  # as "either": one draw first, then the drawn start's own
+            from_rest = uniform_draws(rng, idx, 1)[:, 0] < 0.5
+            self.batch.reset(idx[from_rest], rng, start="rest", noise=noise)
+            self._stroke_start(idx[~from_rest], rng, noise)
         elif start == "stroke":
             self._stroke_start(idx, rng, noise)
         else:

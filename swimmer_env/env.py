@@ -104,7 +104,8 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
     paper's 3.5 times the resting internal mass; `"stroke"`: mid-stroke, from rest the cosine psi = A psi_max
     cos(omega_n t) with A ~ U(0, 1) for U(1, 3) natural periods (whole steps), then x = t = 0 (the sprint
     ids' default); `"either"`: rest or inflated, drawn at the reset with equal
-    odds (one uniform draw before the noise). The `start` argument sets the start where the options name
+    odds (one uniform draw before the noise); `"stroke_or_rest"`: mid-stroke or rest, drawn so (for training
+    a sprint policy on both of the sprint's starts). The `start` argument sets the start where the options name
     none (default `"rest"`; the sprint ids `"stroke"`). Seeded noise is added: b += noise U(0, 1),
     u and bdot += noise U(-1, 1), with `options={"noise": ...}` (default 1e-3, at most 0.01). With
     `design_ranges` the vehicle is drawn first (or set by `options={"params": {...}}`); `info["design"]`
@@ -171,6 +172,7 @@ class SizeChangingSwimmerEnv(gym.Env[np.ndarray, np.ndarray]):
       pace (sinusoids of 16, 27 and 44 periods, 0.02 x the cosine speed each; they were 8, 13 and 21 and
       0.05, faster than the vehicle's speed can follow).
     * Both: the ``start`` argument and the ``"either"`` start added (the default, ``"rest"``, unchanged).
+    * Both: the ``"stroke_or_rest"`` start added (no default changed).
     * Both: station's reward decays outside the band as dm_control's reciprocal sigmoid (0.1 a margin out, then
       as 1 / distance) in place of a Gaussian (below 1e-8 three margins out, where 2 of 5 PPO seeds learned
       nothing); its scores (position error, success, arrival) are unchanged.

@@ -8,8 +8,10 @@ from __future__ import annotations
 
 import inspect
 
-from .batch import termination_reasons
+from .batch import START_CHOICES, termination_reasons
 from .tasks import TASKS
+
+_START_NAMES = ", ".join(f'`"{name}"`' for name in START_CHOICES[:-1]) + f' or `"{START_CHOICES[-1]}"`'
 
 ARGUMENTS = {
     "render_mode": '`"rgb_array"` (Pillow): the body at its current size over its resting outline and hull, the '
@@ -27,7 +29,7 @@ ARGUMENTS = {
     "observe_design": "append the randomised fields, scaled to [-1, 1] over their ranges, to the observation",
     "info_level": 'what the kernel integrates and `info` holds: `"minimal"`, `"forces"` or `"audit"` (Rewards, above)',
     "task": "a task of `swimmer_env.tasks`: " + ", ".join(f'`"{name}"`' for name in TASKS) + " (Tasks, above)",
-    "start": 'the start state where reset options name none: `"rest"`, `"inflated"`, `"either"` or `"stroke"` (Starting State)',
+    "start": f"the start state where reset options name none: {_START_NAMES} (Starting State)",
 }
 
 ATTRIBUTES = {
@@ -51,7 +53,7 @@ ATTRIBUTES = {
 }
 
 RESET_OPTION_DOCS = {
-    "start": '`"rest"`, `"inflated"`, `"either"` or `"stroke"` (default: the `start` argument)',
+    "start": f"{_START_NAMES} (default: the `start` argument)",
     "noise": "the start state's noise, in [0, 0.01] (default 1e-3)",
     "params": "exact values for fields of `design_ranges` this episode, inside their ranges",
 }

@@ -19,6 +19,7 @@ BAD_CONFIGS = [  # (the YAML after `network:`, the one-line error it gets)
     ("finetune_learning_rate: 0", "finetune_learning_rate must be > 0"),
     ("planner_samples: 1", "planner_samples must be a whole number >= 2 or null, got 1"),
     ("planner_samples: 64.5", "planner_samples must be a whole number >= 2 or null, got 64.5"),
+    ("finetune_start: both", "finetune_start must be one of .* or null, got 'both'"),
 ]
 
 
@@ -138,9 +139,11 @@ def test_distill_writes_a_run_the_score_function_takes(tmp_path):
     from agents.distill import finetune
 
     stage = replace(config, finetune_timesteps=8192, critic_warmup=2048, finetune_log_std=-2.0,
-                    finetune_learning_rate=1e-5)  # fmt: skip
+                    finetune_learning_rate=1e-5, finetune_start="stroke_or_rest")  # fmt: skip
     tuned = finetune(stage, 0, tmp_path / "run")
     assert tuned["finetune"]["timesteps"] >= 8192 and tuned["history"] == record["history"]
+    assert tuned["finetune"]["start"] == "stroke_or_rest"  # the env PPO trained on, and the run's resolved config:
+    assert load_run(tmp_path / "run").config.env.env_kwargs["start"] == "stroke_or_rest"
     assert tuned["finetune"]["critic_warmup"] == 2048 and tuned["finetune"]["log_std"] == -2.0
     from stable_baselines3 import PPO
 

@@ -155,6 +155,18 @@ def test_the_start_argument_draws_either_start_from_the_seed():
         gym.make("SizeChangingSwimmer-v0", start="fast")
 
 
+def test_the_stroke_or_rest_start_draws_one_of_the_sprint_starts_from_the_seed():
+    p = SwimmerParams()
+    env = gym.make("SizeChangingSwimmerSprint-v0", start="stroke_or_rest")
+    starts = np.array([env.reset(seed=s, options={"noise": 0.0})[0] for s in range(40)])
+    from_rest = np.all(starts[:, :3] == np.float32([0.0, p.b0, 0.0]), axis=1)  # (u, b, bdot), then the task's
+    assert 10 <= from_rest.sum() <= 30 and np.all(starts[~from_rest, 0] > 0)  # mid-stroke: moving
+    np.testing.assert_array_equal(starts, [env.reset(seed=s, options={"noise": 0.0})[0] for s in range(40)])
+    vec = gym.make_vec("SizeChangingSwimmerSprint-v0", num_envs=8, vectorization_mode="vector_entry_point",
+                       start="stroke_or_rest")  # fmt: skip
+    np.testing.assert_array_equal(vec.reset(seed=0, options={"noise": 0.0})[0], starts[:8])
+
+
 def test_the_stroke_start_is_a_state_the_cosine_reaches_drawn_from_the_seed():
     """The sprint ids start mid-stroke: from rest, the cosine at omega_n of amplitude A for a drawn number of
     whole steps, then x = t = 0; the same state as that run, different per seed, the same in a vector env."""

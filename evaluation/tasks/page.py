@@ -248,7 +248,9 @@ def distilled_lines() -> list[str]:
         "`finetune_log_std` / `finetune_learning_rate` set the exploration and step size the fine-tune starts "
         "from (each record's labels name them). `planner_samples` labels with a stronger MPPI than the "
         "references' (more samples per step: a better teacher at the same student's cost) and `starts` gathers "
-        "episodes from each start named (the sprint's network is scored from mid-stroke and from rest). Each "
+        "episodes from each start named (the sprint's network is scored from mid-stroke and from rest), "
+        "`finetune_start` the env's start while PPO fine-tunes (`stroke_or_rest`: each episode mid-stroke or "
+        "from rest, drawn at its reset). Each "
         "record: DAgger alone, then the variants (a wall clock counts every stage of its run; every committed "
         "family's training compute: Training compute, below).",
         "",
