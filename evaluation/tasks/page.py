@@ -233,6 +233,24 @@ def observation_lines() -> list[str]:
     return ["## What the station policy needs to see", "", *lines] if lines else []
 
 
+def both_starts_lines() -> list[str]:
+    """Training on both of the sprint's starts: the records docs/variants/*_start.json (PPO and SAC trained from
+    ``stroke_or_rest`` against the committed runs; DAgger's fine-tune is in the planner's section)."""
+    records = variant_lines("*_start.json")
+    if not records:
+        return []
+    return [
+        "## Training on both of the sprint's starts",
+        "",
+        "The sprint is scored from mid-stroke and from rest, and its ids start mid-stroke. The env's "
+        "`stroke_or_rest` start draws one of the two at each reset (`env.kwargs.start` in a config; DAgger's "
+        "`finetune_start`, below), so that training sees both. Each record: the committed runs, then the same "
+        "config from both starts, seed for seed.",
+        "",
+        *records,
+    ]
+
+
 def distilled_lines() -> list[str]:
     """The planner distilled: DAgger's variants (docs/variants/*_dagger.json), e.g. PPO fine-tuning its network."""
     records = variant_lines("*_dagger.json")
@@ -591,6 +609,7 @@ def learning_lines(reports: list[Report]) -> list[str]:
         f"at +-psi_max on each id below: {_mppi_bounds(reports, _variant_ids('*_sac.json'))}.",
         "",
         *variant_lines("*_sac.json"),
+        *both_starts_lines(),
         *observation_lines(),
         *distilled_lines(),
         "## Compute per control step",

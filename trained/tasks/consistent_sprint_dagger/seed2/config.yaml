@@ -3,6 +3,7 @@ env:
   id: SizeChangingSwimmerSprint-v1
   kwargs:
     reward: speed
+    start: stroke_or_rest
 n_timesteps: 500000
 n_envs: 64
 seeds:
