@@ -3,7 +3,8 @@ env:
   id: SizeChangingSwimmerSprint-v0
   kwargs:
     reward: speed
-n_timesteps: 500000
+    start: stroke_or_rest
+n_timesteps: 5000000
 n_envs: 64
 seeds:
 - 4
