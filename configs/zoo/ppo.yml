@@ -102,7 +102,7 @@ SizeChangingSwimmerTrack-v1:
   max_grad_norm: 0.5
 SizeChangingSwimmerSprint-v0:
   n_envs: 64
-  n_timesteps: 500000.0
+  n_timesteps: 5000000.0
   policy: MlpPolicy
   normalize:
     norm_obs: true
@@ -111,6 +111,7 @@ SizeChangingSwimmerSprint-v0:
   policy_kwargs: dict(net_arch=[64, 64], activation_fn=nn.Tanh, log_std_init=-0.5)
   env_kwargs:
     reward: speed
+    start: stroke_or_rest
   learning_rate: 0.001
   n_steps: 64
   batch_size: 1024
