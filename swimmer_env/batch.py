@@ -21,6 +21,12 @@ START_STATES = ("rest", "inflated")
 # random amplitude reaches from rest after a random time (``swimmer_env.core.STROKE_START``); "stroke_or_rest":
 # mid-stroke or rest, drawn at each reset with equal odds (a sprint policy trained on both of its starts)
 START_CHOICES = (*START_STATES, "either", "stroke", "stroke_or_rest")
+# The mixed starts: one uniform draw u per swimmer first, then each listed start, in this order, resets the swimmers
+# whose draw falls on its side ((start, u < 0.5)); the order and sides keep every seeded reset as it always was.
+MIXED_STARTS: dict[str, tuple[tuple[str, bool], ...]] = {
+    "either": (("rest", False), ("inflated", True)),
+    "stroke_or_rest": (("rest", True), ("stroke", False)),
+}
 DEFAULT_RESET_NOISE = 1e-3
 STATE_FIELDS = ("x", "u", "b", "bdot")  # a swimmer's state, in this order wherever it is one array
 _STATE_COLUMN = {"x": kernel.X, "u": kernel.U, "b": kernel.B, "bdot": kernel.BDOT}

@@ -13,6 +13,7 @@ import numpy as np
 
 from .batch import (
     DEFAULT_RESET_NOISE,
+    MIXED_STARTS,
     START_CHOICES,
     StepQuantities,
     SwimmerBatch,
@@ -415,19 +416,20 @@ class SwimmerCore:
         idx = np.arange(self.num_swimmers)[indices]
         if self.design.fields or exact:
             self._draw_designs(idx, rng, exact)
-        if start == "either":  # one more draw first, only here: the other starts draw as they always did
-            inflated = uniform_draws(rng, idx, 1)[:, 0] < 0.5
-            self.batch.reset(idx[~inflated], rng, start="rest", noise=noise)
-            self.batch.reset(idx[inflated], rng, start="inflated", noise=noise)
-        elif start == "stroke_or_rest":  # as "either": one draw first, then the drawn start's own
-            from_rest = uniform_draws(rng, idx, 1)[:, 0] < 0.5
-            self.batch.reset(idx[from_rest], rng, start="rest", noise=noise)
-            self._stroke_start(idx[~from_rest], rng, noise)
-        elif start == "stroke":
+        if start in MIXED_STARTS:  # one more draw first, only here: the other starts draw as they always did
+            below_half = uniform_draws(rng, idx, 1)[:, 0] < 0.5
+            for name, side in MIXED_STARTS[start]:
+                self._reset_start(idx[below_half == side], rng, name, noise)
+        else:
+            self._reset_start(idx, rng, start, noise)
+        self.task.reset(np.arange(self.num_swimmers)[indices], rng)  # after the start: its draws come next
+
+    def _reset_start(self, idx: np.ndarray, rng, start: str, noise: float) -> None:
+        """One start that is not a mixture (rest, inflated or stroke) for the swimmers ``idx``."""
+        if start == "stroke":
             self._stroke_start(idx, rng, noise)
         else:
-            self.batch.reset(indices, rng, start=start, noise=noise)
-        self.task.reset(np.arange(self.num_swimmers)[indices], rng)  # after the start: its draws come next
+            self.batch.reset(idx, rng, start=start, noise=noise)
 
     def _stroke_start(self, idx: np.ndarray, rng, noise: float) -> None:
         """The "stroke" start (STROKE_START): two draws (amplitude, duration) first, then the rest start's; the
