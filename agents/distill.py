@@ -135,8 +135,9 @@ class Labels:
 
 def label_episodes(env_id: str, start: str, seeds: list[int], follow=None, share: float = 1.0,
                    seed: int = 0, samples: int | None = None) -> Labels:  # fmt: skip
-    """One episode per seed of the task id: MPPI (at the references' options, with ``samples`` per step where
-    given) plans at every step and labels the state; the plant follows MPPI at ``share`` of the steps and
+    """One episode per seed of the task id from ``start``: MPPI (at the references' options for the task id's
+    own start, whichever ``start`` is, so that committed runs repeat; with ``samples`` per step where given)
+    plans at every step and labels the state; the plant follows MPPI at ``share`` of the steps and
     ``follow(observations)`` at the rest."""
     bench = benchmark_id(env_id)
     settings = MPPISettings(**reference_options(env_id, bench.start, samples))

@@ -29,12 +29,12 @@ from agents.planning import run_mppi
 from agents.runs import load_run
 from evaluation.provenance import head_commit
 from evaluation.references.command import benchmark_ids
+from evaluation.tasks.page import LEARNED  # the learned families: trained/tasks/<model>_<task>_<family>/seed0
 from swimmer_env.benchmark import EVALUATION_SEEDS, reference
 from swimmer_env.benchmark.protocol import benchmark_id
 from swimmer_env.params import SwimmerParams
 
 ROOT = Path(__file__).resolve().parents[1]
-FAMILIES = ("ppo", "sac", "dagger")  # trained/tasks/<model>_<task>_<family>/seed0, where it exists
 
 
 def median_seconds(call: Callable[[], object], calls: int, blocks: int) -> float:
@@ -88,7 +88,7 @@ def main() -> int:
         bench = benchmark_id(env_id)
         mppi_s, options = mppi_seconds(env_id, args.mppi_steps, args.mppi_repeats)
         row = {"env_id": env_id, "mppi_s": mppi_s, "mppi_options": options, "families": {}}
-        for family in FAMILIES:
+        for family in LEARNED:
             run_dir = ROOT / "trained" / "tasks" / f"{bench.model}_{bench.task}_{family}" / "seed0"
             if (run_dir / "model.zip").exists():
                 seconds = learned_seconds(run_dir, args.calls, args.blocks)
