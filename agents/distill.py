@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import inspect
 import json
+import sys
 import time
 from dataclasses import MISSING, asdict, dataclass, fields, replace
 from pathlib import Path
@@ -239,6 +240,8 @@ def distill(config: DistillConfig, seed: int, out: Path) -> dict[str, Any]:
         actions = np.concatenate([g.actions for g in gathered])
         loss = fit(model, _normalized(venv, observations), actions, config, seed + i)
         history.append({"iteration": i, "labels": len(actions), "expert_share": config.expert_share**i, "loss": loss})
+        print(f"distill seed {seed}: iteration {i + 1} of {config.iterations}, {len(actions)} labels, fit loss "
+              f"{loss:.3g}, {time.perf_counter() - started:.0f} s", file=sys.stderr, flush=True)  # fmt: skip
     out.mkdir(parents=True, exist_ok=True)
     save_model(model, venv, out, FINAL_NAMES)
     save_config(network, out / "config.yaml")
