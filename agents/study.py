@@ -24,6 +24,8 @@ from typing import Any
 
 import yaml
 
+from swimmer_env.provenance import head_commit
+
 from .config import ConfigError, Experiment, set_path, validate
 from .solve import stop_target, time_to_solve_score
 from .training import train
@@ -180,6 +182,7 @@ def open_study(
     study.set_user_attr("requested_trials", len(enqueue))
     study.set_user_attr("objective", objective)
     study.set_user_attr("objective_label", label)
+    study.set_user_attr("commit", head_commit())  # the code (and so the task) the study ran on
     return study, True
 
 

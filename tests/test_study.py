@@ -1,5 +1,6 @@
 """Optuna studies: search spaces, SQLite and PostgreSQL storage, two workers, a killed worker."""
 
+import json
 import os
 import signal
 import subprocess
@@ -141,6 +142,18 @@ def test_sqlite_sweep_and_seeds(tmp_path):
     assert result.returncode == 0, result.stderr[-3000:]
     assert (report / "best_config.yaml").is_file() and (report / "trials.md").is_file()
     assert (report / "history.png").stat().st_size > 5000 and (report / "importances.png").stat().st_size > 5000
+    assert json.loads((report / "study.json").read_text())["commit"] == study.user_attrs["commit"]
+
+
+def test_a_study_keeps_the_commit_it_was_created_at(tmp_path):
+    from agents.study import make_storage, open_study
+    from swimmer_env.provenance import head_commit
+
+    storage = make_storage(f"sqlite:///{tmp_path / 'commit.db'}")
+    _, created = open_study(storage, "c", [{}])
+    again, created_again = open_study(storage, "c", [])
+    assert created and not created_again
+    assert again.user_attrs["commit"] == head_commit() != ""
 
 
 @pytest.mark.slow

@@ -112,6 +112,8 @@ def report_study(storage: str, name: str, out: Path, top: int = 10) -> dict:
         "best_value": complete[0].value if complete else None,
         "importances": importances,
     }
+    if "commit" in study.user_attrs:  # studies before the attribute was kept have none
+        summary["commit"] = study.user_attrs["commit"]
     first = trials[0] if trials else None  # a sweep's first trial is the config as given (train.py sweep)
     if first is not None and first.state.name == "COMPLETE":
         summary["first_trial_value"] = first.value

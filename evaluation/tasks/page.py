@@ -478,16 +478,17 @@ def config_search_lines(algos: tuple[str, ...] = ("ppo", "sac")) -> list[str]:
     """How each (task, algorithm)'s config was chosen, from its study's record (docs/sweeps/) and the config:
     the trials, the config as given (the first trial) against the best, and whether the best was applied."""
     lines = [
-        "| task | algorithm | study | trials run | the config as given (trial 0) | best | best applied to |",
-        "|---|---|---|---|---|---|---|",
+        "| task | algorithm | study | ran at commit | trials run | the config as given (trial 0) | best | best applied to |",
+        "|---|---|---|---|---|---|---|---|",
     ]
     after: list[str] = []
+    undated = False
     for name, task in TASKS.items():
         for algo in algos if task.baselines else ():
             study = f"{SEARCH_MODEL}_{name}_{algo}-{algo}_task"
             record = SWEEPS / study / "study.json"
             if not record.is_file():
-                lines.append(f"| {task.label} | {algo.upper()} | none (not searched) | | | | |")
+                lines.append(f"| {task.label} | {algo.upper()} | none (not searched) | | | | | |")
                 continue
             summary = json.loads(record.read_text())
             configs = {
@@ -500,8 +501,10 @@ def config_search_lines(algos: tuple[str, ...] = ("ppo", "sac")) -> list[str]:
             states = summary.get("states", {})
             if states.get("COMPLETE", 0) + states.get("PRUNED", 0) <= 1:
                 applied = "none: only the config as given ran"
+            undated = undated or "commit" not in summary
             lines.append(
-                f"| {task.label} | {algo.upper()} | [{study}](sweeps/{study}/trials.md) | {_run_trials(summary)} | "
+                f"| {task.label} | {algo.upper()} | [{study}](sweeps/{study}/trials.md) | "
+                f"{summary.get('commit', 'not kept')} | {_run_trials(summary)} | "
                 f"{cell(summary.get('first_trial_value', float('nan')))} | {cell(summary['best_value'])} "
                 f"(trial {summary['best_trial']}) | {applied} |"
             )
@@ -510,7 +513,9 @@ def config_search_lines(algos: tuple[str, ...] = ("ppo", "sac")) -> list[str]:
                 if changed := changed_after_search(configs[model], best):
                     after.append(f"- {task.label}, {algo.upper()}, {model}: {'; '.join(changed)}")
     notes = ["", "Set after the search (the best trial's values -> the config's; its comments say why):", *after]
-    return lines + (notes if after else [])
+    dates = ["", "The studies whose commit was not kept ran before the sprint's stroke start and the station's "
+             "all-step score."]  # fmt: skip
+    return lines + (notes if after else []) + (dates if undated else [])
 
 
 def protocol_lines() -> list[str]:
@@ -664,8 +669,7 @@ def write(reports: list[Report], docs: Path, command: str) -> list[Claim]:
         "One Optuna study per (task, algorithm) on the consistent model, its values applied to both models where "
         "they beat the config as given (`bash scripts/sweep_tasks.sh TASK ALGO`, `configs/search/*_task.yaml`): "
         "each trial trains the config's first seed and is scored by its mean return on its evaluation episodes "
-        f"(seeds {STUDY_SEED_BASE} and up, never the evaluation episodes); the first trial is the config as given. "
-        "The studies ran before the sprint's stroke start and station's all-step score.",
+        f"(seeds {STUDY_SEED_BASE} and up, never the evaluation episodes); the first trial is the config as given.",
         "",
         *config_search_lines(),
         "",
