@@ -1,5 +1,6 @@
 # SAC on the sprint task (swimmer_env.tasks), consistent model: python train.py --config configs/tasks/consistent_sprint_sac.yaml
-# Not tuned: its study (consistent_sprint_sac-sac_task, docs/sweeps/) was stopped for time after its first trial, the config as given
+# Not tuned: its study (consistent_sprint_sac-sac_task, docs/sweeps/; 4 trials on the current sprint, at c664047) put every
+# trial within 0.5 % of the config as given (mean eval return 12.29-12.36 on seed 0), so the config as given stays
 # ActionGain 1.25 added (issue 39): with the plain squashed Gaussian it never acted at +-psi_max; the
 # variants side by side in docs/tasks.md (a fixed low entropy coefficient left one seed at 0.34)
 algo: sac

@@ -1,9 +1,7 @@
 algo: sac
 env:
-  id: SizeChangingSwimmer-v1
+  id: SizeChangingSwimmerSprint-v1
   kwargs:
-    task: sprint
-    start: either
     reward: speed
 n_timesteps: 60000
 n_envs: 4
@@ -22,12 +20,12 @@ policy_kwargs:
   - 64
   activation_fn: relu
 hyperparams:
-  learning_rate: 0.001
+  learning_rate: 0.0005143451777927669
   buffer_size: 60000
-  learning_starts: 2000
+  learning_starts: 1000
   batch_size: 256
   tau: 0.01
-  gamma: 0.99
+  gamma: 0.98
   train_freq: 1
   gradient_steps: 1
   ent_coef: auto
@@ -38,4 +36,6 @@ eval:
 checkpoint_freq: 500000
 checkpoint_keep: 2
 vec_env: native
-wrappers: []
+wrappers:
+- ActionGain:
+    gain: 1.25
