@@ -38,7 +38,8 @@ DEFAULT_TASK = "cruise"
 class TaskTarget:
     """A target ``evaluate.py tasks`` judges a learned policy by (on its worst seed): its score over the score
     of the policy named ``reference`` (``kind="ratio"``; ``"best_known"``: the references' best known), or its
-    score detail named ``reference`` (``kind="detail"``), at least (``above``) or at most ``threshold``."""
+    score detail named ``reference`` (``kind="detail"``, the worst of its runs' values), at least (``above``) or
+    at most ``threshold``."""
 
     key: str  # the claim id's suffix
     statement: str

@@ -313,3 +313,26 @@ def test_the_page_names_what_a_config_set_after_its_search():
         "`hyperparams.ent_coef` 0.0 -> 0.01",
         "`n_timesteps` 4000000 -> 6000000",
     ]
+
+
+def test_a_detail_target_is_judged_on_the_worst_of_the_runs_values():
+    """A station family's success target takes its lowest success rate over the runs, not the success of the run
+    that scores worst: two made-up runs where the worse-scoring one keeps station more often."""
+    from dataclasses import replace
+    from pathlib import Path
+
+    from evaluation.tasks.page import _target_claim
+    from swimmer_env.benchmark.report import Report
+
+    env_id = "SizeChangingSwimmerStation-v0"
+    committed = Report.read(Path(__file__).resolve().parents[1] / "docs" / "leaderboard" / env_id / "dagger.json")
+    family = replace(
+        committed,
+        runs=["a", "b"],
+        normalized_scores=[[0.5] * 16, [0.9] * 16],
+        measures=[{"success_rate": 0.75}, {"success_rate": 0.25}],
+    )
+    assert family.worst_run() == 0
+    success = next(t for t in StationTask.targets if t.key == "success")
+    claim, value = _target_claim(success, family, {}, env_id, "rest", "tag", "who")
+    assert value == 0.25 and claim.verdict == "not reproduced"

@@ -10,13 +10,14 @@
 # DAgger stages (references v4, docs/variants/consistent_station_finetune_dagger.json), normalised / success:
 # log std -2 at the start 0.985 / 0.938 and 0.966 / 0.812; learning rate 2.5e-4 (the PPO config's 7.7e-4)
 # 0.999 / 1.000 and 0.983 / 0.688; that rate for 5 M steps 0.992 / 0.938 and 0.999 / 0.938, the one with both
-# seeds above MPPI (0.975) and at success 0.9 or more, so it fine-tunes so; seed 2 (DAgger and this fine-tune) 0.989 / 0.938. (5 M at the PPO config's rate had
-# lost an episode: docs/variants/consistent_station_longer_dagger.json.)
+# seeds above MPPI (0.975) and at success 0.9 or more, so it fine-tunes so; seed 2 (DAgger and this fine-tune)
+# 0.989 / 0.938 on v4, seeds 3 and 4 0.990 / 0.938 and 0.992 / 0.938 on v5 (scripts/score_variants.py). (5 M at
+# the PPO config's rate had lost an episode: docs/variants/consistent_station_longer_dagger.json.)
 network: configs/tasks/consistent_station_ppo.yaml
 iterations: 6
 episodes: 16
 epochs: 20
-seeds: [0, 1, 2]  # three: each DAgger stage 1296-1727 s of planning on 2 shared cores
+seeds: [0, 1, 2, 3, 4]  # each DAgger stage 1199-1727 s of planning on 2 shared cores
 finetune_timesteps: 5000000
 critic_warmup: 250000
 finetune_learning_rate: 0.00025

@@ -13,6 +13,6 @@ network: configs/tasks/consistent_track_ppo.yaml
 iterations: 6
 episodes: 16
 epochs: 20
-seeds: [0, 1, 2]
+seeds: [0, 1, 2, 3, 4]  # seeds 3-4 (959 s and 970 s of planning beside 2 other jobs): 0.931 / 0.927 on references v5
 finetune_timesteps: 10000000
 finetune_learning_rate: 0.00025

@@ -14,5 +14,5 @@ network: configs/tasks/printed_track_ppo.yaml
 iterations: 10
 episodes: 16
 epochs: 20
-seeds: [0, 1, 2]
+seeds: [0, 1, 2, 3, 4]  # seeds 3-4 (1329 s and 1294 s of planning beside another job): 0.951 / 0.954 on references v5
 planner_samples: 1024

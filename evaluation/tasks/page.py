@@ -354,8 +354,9 @@ def _target_claim(target: TaskTarget, family: Report, named: dict[str, Report], 
         else:
             return None
         value = _worst(family) / base
-    else:  # the worst run's (by its normalised mean)
-        value = family.measures[family.worst_run()][target.reference]
+    else:  # the worst of the runs' values (a seed's success can be below the worst-scoring run's)
+        values = [measures[target.reference] for measures in family.measures]
+        value = min(values) if target.above else max(values)
     note = target.note_above_one if value > 1 else ""
     judge, margin = (above, -1e-12) if target.above else (below, 1e-12)
     words = f"{'>=' if target.above else '<='} {target.threshold:g}"
