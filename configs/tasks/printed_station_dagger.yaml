@@ -12,7 +12,7 @@ network: configs/tasks/printed_station_ppo.yaml
 iterations: 6
 episodes: 16
 epochs: 20
-seeds: [0, 1, 2, 3]  # DAgger stages 1268-1503 s of planning on 2 shared cores; seeds 2-3 on references v5 0.989 / 0.993,
-# success 0.938 / 0.875 (seed 3 the first below 0.9)
+seeds: [0, 1, 2, 3, 4]  # DAgger stages 758-1503 s of planning on 2 shared cores; seeds 2-4 on references v5 and v6
+# 0.989 / 0.993 / 0.982, success 0.938 / 0.875 / 0.688 (seeds 3 and 4 below 0.9)
 finetune_timesteps: 2000000
 critic_warmup: 250000
