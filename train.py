@@ -260,7 +260,7 @@ def _distill_main(argv: list[str]) -> int:
     parser.add_argument("--seed", type=int, help="one seed (default: every seed of the config)")
     parser.add_argument("--out", help="run directory for --seed (default trained/tasks/<config>/seed<N>)")
     parser.add_argument("--finetune-only", action="store_true",
-                        help="only PPO's fine-tuning (finetune_timesteps) of a run whose DAgger stage is done")  # fmt: skip
+                        help="only PPO's fine-tuning of a run whose DAgger stage is done: the phases it has not had")  # fmt: skip
     args = parser.parse_args(argv)
     from agents.distill import DistillConfig, distill, finetune
 
@@ -279,7 +279,8 @@ def _distill_main(argv: list[str]) -> int:
             print(f"error: {args.config}: --finetune-only needs finetune_timesteps > 0", file=sys.stderr)
             return 2
         record = finetune(config, seed, out) if args.finetune_only else distill(config, seed, out)
-        tuned = f", fine-tuned {record['finetune']['timesteps']} steps" if "finetune" in record else ""
+        steps = sum(record[key]["timesteps"] for key in ("finetune", "second_finetune") if key in record)
+        tuned = f", fine-tuned {steps} steps" if "finetune" in record else ""
         print(f"saved {out}: {record['planner_steps']} labels in {record['wall_clock_s']:.0f} s{tuned}")
     return 0
 

@@ -61,6 +61,8 @@ class DistillConfig:
     finetune_log_std: float | None = None  # the actor's log std as fine-tuning starts (None: the PPO config's)
     finetune_learning_rate: float | None = None  # PPO's learning rate while fine-tuning (None: the PPO config's)
     finetune_start: str | None = None  # the env's start while fine-tuning, e.g. stroke_or_rest (None: the PPO config's)
+    second_finetune_timesteps: int = 0  # PPO's env steps of a second fine-tune, continuing the first (0: none)
+    second_finetune_learning_rate: float | None = None  # its learning rate (None: the first fine-tune's)
 
     @classmethod
     def load(cls, path: str | Path) -> DistillConfig:
@@ -78,6 +80,11 @@ class DistillConfig:
             raise ValueError(f"{path}: network: missing (the PPO config whose network it fills)")
         config = cls(**{k: tuple(v) if isinstance(v, list) else v for k, v in raw.items()})
         _check_values(config, path)
+        algo = load_config(config.network).algo
+        if algo != "ppo":  # DAgger fills PPO's policy_net and action_net, and the fine-tune is PPO's
+            raise ValueError(
+                f"{path}: network: {config.network} has algo {algo}; DAgger fills a PPO network (algo: ppo)"
+            )
         return config
 
 
@@ -89,18 +96,21 @@ def _check_values(config: DistillConfig, path: str | Path) -> None:
     samples = config.planner_samples
     if samples is not None and (isinstance(samples, bool) or not isinstance(samples, int) or samples < 2):
         raise ValueError(f"{path}: planner_samples must be a whole number >= 2 or null, got {samples!r}")
-    for key in ("finetune_timesteps", "critic_warmup"):
+    for key in ("finetune_timesteps", "critic_warmup", "second_finetune_timesteps"):
         if not isinstance(getattr(config, key), int) or getattr(config, key) < 0:
             raise ValueError(f"{path}: {key} must be a whole number >= 0, got {getattr(config, key)!r}")
     if config.critic_warmup > config.finetune_timesteps:
         raise ValueError(f"{path}: critic_warmup ({config.critic_warmup}) exceeds finetune_timesteps "
                          f"({config.finetune_timesteps}): it is the first part of them")  # fmt: skip
-    for key in ("finetune_log_std", "finetune_learning_rate"):
+    if config.second_finetune_timesteps and not config.finetune_timesteps:
+        raise ValueError(f"{path}: second_finetune_timesteps needs finetune_timesteps > 0: it continues that one")
+    for key in ("finetune_log_std", "finetune_learning_rate", "second_finetune_learning_rate"):
         value = getattr(config, key)
         if value is not None and (isinstance(value, bool) or not isinstance(value, (int, float))):
             raise ValueError(f"{path}: {key} must be a number, got {value!r}")
-    if config.finetune_learning_rate is not None and not config.finetune_learning_rate > 0:
-        raise ValueError(f"{path}: finetune_learning_rate must be > 0, got {config.finetune_learning_rate!r}")
+    for key in ("finetune_learning_rate", "second_finetune_learning_rate"):
+        if getattr(config, key) is not None and not getattr(config, key) > 0:
+            raise ValueError(f"{path}: {key} must be > 0, got {getattr(config, key)!r}")
     if not 0.0 <= config.expert_share <= 1.0:
         raise ValueError(f"{path}: expert_share must lie in [0, 1], got {config.expert_share!r}")
     if config.finetune_start is not None and config.finetune_start not in START_CHOICES:
@@ -255,21 +265,47 @@ def distill(config: DistillConfig, seed: int, out: Path) -> dict[str, Any]:
 def _write_record(out: Path, record: dict[str, Any]) -> None:
     """distill.json, and train_time.txt: both stages' wall clock and env steps (MPPI's labels, PPO's steps)."""
     (out / "distill.json").write_text(json.dumps(record, indent=1) + "\n")
-    tuned = record.get("finetune", {})
-    wall = record["wall_clock_s"] + tuned.get("wall_clock_s", 0.0)
-    (out / "train_time.txt").write_text(
-        f"wall_clock_s: {wall:.1f}\ntimesteps: {record['planner_steps'] + tuned.get('timesteps', 0)}\n"
-    )
+    phases = [record[key] for key in ("finetune", "second_finetune") if key in record]
+    wall = record["wall_clock_s"] + sum(phase["wall_clock_s"] for phase in phases)
+    steps = record["planner_steps"] + sum(phase["timesteps"] for phase in phases)
+    (out / "train_time.txt").write_text(f"wall_clock_s: {wall:.1f}\ntimesteps: {steps}\n")
 
 
 def finetune(config: DistillConfig, seed: int, out: Path) -> dict[str, Any]:
     """Stage 2: PPO fine-tunes the DAgger run in ``out`` for ``config.finetune_timesteps`` env steps (as
-    ``train.py --resume``: the run's model, statistics and config), and distill.json records it."""
+    ``train.py --resume``: the run's model, statistics and config), then, with ``second_finetune_timesteps``,
+    continues it at ``second_finetune_learning_rate``; each phase the run has not had yet runs, and
+    distill.json records it."""
+    record = json.loads((out / "distill.json").read_text())
+    second = config.second_finetune_timesteps
+    if "finetune" in record and (not second or "second_finetune" in record):
+        raise ValueError(f"{out}: already fine-tuned ({record['finetune']['timesteps']} steps)")
+    if "finetune" not in record:
+        record["finetune"] = _first_finetune(config, seed, out)
+        _write_record(out, record)
+    if second:
+        record["second_finetune"] = _second_finetune(config, seed, out)
+        _write_record(out, record)
+    return record
+
+
+def _second_finetune(config: DistillConfig, seed: int, out: Path) -> dict[str, Any]:
+    """The fine-tuned run continued for ``second_finetune_timesteps`` more env steps, its rate set where given."""
+    from agents.checkpoints import model_timesteps  # imports SB3 (the train extra), needed only here
     from agents.training import train  # the train extra (SB3), needed only here
 
-    record = json.loads((out / "distill.json").read_text())
-    if "finetune" in record:
-        raise ValueError(f"{out}: already fine-tuned ({record['finetune']['timesteps']} steps)")
+    before = model_timesteps(out / MODEL_FILE)
+    if config.second_finetune_learning_rate is not None:
+        _finetune_start(out, None, config.second_finetune_learning_rate)
+    result = train(load_config(out / "config.yaml"), out, seed, config.second_finetune_timesteps, resume=True)
+    return {"timesteps": result.num_timesteps - before, "learning_rate": config.second_finetune_learning_rate,
+            "wall_clock_s": result.wall_clock_s}  # fmt: skip
+
+
+def _first_finetune(config: DistillConfig, seed: int, out: Path) -> dict[str, Any]:
+    """PPO's first fine-tune of the DAgger network: its critic warm-up, start, exploration and rate."""
+    from agents.training import train  # the train extra (SB3), needed only here
+
     network = load_config(out / "config.yaml")
     if config.finetune_start is not None:
         kwargs = {**network.env.kwargs, "start": config.finetune_start}
@@ -277,12 +313,9 @@ def finetune(config: DistillConfig, seed: int, out: Path) -> dict[str, Any]:
     if config.finetune_log_std is not None or config.finetune_learning_rate is not None:
         _finetune_start(out, config.finetune_log_std, config.finetune_learning_rate)
     result = train(network, out, seed, config.finetune_timesteps, resume=True, critic_warmup=config.critic_warmup)
-    record["finetune"] = {"timesteps": result.num_timesteps, "critic_warmup": config.critic_warmup,
-                          "log_std": config.finetune_log_std, "learning_rate": config.finetune_learning_rate,
-                          "start": network.env.env_kwargs.get("start"),
-                          "wall_clock_s": result.wall_clock_s}  # fmt: skip
-    _write_record(out, record)
-    return record
+    return {"timesteps": result.num_timesteps, "critic_warmup": config.critic_warmup,
+            "log_std": config.finetune_log_std, "learning_rate": config.finetune_learning_rate,
+            "start": network.env.env_kwargs.get("start"), "wall_clock_s": result.wall_clock_s}  # fmt: skip
 
 
 def _finetune_start(out: Path, log_std: float | None, learning_rate: float | None) -> None:

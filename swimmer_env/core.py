@@ -422,7 +422,7 @@ class SwimmerCore:
                 self._reset_start(idx[below_half == side], rng, name, noise)
         else:
             self._reset_start(idx, rng, start, noise)
-        self.task.reset(np.arange(self.num_swimmers)[indices], rng)  # after the start: its draws come next
+        self.task.reset(idx, rng)  # after the start: its draws come next
 
     def _reset_start(self, idx: np.ndarray, rng, start: str, noise: float) -> None:
         """One start that is not a mixture (rest, inflated or stroke) for the swimmers ``idx``."""

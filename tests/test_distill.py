@@ -20,6 +20,8 @@ BAD_CONFIGS = [  # (the YAML after `network:`, the one-line error it gets)
     ("planner_samples: 1", "planner_samples must be a whole number >= 2 or null, got 1"),
     ("planner_samples: 64.5", "planner_samples must be a whole number >= 2 or null, got 64.5"),
     ("finetune_start: both", "finetune_start must be one of .* or null, got 'both'"),
+    ("second_finetune_timesteps: 10", r"second_finetune_timesteps needs finetune_timesteps > 0"),
+    ("finetune_timesteps: 10\nsecond_finetune_learning_rate: 0", "second_finetune_learning_rate must be > 0"),
 ]
 
 
@@ -28,6 +30,13 @@ def test_a_dagger_config_names_its_unknown_keys_and_bad_values(tmp_path, body, e
     path = tmp_path / "d.yaml"
     path.write_text(f"network: configs/tasks/printed_sprint_ppo.yaml\n{body}\n")
     with pytest.raises(ValueError, match=error):
+        DistillConfig.load(path)
+
+
+def test_a_dagger_config_whose_network_is_not_ppo_is_named(tmp_path):
+    path = tmp_path / "d.yaml"
+    path.write_text("network: configs/tasks/printed_sprint_sac.yaml\n")
+    with pytest.raises(ValueError, match=r"printed_sprint_sac\.yaml has algo sac; DAgger fills a PPO network"):
         DistillConfig.load(path)
 
 
@@ -158,3 +167,13 @@ def test_distill_writes_a_run_the_score_function_takes(tmp_path):
     assert after.raw_scores != report.raw_scores  # the fine-tuned model acts otherwise
     with pytest.raises(ValueError, match="already fine-tuned"):
         finetune(replace(config, finetune_timesteps=4096), 0, tmp_path / "run")
+
+    # a second fine-tune continues the first at its own rate: the phase the run has not had runs alone
+    more = replace(stage, second_finetune_timesteps=4096, second_finetune_learning_rate=3e-5)
+    continued = finetune(more, 0, tmp_path / "run")
+    assert continued["finetune"] == tuned["finetune"] and continued["second_finetune"]["timesteps"] >= 4096
+    assert PPO.load(tmp_path / "run" / "model.zip", device="cpu").learning_rate == 3e-5
+    times = dict(line.split(": ") for line in (tmp_path / "run" / "train_time.txt").read_text().splitlines())
+    assert int(times["timesteps"]) == 128 + tuned["finetune"]["timesteps"] + continued["second_finetune"]["timesteps"]
+    with pytest.raises(ValueError, match="already fine-tuned"):
+        finetune(more, 0, tmp_path / "run")

@@ -7,7 +7,10 @@
 # config's hyperparameters), the first 250 k training the critic alone (critic_warmup): DAgger alone did not hold
 # the mark (docs/tasks.md, The planner distilled), and without the warm-up the fine-tune left seed 1 at 0.962.
 # The DAgger stage does not repeat bit for bit (its first fit differs in the 9th digit, and the learner's episodes
-# then part): rerun, seed 0's DAgger alone scored 0.579 where the first run had 0.866.
+# then part): rerun, seed 0's DAgger alone scored 0.579 where the first run had 0.866. A second fine-tune of 3 M
+# more steps (second_finetune_timesteps) at 2.5e-4 lifted seeds 3 and 4 to success 0.938, but took seed 3 from
+# 0.992 to 0.979 (below MPPI's 0.982) and seed 2's success from 0.938 to 0.75; at 1e-4 (seeds 2-4) seed 3 0.979
+# again and seed 4 0.875: not kept (docs/variants/printed_station_second_finetune_dagger.json, references v6).
 network: configs/tasks/printed_station_ppo.yaml
 iterations: 6
 episodes: 16

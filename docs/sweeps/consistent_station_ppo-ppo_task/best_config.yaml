@@ -1,38 +1,39 @@
 algo: ppo
 env:
-  id: SizeChangingSwimmer-v1
+  id: SizeChangingSwimmerStation-v1
   kwargs:
-    task: station
     reward: speed
-n_timesteps: 4000000
-n_envs: 32
+n_timesteps: 6000000
+n_envs: 128
 seeds:
 - 0
 - 1
 - 2
+- 3
+- 4
 normalize:
   norm_obs: true
   norm_reward: true
-  gamma: 0.995
+  gamma: 0.99
 policy: MlpPolicy
 policy_kwargs:
   net_arch:
   - 64
   - 64
   activation_fn: tanh
-  log_std_init: -1.0643774535204684
+  log_std_init: -1.135121499151568
 hyperparams:
-  learning_rate: 0.0007689055060965088
-  n_steps: 128
-  batch_size: 2048
-  n_epochs: 10
+  learning_rate: 0.0007172826842715072
+  n_steps: 64
+  batch_size: 512
+  n_epochs: 3
   gamma: 0.99
   gae_lambda: 0.9
-  clip_range: 0.3
-  ent_coef: 0.0
+  clip_range: 0.1
+  ent_coef: 0.01
   max_grad_norm: 0.5
 eval:
-  freq: 1333333
+  freq: 2000000
   episodes: 16
   stop_every: null
 checkpoint_freq: 500000
