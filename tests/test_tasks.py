@@ -315,6 +315,29 @@ def test_the_page_names_what_a_config_set_after_its_search():
     ]
 
 
+def test_the_page_names_the_trial_each_config_took_when_it_is_not_the_best():
+    """A search's best trial may lose on the config's other seeds; a config that took another trial's values is
+    named with that trial, and what it set after the search is measured from that trial."""
+    from evaluation.tasks.page import _applied_words, _held_trials, changed_after_search
+
+    ranked = [{"trial": 8, "params": {"n_envs": 128, "hyperparams.clip_range": 0.1, "hyperparams.n_epochs": 3}},
+              {"trial": 5, "params": {"n_envs": 128, "hyperparams.clip_range": 0.1, "hyperparams.n_epochs": 10}},
+              {"trial": 0, "params": {"n_envs": 32, "hyperparams.clip_range": 0.3, "hyperparams.n_epochs": 10}}]  # fmt: skip
+    summary = {"states": {"COMPLETE": 3}, "best_trial": 8, "complete_params": ranked}
+    fifth = {"n_envs": 128, "hyperparams": {"clip_range": 0.1, "n_epochs": 10, "ent_coef": 0.01}}
+    given = {"n_envs": 32, "hyperparams": {"clip_range": 0.3, "n_epochs": 10, "ent_coef": 0.01}}
+    held = _held_trials(summary, {"consistent": fifth, "printed": given})
+    assert held == {"consistent": ranked[1]}  # the config as given (trial 0) is not a trial applied
+    assert _applied_words(summary, held) == "trial 5: consistent"
+    best = {"n_envs": 128, "hyperparams": {"clip_range": 0.1, "n_epochs": 3, "ent_coef": 0.0}}
+    assert changed_after_search(fifth, best, ranked[1]["params"]) == ["`hyperparams.ent_coef` 0.0 -> 0.01"]
+    both = _held_trials(
+        summary, {"consistent": fifth, "printed": {**fifth, "hyperparams": {"n_epochs": 3, "clip_range": 0.1}}}
+    )
+    assert _applied_words(summary, both) == "yes: printed; trial 5: consistent"
+    assert _applied_words(summary, {}) == "no: the config as given kept"
+
+
 def test_a_detail_target_is_judged_on_the_worst_of_the_runs_values():
     """A station family's success target takes its lowest success rate over the runs, not the success of the run
     that scores worst: two made-up runs where the worse-scoring one keeps station more often."""

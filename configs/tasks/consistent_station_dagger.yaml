@@ -13,7 +13,7 @@
 # seeds above MPPI (0.975) and at success 0.9 or more, so it fine-tunes so; seed 2 (DAgger and this fine-tune)
 # 0.989 / 0.938 on v4, seeds 3 and 4 0.990 / 0.938 and 0.992 / 0.938 on v5 (scripts/score_variants.py). (5 M at
 # the PPO config's rate had lost an episode: docs/variants/consistent_station_longer_dagger.json.)
-network: configs/tasks/consistent_station_ppo.yaml
+network: configs/tasks/consistent_station_dagger_network.yaml  # consistent_station_ppo.yaml before its current search
 iterations: 6
 episodes: 16
 epochs: 20

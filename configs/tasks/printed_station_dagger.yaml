@@ -11,7 +11,7 @@
 # more steps (second_finetune_timesteps) at 2.5e-4 lifted seeds 3 and 4 to success 0.938, but took seed 3 from
 # 0.992 to 0.979 (below MPPI's 0.982) and seed 2's success from 0.938 to 0.75; at 1e-4 (seeds 2-4) seed 3 0.979
 # again and seed 4 0.875: not kept (docs/variants/printed_station_second_finetune_dagger.json, references v6).
-network: configs/tasks/printed_station_ppo.yaml
+network: configs/tasks/printed_station_dagger_network.yaml  # printed_station_ppo.yaml before its current search
 iterations: 6
 episodes: 16
 epochs: 20

@@ -61,23 +61,23 @@ SizeChangingSwimmerSprint-v1:
   ent_coef: 0.0
   max_grad_norm: 0.5
 SizeChangingSwimmerStation-v1:
-  n_envs: 32
+  n_envs: 128
   n_timesteps: 6000000.0
   policy: MlpPolicy
   normalize:
     norm_obs: true
     norm_reward: true
     gamma: 0.99
-  policy_kwargs: dict(net_arch=[64, 64], activation_fn=nn.Tanh, log_std_init=-1.064)
+  policy_kwargs: dict(net_arch=[64, 64], activation_fn=nn.Tanh, log_std_init=-0.7724)
   env_kwargs:
     reward: speed
-  learning_rate: 0.0007689
-  n_steps: 128
+  learning_rate: 0.0004171
+  n_steps: 64
   batch_size: 2048
   n_epochs: 10
   gamma: 0.99
-  gae_lambda: 0.9
-  clip_range: 0.3
+  gae_lambda: 0.95
+  clip_range: 0.1
   ent_coef: 0.01
   max_grad_norm: 0.5
 SizeChangingSwimmerTrack-v1:
@@ -122,23 +122,23 @@ SizeChangingSwimmerSprint-v0:
   ent_coef: 0.0
   max_grad_norm: 0.5
 SizeChangingSwimmerStation-v0:
-  n_envs: 32
+  n_envs: 128
   n_timesteps: 6000000.0
   policy: MlpPolicy
   normalize:
     norm_obs: true
     norm_reward: true
     gamma: 0.99
-  policy_kwargs: dict(net_arch=[64, 64], activation_fn=nn.Tanh, log_std_init=-1.064)
+  policy_kwargs: dict(net_arch=[64, 64], activation_fn=nn.Tanh, log_std_init=-0.7724)
   env_kwargs:
     reward: speed
-  learning_rate: 0.0007689
-  n_steps: 128
+  learning_rate: 0.0004171
+  n_steps: 64
   batch_size: 2048
   n_epochs: 10
   gamma: 0.99
-  gae_lambda: 0.9
-  clip_range: 0.3
+  gae_lambda: 0.95
+  clip_range: 0.1
   ent_coef: 0.01
   max_grad_norm: 0.5
 SizeChangingSwimmerTrack-v0:

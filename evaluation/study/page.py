@@ -122,5 +122,6 @@ def report_study(storage: str, name: str, out: Path, top: int = 10) -> dict:
         _best_config(out, complete[0])
         summary["best_trial"] = complete[0].number
         summary["best_params"] = complete[0].params
+        summary["complete_params"] = [{"trial": t.number, "value": t.value, "params": t.params} for t in complete]
     (out / "study.json").write_text(json.dumps(summary, indent=2, default=str))
     return summary

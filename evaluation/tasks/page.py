@@ -457,15 +457,47 @@ def flat_config(config: dict[str, Any], prefix: str = "") -> dict[str, Any]:
     return flat
 
 
-def changed_after_search(config: dict[str, Any], best: dict[str, Any]) -> list[str]:
-    """The training settings where a config differs from its study's best trial (docs/sweeps/*/best_config.yaml):
-    what was set after the search, each as "key: best -> now"."""
+def changed_after_search(
+    config: dict[str, Any], best: dict[str, Any], params: dict[str, Any] | None = None
+) -> list[str]:
+    """The training settings where a config differs from its study's best trial (docs/sweeps/*/best_config.yaml),
+    or from the trial of ``params`` (the best trial's config with that trial's values): what was set after the
+    search, each as "key: trial -> now"."""
     now = flat_config({k: config[k] for k in TRAINING_KEYS if k in config})
-    then = flat_config({k: best[k] for k in TRAINING_KEYS if k in best})
+    then = {**flat_config({k: best[k] for k in TRAINING_KEYS if k in best}), **(params or {})}
     now.pop("env.id", None)  # the model: one search serves both
     return [
         f"`{key}` {then.get(key)} -> {value}" for key, value in sorted(now.items()) if not _same(value, then.get(key))
     ]
+
+
+def _held_trials(summary: dict[str, Any], configs: dict[str, dict[str, Any]]) -> dict[str, dict[str, Any]]:
+    """Per model, the best-ranked completed trial after the first (the config as given) whose values its config
+    holds; models holding none are left out. A study reported before its trials' values were kept: the best."""
+    ranked = summary.get("complete_params") or [
+        {"trial": summary.get("best_trial"), "params": summary.get("best_params", {})}
+    ]
+    held = {}
+    for model, config in configs.items():
+        trial = next((t for t in ranked if t["trial"] != 0 and _applied(config, t["params"])), None)
+        if trial is not None:
+            held[model] = trial
+    return held
+
+
+def _applied_words(summary: dict[str, Any], held: dict[str, dict[str, Any]]) -> str:
+    """Which trial's values each model's config took: "yes: ..." for the best, "trial N: ..." for another."""
+    states = summary.get("states", {})
+    if states.get("COMPLETE", 0) + states.get("PRUNED", 0) <= 1:
+        return "none: only the config as given ran"
+    if summary.get("best_trial") == 0:
+        return "the config as given is the best"
+    by_trial: dict[int, list[str]] = {}
+    for model, trial in sorted(held.items()):
+        by_trial.setdefault(trial["trial"], []).append(model)
+    words = [("yes: " if n == summary.get("best_trial") else f"trial {n}: ") + ", ".join(models)
+             for n, models in sorted(by_trial.items(), key=lambda item: item[0] != summary.get("best_trial"))]  # fmt: skip
+    return "; ".join(words) or "no: the config as given kept"
 
 
 def _run_trials(summary: dict[str, Any]) -> str:
@@ -480,7 +512,7 @@ def config_search_lines(algos: tuple[str, ...] = ("ppo", "sac")) -> list[str]:
     """How each (task, algorithm)'s config was chosen, from its study's record (docs/sweeps/) and the config:
     the trials, the config as given (the first trial) against the best, and whether the best was applied."""
     lines = [
-        "| task | algorithm | study | ran at commit | trials run | the config as given (trial 0) | best | best applied to |",
+        "| task | algorithm | study | ran at commit | trials run | the config as given (trial 0) | best | applied to |",
         "|---|---|---|---|---|---|---|---|",
     ]
     after: list[str] = []
@@ -496,13 +528,8 @@ def config_search_lines(algos: tuple[str, ...] = ("ppo", "sac")) -> list[str]:
             configs = {
                 p.stem.split("_")[0]: yaml.safe_load(p.read_text()) for p in CONFIGS.glob(f"*_{name}_{algo}.yaml")
             }
-            holding = sorted(m for m, c in configs.items() if _applied(c, summary.get("best_params", {})))
-            applied = f"yes: {', '.join(holding)}" if holding else "no: the config as given kept"
-            if summary.get("best_trial") == 0:
-                applied = "the config as given is the best"
-            states = summary.get("states", {})
-            if states.get("COMPLETE", 0) + states.get("PRUNED", 0) <= 1:
-                applied = "none: only the config as given ran"
+            held = _held_trials(summary, configs)
+            applied = _applied_words(summary, held)
             undated = undated or "commit" not in summary
             lines.append(
                 f"| {task.label} | {algo.upper()} | [{study}](sweeps/{study}/trials.md) | "
@@ -511,13 +538,29 @@ def config_search_lines(algos: tuple[str, ...] = ("ppo", "sac")) -> list[str]:
                 f"(trial {summary['best_trial']}) | {applied} |"
             )
             best = yaml.safe_load((SWEEPS / study / "best_config.yaml").read_text())
-            for model in holding if summary.get("best_trial") != 0 else sorted(configs):
-                if changed := changed_after_search(configs[model], best):
+            for model in sorted(held) if summary.get("best_trial") != 0 else sorted(configs):
+                trial = held.get(model, {"params": {}})
+                if changed := changed_after_search(configs[model], best, trial["params"]):
                     after.append(f"- {task.label}, {algo.upper()}, {model}: {'; '.join(changed)}")
-    notes = ["", "Set after the search (the best trial's values -> the config's; its comments say why):", *after]
+    notes = ["", "Set after the search (the applied trial's values -> the config's; its comments say why):", *after]
     dates = ["", "The studies whose commit was not kept ran before the sprint's stroke start and the station's "
              "all-step score."]  # fmt: skip
     return lines + (notes if after else []) + (dates if undated else [])
+
+
+def search_seed_lines() -> list[str]:
+    """The searches' best trials trained on every seed of the config (docs/variants/*_search.json): a trial scores
+    one seed, and a family is judged on its worst."""
+    records = variant_lines("*_search.json")
+    if not records:
+        return []
+    return [
+        "A trial trains one seed, and a family is judged on its worst run, so before a search's values are "
+        "applied its best trials train more of the config's seeds (`train.py --config ... --set KEY=VALUE "
+        "--seed N`, the trial's values set). Each record: the runs committed before, then the trials' runs.",
+        "",
+        *records,
+    ]
 
 
 def protocol_lines() -> list[str]:
@@ -675,6 +718,7 @@ def write(reports: list[Report], docs: Path, command: str) -> list[Claim]:
         "",
         *config_search_lines(),
         "",
+        *search_seed_lines(),
         *learning_lines(reports),
         "## Scores",
         "",

@@ -1,11 +1,10 @@
 algo: ppo
 env:
-  id: SizeChangingSwimmer-v1
+  id: SizeChangingSwimmerStation-v1
   kwargs:
-    task: station
     reward: speed
 n_timesteps: 6000000
-n_envs: 32
+n_envs: 128
 seeds:
 - 2
 - 0
@@ -22,15 +21,15 @@ policy_kwargs:
   - 64
   - 64
   activation_fn: tanh
-  log_std_init: -1.064
+  log_std_init: -0.7724
 hyperparams:
-  learning_rate: 0.0007689
-  n_steps: 128
+  learning_rate: 0.0004171
+  n_steps: 64
   batch_size: 2048
   n_epochs: 10
   gamma: 0.99
-  gae_lambda: 0.9
-  clip_range: 0.3
+  gae_lambda: 0.95
+  clip_range: 0.1
   ent_coef: 0.01
   max_grad_norm: 0.5
 eval:
