@@ -549,8 +549,8 @@ def config_search_lines(algos: tuple[str, ...] = ("ppo", "sac")) -> list[str]:
 
 
 def search_seed_lines() -> list[str]:
-    """The searches' best trials trained on every seed of the config (docs/variants/*_search.json): a trial scores
-    one seed, and a family is judged on its worst."""
+    """The searches' best trials trained on more of the config's seeds (docs/variants/*_search.json): a trial
+    scores one seed, and a family is judged on its worst."""
     records = variant_lines("*_search.json")
     if not records:
         return []
