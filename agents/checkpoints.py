@@ -120,6 +120,17 @@ def _checkpoint_names(steps: int) -> dict[str, str]:
     }
 
 
+def checkpoint_at(model_file: Path) -> tuple[Path, dict[str, str]] | None:
+    """For a checkpoint's model file (``RUN/checkpoints/model_N_steps.zip``): its run directory and its
+    files' names relative to that directory; None for any other path."""
+    model_file = Path(model_file)
+    match = _CHECKPOINT.match(model_file.name)
+    if match is None or model_file.parent.name != CHECKPOINTS:
+        return None
+    names = _checkpoint_names(int(match.group(1)))
+    return model_file.parent.parent, {key: f"{CHECKPOINTS}/{name}" for key, name in names.items()}
+
+
 FINAL_NAMES = {"model": MODEL_FILE, "vecnormalize": VECNORMALIZE_FILE, "replay_buffer": REPLAY_BUFFER_FILE}
 
 

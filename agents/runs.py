@@ -24,7 +24,7 @@ from swimmer_env.sensing import Sensing, new_episodes
 from swimmer_env.vector import SwimmerVecEnv
 from swimmer_env.wrappers import WRAPPERS
 
-from .checkpoints import MODEL_FILE, VECNORMALIZE_FILE, model_timesteps, write_text
+from .checkpoints import MODEL_FILE, VECNORMALIZE_FILE, checkpoint_at, model_timesteps, write_text
 from .config import Experiment, algorithm_class, validate
 
 CONFIG_FILE = "config.yaml"
@@ -203,8 +203,9 @@ def training_compute(path: str | Path) -> dict[str, float]:
     return {key.strip(): float(value) for key, value in pairs}
 
 
-def load_run(path: str | Path, model_file: str = MODEL_FILE) -> TrainedRun:
-    """Load model, VecNormalize statistics (frozen) and resolved config from a run directory."""
+def load_run(path: str | Path, model_file: str = MODEL_FILE, vecnormalize_file: str = VECNORMALIZE_FILE) -> TrainedRun:
+    """Load model, VecNormalize statistics (frozen) and resolved config from a run directory (file names
+    relative to it: a checkpoint's are ``checkpoints/model_N_steps.zip`` and its statistics)."""
     import pickle
 
     path = Path(path)
@@ -218,7 +219,7 @@ def load_run(path: str | Path, model_file: str = MODEL_FILE) -> TrainedRun:
     model = algorithm_class(config.algo).load(path / model_file, device="cpu")
     mean = var = None
     clip_obs, epsilon = 10.0, 1e-8
-    vecnorm_path = path / VECNORMALIZE_FILE
+    vecnorm_path = path / vecnormalize_file
     if vecnorm_path.is_file():
         with vecnorm_path.open("rb") as f:
             vecnorm = pickle.load(f)  # trusted file only (see the README)
@@ -232,7 +233,8 @@ def load_run(path: str | Path, model_file: str = MODEL_FILE) -> TrainedRun:
 def load_policy(spec: str | Path) -> Any:
     """A policy for ``swimmer_env.benchmark.score`` from the command line's words: ``module:function`` (an
     importable callable, observations -> actions), a run directory, or a model.zip inside one (its
-    config.yaml and statistics beside it). One-line errors for a path or a name that is not there."""
+    config.yaml and statistics beside it) or a checkpoint's ``RUN/checkpoints/model_N_steps.zip`` (its own
+    statistics, the run's config). One-line errors for a path or a name that is not there."""
     import importlib
 
     text = str(spec)
@@ -240,6 +242,10 @@ def load_policy(spec: str | Path) -> Any:
     if path.suffix == ".zip":
         if not path.is_file():
             raise FileNotFoundError(f"{path}: no such model file")
+        checkpoint = checkpoint_at(path)
+        if checkpoint is not None:
+            run_dir, names = checkpoint
+            return load_run(run_dir, model_file=names["model"], vecnormalize_file=names["vecnormalize"])
         return load_run(path.parent, model_file=path.name)
     if path.is_dir():
         return load_run(path)

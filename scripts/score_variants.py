@@ -6,6 +6,9 @@ of docs/variants/.
 
     python scripts/score_variants.py --env SizeChangingSwimmerSprint-v0 --json docs/variants/printed_sprint_sac.json \\
         "ent_coef auto (as committed before)=trained/.../seed0" "ent_coef 0.001=runs/.../seed0" ...
+
+A RUN may be a checkpoint, ``RUN_DIR/checkpoints/model_N_steps.zip`` (scored with its own statistics), so
+that a record can hold a run's learning curve on the benchmark's score.
 """
 
 from __future__ import annotations
@@ -21,8 +24,9 @@ import yaml
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from agents.checkpoints import checkpoint_at, model_timesteps
 from agents.config import EnvConfig
-from agents.runs import load_run, training_compute
+from agents.runs import load_policy, training_compute
 from evaluation.provenance import head_commit
 from evaluation.tasks.page import flat_config
 from swimmer_env.benchmark import score
@@ -46,11 +50,21 @@ def changes(config: dict[str, Any], reference: dict[str, Any]) -> dict[str, list
     return {k: [a.get(k), b.get(k)] for k in keys if a.get(k) != b.get(k)}
 
 
-def scored(run_dir: str, env_id: str) -> dict[str, Any]:
-    run = load_run(run_dir)
+def run_files(run: str) -> tuple[Path, dict[str, float]]:
+    """A variant's run directory and its training compute: a run directory's (train_time.txt), or for a
+    checkpoint (``RUN/checkpoints/model_N_steps.zip``, a point on the run's learning curve) its run's
+    directory and its own step count (no wall clock: train_time.txt times the whole run)."""
+    checkpoint = checkpoint_at(Path(run))
+    if checkpoint is None:
+        return Path(run), training_compute(run)
+    return checkpoint[0], {"timesteps": float(model_timesteps(Path(run)))}
+
+
+def scored(run_spec: str, env_id: str) -> dict[str, Any]:
+    run = load_policy(run_spec)
     out = {}
     for start in benchmark_id(env_id).task_class.starts:
-        report = score(run, env_id, start=start, name=run_dir)
+        report = score(run, env_id, start=start, name=run_spec)
         out[start] = {"normalized_mean": float(np.mean(report.normalized_scores)), "iqm": float(report.iqm),
                       "share_at_bounds": float(report.measures[0]["share_at_bounds"]),
                       "beats_best_known": int(report.beats_best_known)}  # fmt: skip
@@ -65,11 +79,11 @@ def main() -> int:
     parser.add_argument("--json", type=Path, required=True, help="the record to write")
     parser.add_argument("--append", action="store_true",
                         help="keep the record's variants (their reference stays the first) and add these")  # fmt: skip
-    parser.add_argument("runs", nargs="+", metavar="LABEL=RUN_DIR", help="the first is the reference")
+    parser.add_argument("runs", nargs="+", metavar="LABEL=RUN", help="the first is the reference")
     args = parser.parse_args()
     pairs = [item.split("=", 1) for item in args.runs]
     if any(len(p) != 2 for p in pairs):
-        parser.error("each run is LABEL=RUN_DIR")
+        parser.error("each run is LABEL=RUN_DIR or LABEL=RUN_DIR/checkpoints/model_N_steps.zip")
     kept = json.loads(args.json.read_text()) if args.append else {"variants": []}
     if args.append and kept["env_id"] != args.env:
         parser.error(f"--append: {args.json} is a record of {kept['env_id']}, not of {args.env}")
@@ -78,16 +92,17 @@ def main() -> int:
                      f"on v{REFERENCES_VERSION}")  # fmt: skip
     reference_config = kept.get("reference_config")
     if reference_config is None:
-        reference_dir = Path(kept["variants"][0]["run"] if kept["variants"] else pairs[0][1])
+        reference_dir, _ = run_files(kept["variants"][0]["run"] if kept["variants"] else pairs[0][1])
         if not (reference_dir / "config.yaml").is_file():
             parser.error(f"--append: the record's reference run {reference_dir} is gone and the record holds no "
                          "reference_config")  # fmt: skip
         reference_config = yaml.safe_load((reference_dir / "config.yaml").read_text())
     variants = kept["variants"]
-    for label, run_dir in pairs:
-        config = yaml.safe_load((Path(run_dir) / "config.yaml").read_text())
-        variants.append({"label": label, "run": run_dir, "changes": changes(config, reference_config),
-                         "starts": scored(run_dir, args.env), "training": training_compute(run_dir)})  # fmt: skip
+    for label, run in pairs:
+        run_dir, training = run_files(run)
+        config = yaml.safe_load((run_dir / "config.yaml").read_text())
+        variants.append({"label": label, "run": run, "changes": changes(config, reference_config),
+                         "starts": scored(run, args.env), "training": training})  # fmt: skip
         print(label, json.dumps(variants[-1]["starts"]))
     command = "python scripts/score_variants.py " + " ".join(f'"{a}"' if " " in a else a for a in sys.argv[1:])
     record = {"command": f"{kept['command']}; then {command}" if args.append else command,

@@ -141,3 +141,30 @@ def test_a_fresh_run_into_an_old_folder_does_not_keep_the_old_runs_checkpoints(t
     assert checkpoint_steps(tmp_path) == [4000256]
     assert clear_checkpoints(tmp_path) == 2 and checkpoint_steps(tmp_path) == []
     assert clear_checkpoints(tmp_path / "nothing here") == 0
+
+
+def test_a_checkpoint_loads_as_a_policy_with_its_own_statistics(tmp_path):
+    """``load_policy(RUN/checkpoints/model_N_steps.zip)`` takes the run's config and the checkpoint's own
+    VecNormalize statistics, not the final ones: a point on a learning curve is scored as it acted."""
+    import pickle
+
+    import numpy as np
+
+    from agents.checkpoints import checkpoint_at
+    from agents.runs import load_policy
+
+    run = tmp_path / "run"
+    shutil.copytree(ROOT / "trained" / "tasks" / "consistent_track_ppo" / "seed0", run)
+    (run / CHECKPOINTS).mkdir()
+    model = run / CHECKPOINTS / "model_1024_steps.zip"
+    shutil.copy(run / "model.zip", model)
+    with (run / "vecnormalize.pkl").open("rb") as f:
+        statistics = pickle.load(f)
+    statistics.obs_rms.mean = statistics.obs_rms.mean + 1.0
+    statistics.class_attributes, statistics.returns = {}, None  # dropped by its __getstate__, unset once loaded
+    with (run / CHECKPOINTS / "model_vecnormalize_1024_steps.pkl").open("wb") as f:
+        pickle.dump(statistics, f)
+    final, checkpoint = load_policy(run), load_policy(model)
+    assert checkpoint.path == run and checkpoint.config == final.config
+    np.testing.assert_array_equal(checkpoint.obs_mean, final.obs_mean + 1.0)
+    assert checkpoint_at(run / "model.zip") is None and checkpoint_at(tmp_path / "model_1024_steps.zip") is None

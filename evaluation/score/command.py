@@ -1,6 +1,6 @@
 """``evaluate.py score POLICY... --env ID``: score a policy with ``swimmer_env.benchmark.score`` (the function
 the pages and the leaderboard use), print its table and write its report. POLICY is ``module:function``, a
-run directory or a model.zip; several POLICY arguments are one policy's runs (e.g. its training seeds)."""
+run directory, a model.zip or a checkpoint's ``RUN/checkpoints/model_N_steps.zip``; several POLICY arguments are one policy's runs (e.g. its training seeds)."""
 
 from __future__ import annotations
 
@@ -14,7 +14,9 @@ from swimmer_env.benchmark import ENGINES, score
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("policy", nargs="+", help="module:function, a run directory or a model.zip (several: runs)")
+    parser.add_argument(
+        "policy", nargs="+", help="module:function, a run directory, a model.zip or a checkpoint's zip (several: runs)"
+    )
     parser.add_argument("--env", required=True, help="a task id, e.g. SizeChangingSwimmerStation-v1")
     parser.add_argument("--start", help="another start its references hold (the sprint's 'rest'); default the id's")
     parser.add_argument("--engine", choices=ENGINES, default="batched", help="how the episodes run (same numbers)")
