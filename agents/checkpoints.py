@@ -91,7 +91,15 @@ def read_state(run_dir: Path) -> dict[str, Any] | None:
 
 def model_timesteps(path: Path) -> int:
     """The step count saved in an SB3 model file; a one-line ValueError naming the file when it is not a
-    complete SB3 model (truncated, or not one at all)."""
+    complete SB3 model (truncated, or not one at all); a one-line FileNotFoundError when there is none (a run
+    still training, or killed, has only its checkpoints)."""
+    path = Path(path)
+    if not path.exists():
+        state = read_state(path.parent)
+        hint = f" (run.json: {state['state']} at {state['timesteps']} steps)" if state else ""
+        raise FileNotFoundError(
+            f"{path}: no such model file{hint}; a run writes it when it finishes, checkpoints as it trains"
+        )
     try:
         with zipfile.ZipFile(path) as archive:
             return int(json.loads(archive.read("data")).get("num_timesteps", 0))

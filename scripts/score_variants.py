@@ -33,7 +33,7 @@ from swimmer_env.benchmark import score
 from swimmer_env.benchmark.protocol import benchmark_id
 from swimmer_env.benchmark.references import REFERENCES_VERSION
 
-IGNORED = {"seeds"}  # the list of seeds a config names does not change the run of one seed
+IGNORED = {"seeds", "checkpoint_freq", "checkpoint_keep"}  # none changes the run of one seed
 
 
 def _resolved(config: dict[str, Any]) -> dict[str, Any]:

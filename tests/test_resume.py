@@ -168,3 +168,15 @@ def test_a_checkpoint_loads_as_a_policy_with_its_own_statistics(tmp_path):
     assert checkpoint.path == run and checkpoint.config == final.config
     np.testing.assert_array_equal(checkpoint.obs_mean, final.obs_mean + 1.0)
     assert checkpoint_at(run / "model.zip") is None and checkpoint_at(tmp_path / "model_1024_steps.zip") is None
+
+
+def test_a_run_still_training_is_a_one_line_error_that_says_so(tmp_path):
+    """Scoring a run folder before its model.zip is written names the missing file and the run's state."""
+    from agents.checkpoints import write_state
+
+    run = tmp_path / "run"
+    shutil.copytree(ROOT / "trained" / "tasks" / "consistent_track_ppo" / "seed0", run)
+    (run / "model.zip").unlink()
+    write_state(run, "running", 4096, 10000)
+    with pytest.raises(FileNotFoundError, match=r"model.zip: no such model file \(run.json: running at 4096 steps\)"):
+        load_run(run)

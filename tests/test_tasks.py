@@ -338,6 +338,19 @@ def test_the_page_names_the_trial_each_config_took_when_it_is_not_the_best():
     assert _applied_words(summary, {}) == "no: the config as given kept"
 
 
+def test_a_learning_rate_schedule_set_after_the_search_holds_the_trials_start():
+    """A config that took a trial's learning rate and then decays it linearly (``lin_X``, rl-zoo's notation)
+    still holds the trial, and the page lists the schedule as set after the search."""
+    from evaluation.tasks.page import _applied, changed_after_search
+
+    trial = {"hyperparams.learning_rate": 0.002783, "n_envs": 64}
+    decayed = {"n_envs": 64, "hyperparams": {"learning_rate": "lin_0.002783"}}
+    assert _applied(decayed, trial)
+    assert not _applied({"n_envs": 64, "hyperparams": {"learning_rate": "lin_0.001"}}, trial)
+    best = {"n_envs": 64, "hyperparams": {"learning_rate": 0.002783}}
+    assert changed_after_search(decayed, best, trial) == ["`hyperparams.learning_rate` 0.002783 -> lin_0.002783"]
+
+
 def test_a_detail_target_is_judged_on_the_worst_of_the_runs_values():
     """A station family's success target takes its lowest success rate over the runs, not the success of the run
     that scores worst: two made-up runs where the worse-scoring one keeps station more often."""

@@ -12,6 +12,7 @@ from typing import Any
 import numpy as np
 import yaml
 
+from agents.config import parse_schedule
 from agents.runs import training_compute
 from evaluation.claims import Claim, above, below, cell, targets_table
 from evaluation.references.command import benchmark_ids
@@ -181,11 +182,13 @@ def variant_lines(pattern: str = "*.json") -> list[str]:
         record = json.loads(path.read_text())
         starts = list(record["variants"][0]["starts"])
         success = all("success_rate" in v["starts"][s] for v in record["variants"] for s in starts)
-        timed = all(v.get("training") for v in record["variants"])
+        stepped = all("timesteps" in v.get("training", {}) for v in record["variants"])
+        timed = any("wall_clock_s" in v.get("training", {}) for v in record["variants"])  # a checkpoint has none
         per_start = ["normalised mean", "share at +-psi_max", "above the best known"] + (
             ["success rate"] if success else []
         )
-        header = [f"{name}, {s}" for s in starts for name in per_start] + (["training wall clock (s)"] if timed else [])
+        header = [f"{name}, {s}" for s in starts for name in per_start]
+        header += (["env steps"] if stepped else []) + (["training wall clock (s)"] if timed else [])
         lines += [f"{record['env_id']}, from `{record['command']}` at {record['commit']}, on references "
                   f"v{record['references_version']} (each row one run):", "",
                   "| variant | its config against the first | " + " | ".join(header) + " |",
@@ -196,7 +199,10 @@ def variant_lines(pattern: str = "*.json") -> list[str]:
                 m = v["starts"][s]
                 cells += [f"{m['normalized_mean']:.3f}", f"{m['share_at_bounds']:.2f}", str(m["beats_best_known"])]
                 cells += [f"{m['success_rate']:.3f}"] if success else []
-            cells += [f"{v['training']['wall_clock_s']:.0f}"] if timed else []
+            cells += [f"{v['training']['timesteps']:,.0f}"] if stepped else []
+            cells += (
+                [f"{v['training']['wall_clock_s']:.0f}" if "wall_clock_s" in v["training"] else ""] if timed else []
+            )
             lines.append("| " + " | ".join(cells) + " |")
         lines.append("")
     return lines
@@ -430,12 +436,14 @@ SEARCH_MODEL = "consistent"  # the model each (task, algorithm) search ran on; i
 
 
 def _applied(config: dict[str, Any], params: dict[str, Any]) -> bool:
-    """Whether a config holds a study's best values (to the 4 digits the configs keep)."""
+    """Whether a config holds a study's best values (to the 4 digits the configs keep); a schedule set after
+    the search holds the value it starts from (``lin_X``: X)."""
     for key, value in params.items():
         held: Any = config
         for part in key.split("."):
             held = held.get(part) if isinstance(held, dict) else None
-        if not _same(held, value):
+        held = parse_schedule(held)
+        if not _same(held(1.0) if callable(held) else held, value):
             return False
     return True
 
