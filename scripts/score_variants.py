@@ -25,29 +25,12 @@ import yaml
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from agents.checkpoints import checkpoint_at, model_timesteps
-from agents.config import EnvConfig
 from agents.runs import load_policy, training_compute
 from evaluation.provenance import head_commit
-from evaluation.tasks.page import flat_config
+from evaluation.tasks.page import config_changes
 from swimmer_env.benchmark import score
 from swimmer_env.benchmark.protocol import benchmark_id
 from swimmer_env.benchmark.references import REFERENCES_VERSION
-
-IGNORED = {"seeds", "checkpoint_freq", "checkpoint_keep"}  # none changes the run of one seed
-
-
-def _resolved(config: dict[str, Any]) -> dict[str, Any]:
-    """The config with its env as the keywords it makes (its id's registered ones, then the file's), so that
-    ``SizeChangingSwimmer-v1`` with ``task: station`` and ``SizeChangingSwimmerStation-v1`` read alike."""
-    env = EnvConfig(**config["env"])
-    return {**config, "env": {"kwargs": env.env_kwargs, "max_episode_steps": env.max_episode_steps}}
-
-
-def changes(config: dict[str, Any], reference: dict[str, Any]) -> dict[str, list]:
-    """{key: [the reference's value, this one's]} where the two resolved configs differ."""
-    a, b = flat_config(_resolved(reference)), flat_config(_resolved(config))
-    keys = sorted((set(a) | set(b)) - IGNORED)
-    return {k: [a.get(k), b.get(k)] for k in keys if a.get(k) != b.get(k)}
 
 
 def run_files(run: str) -> tuple[Path, dict[str, float]]:
@@ -101,7 +84,7 @@ def main() -> int:
     for label, run in pairs:
         run_dir, training = run_files(run)
         config = yaml.safe_load((run_dir / "config.yaml").read_text())
-        variants.append({"label": label, "run": run, "changes": changes(config, reference_config),
+        variants.append({"label": label, "run": run, "changes": config_changes(config, reference_config),
                          "starts": scored(run, args.env), "training": training})  # fmt: skip
         print(label, json.dumps(variants[-1]["starts"]))
     command = "python scripts/score_variants.py " + " ".join(f'"{a}"' if " " in a else a for a in sys.argv[1:])

@@ -372,3 +372,22 @@ def test_a_detail_target_is_judged_on_the_worst_of_the_runs_values():
     success = next(t for t in StationTask.targets if t.key == "success")
     claim, value = _target_claim(success, family, {}, env_id, "rest", "tag", "who")
     assert value == 0.25 and claim.verdict == "not reproduced"
+
+
+def test_a_training_length_record_names_the_run_its_config_now_trains_as():
+    """The page computes which of a record's runs the family's config holds (its changes against the record's
+    reference), leaving out checkpoints of the same run."""
+    from agents.config import load_config
+    from evaluation.tasks.page import _held_variants, config_changes
+
+    now = load_config("configs/tasks/consistent_track_ppo.yaml").as_dict()
+    reference = {**now, "n_timesteps": 1234}
+    same = config_changes(now, reference)
+    assert same == {"n_timesteps": [1234, now["n_timesteps"]]}
+    record = {"env_id": "SizeChangingSwimmerTrack-v1", "reference_config": reference,
+              "variants": [{"label": "before", "run": "runs/a/seed0", "changes": {}},
+                           {"label": "a point", "run": "runs/b/seed0/checkpoints/model_8_steps.zip", "changes": same},
+                           {"label": "longer", "run": "runs/b/seed0", "changes": same}]}  # fmt: skip
+    assert _held_variants(record).endswith("now trains as: longer.")
+    record["reference_config"] = now
+    assert _held_variants(record).endswith("now trains as: before.")

@@ -6,7 +6,7 @@ env:
   kwargs:
     reward: speed
 n_envs: 2
-n_timesteps: 60000
+n_timesteps: 200000  # the curves still rose at 60 k (docs/variants/consistent_track_sac_longer.json)
 seeds: [0, 1, 2]
 normalize:
   norm_obs: true
@@ -18,7 +18,7 @@ policy_kwargs:
   activation_fn: relu
 hyperparams:
   learning_rate: 0.002386
-  buffer_size: 60000
+  buffer_size: 200000  # every transition kept, as at 60 k
   learning_starts: 2000
   batch_size: 512
   tau: 0.005

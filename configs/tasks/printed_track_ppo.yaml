@@ -6,7 +6,7 @@ env:
   kwargs:
     reward: speed
 n_envs: 64
-n_timesteps: 3000000
+n_timesteps: 10000000  # with the learning rate decayed, the curves still rose from 8 M to 10 M (docs/variants/*_track_ppo_longer.json)
 seeds: [0, 1, 2, 3, 4]
 normalize:
   norm_obs: true
@@ -18,7 +18,7 @@ policy_kwargs:
   activation_fn: tanh
   log_std_init: -0.007242
 hyperparams:
-  learning_rate: 0.002783
+  learning_rate: lin_0.002783  # the trial's rate, decayed linearly to 0: held constant, the consistent model's curve swung widely
   n_steps: 128
   batch_size: 512
   n_epochs: 3

@@ -6,7 +6,7 @@ env:
   kwargs:
     reward: speed
 n_envs: 2
-n_timesteps: 60000
+n_timesteps: 60000  # 200 k on seed 0 was not kept: no better than 60 k, flat after 120 k (docs/variants/printed_track_sac_longer.json)
 seeds: [0, 1, 2]
 normalize:
   norm_obs: true

@@ -82,7 +82,7 @@ SizeChangingSwimmerStation-v1:
   max_grad_norm: 0.5
 SizeChangingSwimmerTrack-v1:
   n_envs: 64
-  n_timesteps: 3000000.0
+  n_timesteps: 10000000.0
   policy: MlpPolicy
   normalize:
     norm_obs: true
@@ -91,7 +91,7 @@ SizeChangingSwimmerTrack-v1:
   policy_kwargs: dict(net_arch=[64, 64], activation_fn=nn.Tanh, log_std_init=-0.007242)
   env_kwargs:
     reward: speed
-  learning_rate: 0.002783
+  learning_rate: lin_0.002783
   n_steps: 128
   batch_size: 512
   n_epochs: 3
@@ -143,7 +143,7 @@ SizeChangingSwimmerStation-v0:
   max_grad_norm: 0.5
 SizeChangingSwimmerTrack-v0:
   n_envs: 64
-  n_timesteps: 3000000.0
+  n_timesteps: 10000000.0
   policy: MlpPolicy
   normalize:
     norm_obs: true
@@ -152,7 +152,7 @@ SizeChangingSwimmerTrack-v0:
   policy_kwargs: dict(net_arch=[64, 64], activation_fn=nn.Tanh, log_std_init=-0.007242)
   env_kwargs:
     reward: speed
-  learning_rate: 0.002783
+  learning_rate: lin_0.002783
   n_steps: 128
   batch_size: 512
   n_epochs: 3

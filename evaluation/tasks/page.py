@@ -12,7 +12,8 @@ from typing import Any
 import numpy as np
 import yaml
 
-from agents.config import parse_schedule
+from agents.checkpoints import checkpoint_at
+from agents.config import EnvConfig, load_config, parse_schedule
 from agents.runs import training_compute
 from evaluation.claims import Claim, above, below, cell, targets_table
 from evaluation.references.command import benchmark_ids
@@ -237,6 +238,41 @@ def observation_lines() -> list[str]:
             "",
         ]
     return ["## What the station policy needs to see", "", *lines] if lines else []
+
+
+TRAINING_LENGTH_RECORDS = ("*_longer.json", "*_decay.json")  # docs/variants/: learning curves from checkpoints
+
+
+def _held_variants(record: dict[str, Any]) -> str:
+    """Which of a record's trained runs (not its checkpoints) the family's config now holds, computed from the
+    config's changes against the record's reference."""
+    bench = benchmark_id(record["env_id"])
+    name = f"{bench.model}_{bench.task}_{record['reference_config']['algo']}"
+    now = config_changes(load_config(CONFIGS / f"{name}.yaml").as_dict(), record["reference_config"])  # resolved
+    held = [v["label"] for v in record["variants"] if checkpoint_at(Path(v["run"])) is None and v["changes"] == now]
+    return f"`configs/tasks/{name}.yaml` now trains as: {', '.join(held) or 'none of these runs'}."
+
+
+def training_length_lines() -> list[str]:
+    """How long to train, and the learning rate's schedule: the records docs/variants/*_longer.json and
+    *_decay.json, each a committed run beside longer or decayed runs and their checkpoints."""
+    lines = []
+    for pattern in TRAINING_LENGTH_RECORDS:
+        for path in sorted(VARIANTS.glob(pattern)):
+            lines += [*variant_lines(path.name), _held_variants(json.loads(path.read_text())), ""]
+    if not lines:
+        return []
+    return [
+        "## How long to train",
+        "",
+        "Train as long as the curves rise: each record scores a run's checkpoints on the evaluation episodes "
+        "(`scripts/score_variants.py` takes `RUN/checkpoints/model_N_steps.zip`, scored with the checkpoint's own "
+        "normalisation statistics), so a row is a point on the learning curve by the benchmark's score, beside the "
+        "run committed before. A learning rate `lin_X` starts at X and falls linearly to 0 at the last step "
+        "(rl-zoo's notation). A checkpoint's training wall clock is blank: train_time.txt times a whole run.",
+        "",
+        *lines,
+    ]
 
 
 def both_starts_lines() -> list[str]:
@@ -479,6 +515,24 @@ def changed_after_search(
     ]
 
 
+IGNORED_CHANGES = {"seeds", "checkpoint_freq", "checkpoint_keep"}  # none changes the run of one seed
+
+
+def _resolved(config: dict[str, Any]) -> dict[str, Any]:
+    """The config with its env as the keywords it makes (its id's registered ones, then the file's), so that
+    ``SizeChangingSwimmer-v1`` with ``task: station`` and ``SizeChangingSwimmerStation-v1`` read alike."""
+    env = EnvConfig(**config["env"])
+    return {**config, "env": {"kwargs": env.env_kwargs, "max_episode_steps": env.max_episode_steps}}
+
+
+def config_changes(config: dict[str, Any], reference: dict[str, Any]) -> dict[str, list]:
+    """{key: [the reference's value, this one's]} where the two resolved configs differ (a variant record's
+    "its config against the first", scripts/score_variants.py)."""
+    a, b = flat_config(_resolved(reference)), flat_config(_resolved(config))
+    keys = sorted((set(a) | set(b)) - IGNORED_CHANGES)
+    return {k: [a.get(k), b.get(k)] for k in keys if a.get(k) != b.get(k)}
+
+
 def _held_trials(summary: dict[str, Any], configs: dict[str, dict[str, Any]]) -> dict[str, dict[str, Any]]:
     """Per model, the best-ranked completed trial after the first (the config as given) whose values its config
     holds; models holding none are left out. A study reported before its trials' values were kept: the best."""
@@ -667,6 +721,7 @@ def learning_lines(reports: list[Report]) -> list[str]:
         f"at +-psi_max on each id below: {_mppi_bounds(reports, _variant_ids('*_sac.json'))}.",
         "",
         *variant_lines("*_sac.json"),
+        *training_length_lines(),
         *both_starts_lines(),
         *observation_lines(),
         *distilled_lines(),

@@ -1,10 +1,9 @@
 algo: ppo
 env:
-  id: SizeChangingSwimmer-v1
+  id: SizeChangingSwimmerTrack-v1
   kwargs:
-    task: track
     reward: speed
-n_timesteps: 3000000
+n_timesteps: 10000000
 n_envs: 64
 seeds:
 - 3
@@ -24,7 +23,7 @@ policy_kwargs:
   activation_fn: tanh
   log_std_init: -0.007242
 hyperparams:
-  learning_rate: 0.002783
+  learning_rate: lin_0.002783
   n_steps: 128
   batch_size: 512
   n_epochs: 3
@@ -37,7 +36,7 @@ eval:
   freq: 10000000
   episodes: 1
   stop_every: null
-checkpoint_freq: 500000
-checkpoint_keep: 2
+checkpoint_freq: 2000000
+checkpoint_keep: 10
 vec_env: native
 wrappers: []

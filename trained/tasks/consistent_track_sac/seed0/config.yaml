@@ -1,10 +1,9 @@
 algo: sac
 env:
-  id: SizeChangingSwimmer-v1
+  id: SizeChangingSwimmerTrack-v1
   kwargs:
-    task: track
     reward: speed
-n_timesteps: 60000
+n_timesteps: 200000
 n_envs: 2
 seeds:
 - 0
@@ -22,7 +21,7 @@ policy_kwargs:
   activation_fn: relu
 hyperparams:
   learning_rate: 0.002386
-  buffer_size: 60000
+  buffer_size: 200000
   learning_starts: 2000
   batch_size: 512
   tau: 0.005
@@ -34,7 +33,7 @@ eval:
   freq: 10000000
   episodes: 1
   stop_every: null
-checkpoint_freq: 500000
-checkpoint_keep: 2
+checkpoint_freq: 40000
+checkpoint_keep: 5
 vec_env: native
 wrappers: []
