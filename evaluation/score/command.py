@@ -1,6 +1,7 @@
 """``evaluate.py score POLICY... --env ID``: score a policy with ``swimmer_env.benchmark.score`` (the function
 the pages and the leaderboard use), print its table and write its report. POLICY is ``module:function``, a
-run directory, a model.zip or a checkpoint's ``RUN/checkpoints/model_N_steps.zip``; several POLICY arguments are one policy's runs (e.g. its training seeds)."""
+run directory, a model.zip or a checkpoint's ``RUN/checkpoints/model_N_steps.zip``; several POLICY arguments
+are one policy's runs (e.g. its training seeds)."""
 
 from __future__ import annotations
 

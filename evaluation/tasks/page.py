@@ -670,7 +670,8 @@ def protocol_lines() -> list[str]:
         "A policy is any callable from a batch of observations (n, k) to a batch of actions (n, 1), an SB3 model (its "
         "`predict`), a run directory (`agents.runs.load_run`) or a list of them (one run each). From the shell: "
         "`python evaluate.py score mymodule:policy --env SizeChangingSwimmerStation-v1` (or a run directory, "
-        "a model.zip or a checkpoint's `RUN/checkpoints/model_N_steps.zip`). Cite the env id, the references version and the normalised IQM with its interval; to add an "
+        "a model.zip or a checkpoint's `RUN/checkpoints/model_N_steps.zip`). Cite the env id, the references "
+        "version and the normalised IQM with its interval; to add an "
         "entry to the [leaderboard](leaderboard.md), commit the report under `docs/leaderboard/<env id>/` and run "
         "`python evaluate.py leaderboard --out docs`.",
         "",
