@@ -4,6 +4,7 @@
 # algorithm), on the config's first training seed, scored on its evaluation episodes (seeds 10000 + the
 # training seed, never the held-out episodes of evaluate.py tasks); its first trial is the config as given.
 # The study and its trials go to runs/studies/<config>-<search>/; evaluate.py study writes its report.
+# N_JOBS=2 runs two trials at a time (one per core); TRIALS sets a SAC study's trial count.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 task="$1"; algo="$2"; model="${3:-consistent}"
@@ -15,5 +16,5 @@ else
   trials=${TRIALS:-6}; episodes=8; freq=20000
 fi
 OMP_NUM_THREADS=1 exec "${PYTHON:-.venv/bin/python}" train.py sweep --config "$config" \
-  --search "configs/search/${algo}_task.yaml" --trials "$trials" \
+  --search "configs/search/${algo}_task.yaml" --trials "$trials" --n-jobs "${N_JOBS:-1}" \
   --set eval.episodes="$episodes" --set eval.freq="$freq" --runs "${RUNS:-runs/studies}"
