@@ -6,7 +6,7 @@ env:
   kwargs:
     reward: speed
 n_envs: 4
-n_timesteps: 200000  # at 60 k the learning curves had only begun to rise
+n_timesteps: 400000  # at 60 k the learning curves had only begun to rise; 200-400 k: docs/variants/printed_station_sac_longer.json
 seeds: [0, 1, 2]
 normalize:
   norm_obs: true
@@ -18,7 +18,7 @@ policy_kwargs:
   activation_fn: relu
 hyperparams:
   learning_rate: 0.001
-  buffer_size: 200000
+  buffer_size: 400000  # every transition kept
   learning_starts: 2000
   batch_size: 256
   tau: 0.01

@@ -1,10 +1,9 @@
 algo: sac
 env:
-  id: SizeChangingSwimmer-v0
+  id: SizeChangingSwimmerStation-v0
   kwargs:
-    task: station
     reward: speed
-n_timesteps: 200000
+n_timesteps: 400000
 n_envs: 4
 seeds:
 - 2
@@ -22,7 +21,7 @@ policy_kwargs:
   activation_fn: relu
 hyperparams:
   learning_rate: 0.001
-  buffer_size: 200000
+  buffer_size: 400000
   learning_starts: 2000
   batch_size: 256
   tau: 0.01
@@ -34,7 +33,7 @@ eval:
   freq: 10000000
   episodes: 1
   stop_every: null
-checkpoint_freq: 500000
-checkpoint_keep: 2
+checkpoint_freq: 100000
+checkpoint_keep: 10
 vec_env: native
 wrappers: []
