@@ -336,6 +336,8 @@ def test_the_page_names_the_trial_each_config_took_when_it_is_not_the_best():
     )
     assert _applied_words(summary, both) == "yes: printed; trial 5: consistent"
     assert _applied_words(summary, {}) == "no: the config as given kept"
+    # a best trial not yet trained on more seeds (no *_search.json record) is not called rejected
+    assert _applied_words(summary, {}, seeded=False).startswith("not yet: trial 8 has trained one seed")
 
 
 def test_a_learning_rate_schedule_set_after_the_search_holds_the_trials_start():

@@ -1,5 +1,5 @@
 # SAC on the station-keeping task (swimmer_env.tasks), printed model: python train.py --config configs/tasks/printed_station_sac.yaml
-# Searched: study consistent_station_sac-sac_task (docs/sweeps/), stopped for time after 3 of 6 trials, found nothing better than these values (trial 0)
+# Searched: study consistent_station_sac-sac_task (docs/sweeps/), 6 trials on the current task at 400 k steps; its best trial (3) has trained one seed, so these values (trial 0) stay until it trains more (docs/tasks.md)
 algo: sac
 env:
   id: SizeChangingSwimmerStation-v0  # brings task: station

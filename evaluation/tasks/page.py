@@ -547,8 +547,9 @@ def _held_trials(summary: dict[str, Any], configs: dict[str, dict[str, Any]]) ->
     return held
 
 
-def _applied_words(summary: dict[str, Any], held: dict[str, dict[str, Any]]) -> str:
-    """Which trial's values each model's config took: "yes: ..." for the best, "trial N: ..." for another."""
+def _applied_words(summary: dict[str, Any], held: dict[str, dict[str, Any]], seeded: bool = True) -> str:
+    """Which trial's values each model's config took: "yes: ..." for the best, "trial N: ..." for another; where
+    none took any and the best trial has not trained more seeds (``seeded``: a *_search.json record), not yet."""
     states = summary.get("states", {})
     if states.get("COMPLETE", 0) + states.get("PRUNED", 0) <= 1:
         return "none: only the config as given ran"
@@ -559,6 +560,8 @@ def _applied_words(summary: dict[str, Any], held: dict[str, dict[str, Any]]) -> 
         by_trial.setdefault(trial["trial"], []).append(model)
     words = [("yes: " if n == summary.get("best_trial") else f"trial {n}: ") + ", ".join(models)
              for n, models in sorted(by_trial.items(), key=lambda item: item[0] != summary.get("best_trial"))]  # fmt: skip
+    if not words and not seeded:
+        return f"not yet: trial {summary.get('best_trial')} has trained one seed (the config as given kept)"
     return "; ".join(words) or "no: the config as given kept"
 
 
@@ -591,7 +594,8 @@ def config_search_lines(algos: tuple[str, ...] = ("ppo", "sac")) -> list[str]:
                 p.stem.split("_")[0]: yaml.safe_load(p.read_text()) for p in CONFIGS.glob(f"*_{name}_{algo}.yaml")
             }
             held = _held_trials(summary, configs)
-            applied = _applied_words(summary, held)
+            seeded = any(VARIANTS.glob(f"*_{name}_{algo}_search.json"))
+            applied = _applied_words(summary, held, seeded)
             undated = undated or "commit" not in summary
             lines.append(
                 f"| {task.label} | {algo.upper()} | [{study}](sweeps/{study}/trials.md) | "

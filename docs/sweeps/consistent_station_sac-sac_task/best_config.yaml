@@ -1,11 +1,10 @@
 algo: sac
 env:
-  id: SizeChangingSwimmer-v1
+  id: SizeChangingSwimmerStation-v1
   kwargs:
-    task: station
     reward: speed
-n_timesteps: 60000
-n_envs: 4
+n_timesteps: 400000
+n_envs: 2
 seeds:
 - 0
 - 1
@@ -21,12 +20,12 @@ policy_kwargs:
   - 64
   activation_fn: relu
 hyperparams:
-  learning_rate: 0.001
-  buffer_size: 60000
-  learning_starts: 2000
-  batch_size: 256
-  tau: 0.01
-  gamma: 0.99
+  learning_rate: 0.0008371176814331238
+  buffer_size: 400000
+  learning_starts: 1000
+  batch_size: 512
+  tau: 0.005
+  gamma: 0.98
   train_freq: 1
   gradient_steps: 1
   ent_coef: auto
