@@ -533,6 +533,9 @@ def config_changes(config: dict[str, Any], reference: dict[str, Any]) -> dict[st
     return {k: [a.get(k), b.get(k)] for k in keys if a.get(k) != b.get(k)}
 
 
+SEARCH_RECORD = "_search.json"  # docs/variants/<model>_<task>_<algo>_search.json: a best trial on more seeds
+
+
 def _held_trials(summary: dict[str, Any], configs: dict[str, dict[str, Any]]) -> dict[str, dict[str, Any]]:
     """Per model, the best-ranked completed trial after the first (the config as given) whose values its config
     holds; models holding none are left out. A study reported before its trials' values were kept: the best."""
@@ -594,7 +597,7 @@ def config_search_lines(algos: tuple[str, ...] = ("ppo", "sac")) -> list[str]:
                 p.stem.split("_")[0]: yaml.safe_load(p.read_text()) for p in CONFIGS.glob(f"*_{name}_{algo}.yaml")
             }
             held = _held_trials(summary, configs)
-            seeded = any(VARIANTS.glob(f"*_{name}_{algo}_search.json"))
+            seeded = any(VARIANTS.glob(f"*_{name}_{algo}{SEARCH_RECORD}"))
             applied = _applied_words(summary, held, seeded)
             undated = undated or "commit" not in summary
             lines.append(
@@ -617,7 +620,7 @@ def config_search_lines(algos: tuple[str, ...] = ("ppo", "sac")) -> list[str]:
 def search_seed_lines() -> list[str]:
     """The searches' best trials trained on more of the config's seeds (docs/variants/*_search.json): a trial
     scores one seed, and a family is judged on its worst."""
-    records = variant_lines("*_search.json")
+    records = variant_lines(f"*{SEARCH_RECORD}")
     if not records:
         return []
     return [
