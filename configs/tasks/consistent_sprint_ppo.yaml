@@ -1,7 +1,9 @@
 # PPO on the sprint task (swimmer_env.tasks), consistent model: python train.py --config configs/tasks/consistent_sprint_ppo.yaml
 # Searched: study consistent_sprint_ppo-ppo_task (docs/sweeps/consistent_sprint_ppo-ppo_task/) found no
 # better values: its best trial (5) scored 19.07 against these values' 19.05 (trial 0), within one seed's
-# noise and at twice the updates, so these stay; they serve both models.
+# noise and at twice the updates, so these stay; they serve both models. On 5 seeds of the current sprint (consistent)
+# trial 5's worst run scored 0.689 / 0.771 from mid-stroke / from rest against these values' 0.756 / 0.821
+# (references v9, docs/variants/consistent_sprint_ppo_search.json).
 algo: ppo
 env:
   id: SizeChangingSwimmerSprint-v1  # brings task: sprint and its start, stroke (drawn at each reset)

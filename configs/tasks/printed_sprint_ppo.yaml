@@ -1,7 +1,9 @@
 # PPO on the sprint task (swimmer_env.tasks), printed model: python train.py --config configs/tasks/printed_sprint_ppo.yaml
 # Searched: study consistent_sprint_ppo-ppo_task (docs/sweeps/consistent_sprint_ppo-ppo_task/) found no
 # better values: its best trial (5) scored 19.07 against these values' 19.05 (trial 0), within one seed's
-# noise and at twice the updates, so these stay; they serve both models. Trained from both of the sprint's starts
+# noise and at twice the updates, so these stay; they serve both models. On 5 seeds of the current sprint (consistent)
+# trial 5's worst run scored 0.689 / 0.771 from mid-stroke / from rest against these values' 0.756 / 0.821
+# (references v9, docs/variants/consistent_sprint_ppo_search.json). Trained from both of the sprint's starts
 # (start: stroke_or_rest) for 5 M steps: worst of 5 seeds, normalised from mid-stroke / from rest (references v4,
 # docs/variants/printed_sprint_ppo_start.json), 0.889 / 0.872 from mid-stroke for 500 k (the config before),
 # 0.903 / 0.866 from mid-stroke for 5 M (3 seeds), 0.882 / 0.898 from both for 500 k, 0.893 / 0.922 from both
