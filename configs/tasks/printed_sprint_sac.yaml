@@ -1,6 +1,8 @@
 # SAC on the sprint task (swimmer_env.tasks), printed model: python train.py --config configs/tasks/printed_sprint_sac.yaml
 # Not tuned: its study (consistent_sprint_sac-sac_task, docs/sweeps/; 4 trials on the current sprint, at c664047) put every
 # trial within 0.5 % of the config as given (mean eval return 12.29-12.36 on seed 0), so the config as given stays
+# (on 3 seeds the best trial, 1, scored 0.925 / 0.845 worst from mid-stroke / from rest against 0.922 / 0.929
+# on the consistent model, references v9: docs/variants/consistent_sprint_sac_search.json)
 # ent_coef 0.001 replaced auto (issue 39): with auto the squashed Gaussian never acted at +-psi_max; the variants side by side in docs/tasks.md
 algo: sac
 env:
