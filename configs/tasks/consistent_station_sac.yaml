@@ -1,5 +1,5 @@
 # SAC on the station-keeping task (swimmer_env.tasks), consistent model: python train.py --config configs/tasks/consistent_station_sac.yaml
-# Searched: study consistent_station_sac-sac_task (docs/sweeps/), 6 trials on the current task at 400 k steps; its best trial (3) has trained one seed, so these values (trial 0) stay until it trains more (docs/tasks.md)
+# Searched: study consistent_station_sac-sac_task (docs/sweeps/), 6 trials on the current task at 400 k steps; its best trial (3) trained on the 3 seeds was not applied: worst run 0.981 normalised against the config as given's 0.983 on references v10, though its worst success rate is 0.94 against 0.88 (docs/variants/consistent_station_sac_search.json)
 algo: sac
 env:
   id: SizeChangingSwimmerStation-v1  # brings task: station
