@@ -1,5 +1,5 @@
 # PPO on the station-keeping task (swimmer_env.tasks), consistent model: python train.py --config configs/tasks/consistent_station_ppo.yaml
-# Tuned: study consistent_station_ppo-ppo_task (docs/sweeps/consistent_station_ppo-ppo_task/), trial 2, on the consistent model: its worst of 5 seeds 0.979 normalised against trial 5's 0.909 (applied before) on references v10 (docs/variants/consistent_station_ppo_trial2_search.json); the best trial (8) lost a seed of 3 on each model (docs/variants/*_station_ppo_search.json)
+# Tuned: study consistent_station_ppo-ppo_task (docs/sweeps/consistent_station_ppo-ppo_task/), trial 2, on the consistent model: its worst of 5 seeds 0.978 normalised against trial 5's 0.909 (applied before) on references v10 (docs/variants/consistent_station_ppo_trial2_search.json); the best trial (8) lost a seed of 3 on each model (docs/variants/*_station_ppo_search.json)
 algo: ppo
 env:
   id: SizeChangingSwimmerStation-v1  # brings task: station

@@ -1,5 +1,5 @@
 # SAC on the station-keeping task (swimmer_env.tasks), printed model: python train.py --config configs/tasks/printed_station_sac.yaml
-# Searched: study consistent_station_sac-sac_task (docs/sweeps/), 6 trials on the current task at 400 k steps; its best trial (3) has trained one seed, so these values (trial 0) stay until it trains more (docs/tasks.md)
+# Searched: study consistent_station_sac-sac_task (docs/sweeps/), 6 trials on the current task at 400 k steps; its best trial (3) trained on the 3 seeds here was not applied: worst run 0.966 normalised against the config as given's 0.983 on references v10, success rates 0.31-0.94 against 0.88-0.94 (docs/variants/printed_station_sac_search.json)
 algo: sac
 env:
   id: SizeChangingSwimmerStation-v0  # brings task: station
