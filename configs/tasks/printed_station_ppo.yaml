@@ -1,5 +1,5 @@
 # PPO on the station-keeping task (swimmer_env.tasks), printed model: python train.py --config configs/tasks/printed_station_ppo.yaml
-# Tuned: study consistent_station_ppo-ppo_task (docs/sweeps/consistent_station_ppo-ppo_task/), trial 5, on the consistent model. Trial 2, applied to the consistent model, lost a seed here (0.695 normalised against trial 5's worst 0.921, references v10, docs/variants/printed_station_ppo_trial2_search.json); the best trial (8) lost a seed of 3 on each model (docs/variants/*_station_ppo_search.json)
+# Tuned: study consistent_station_ppo-ppo_task (docs/sweeps/consistent_station_ppo-ppo_task/), trial 5, on the consistent model. Trial 2, applied to the consistent model, lost a seed here (0.695 normalised against trial 5's worst 0.921, references v10, docs/variants/printed_station_ppo_trial2_search.json), and with its rate decayed to 0 another (0.657, docs/variants/printed_station_ppo_decay.json); the best trial (8) lost a seed of 3 on each model (docs/variants/*_station_ppo_search.json)
 algo: ppo
 env:
   id: SizeChangingSwimmerStation-v0  # brings task: station
