@@ -122,24 +122,24 @@ SizeChangingSwimmerSprint-v0:
   ent_coef: 0.0
   max_grad_norm: 0.5
 SizeChangingSwimmerStation-v0:
-  n_envs: 128
+  n_envs: 64
   n_timesteps: 6000000.0
   policy: MlpPolicy
   normalize:
     norm_obs: true
     norm_reward: true
     gamma: 0.99
-  policy_kwargs: dict(net_arch=[64, 64], activation_fn=nn.Tanh, log_std_init=-0.7724)
+  policy_kwargs: dict(net_arch=[64, 64], activation_fn=nn.Tanh, log_std_init=-0.7362807594365919)
   env_kwargs:
     reward: speed
-  learning_rate: 0.0004171
-  n_steps: 64
+  learning_rate: lin_0.0012617395333274833
+  n_steps: 128
   batch_size: 2048
   n_epochs: 10
   gamma: 0.99
-  gae_lambda: 0.95
+  gae_lambda: 0.98
   clip_range: 0.1
-  ent_coef: 0.01
+  ent_coef: 0.02
   max_grad_norm: 0.5
 SizeChangingSwimmerTrack-v0:
   n_envs: 64

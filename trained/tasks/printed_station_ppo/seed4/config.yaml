@@ -4,7 +4,7 @@ env:
   kwargs:
     reward: speed
 n_timesteps: 6000000
-n_envs: 128
+n_envs: 64
 seeds:
 - 4
 - 0
@@ -21,16 +21,16 @@ policy_kwargs:
   - 64
   - 64
   activation_fn: tanh
-  log_std_init: -0.7724
+  log_std_init: -0.7362807594365919
 hyperparams:
-  learning_rate: 0.0004171
-  n_steps: 64
+  learning_rate: lin_0.0012617395333274833
+  n_steps: 128
   batch_size: 2048
   n_epochs: 10
   gamma: 0.99
-  gae_lambda: 0.95
+  gae_lambda: 0.98
   clip_range: 0.1
-  ent_coef: 0.01
+  ent_coef: 0.02
   max_grad_norm: 0.5
 eval:
   freq: 10000000
