@@ -16,6 +16,7 @@ Shape (one file per experiment; hyperparameters as Stable-Baselines3 takes them,
     eval: {freq: 10000, episodes: 5, stop_every: 40960}        # every `freq` total env steps
     checkpoint_freq: 50000
     vec_env: native                # native (SwimmerVecEnv, the default) | dummy (DummyVecEnv over single envs)
+    planning_reward_weight: 0.1    # training only: reward + 0.1 x the task's planning reward (agents.rewards)
 """
 
 from __future__ import annotations
@@ -126,6 +127,8 @@ class Experiment:
     checkpoint_keep: int = 2  # checkpoints kept (each with its statistics and replay buffer)
     vec_env: Literal["native", "dummy"] = "native"
     wrappers: list = field(default_factory=list)  # [{ObservationNoise: {std: 0.05}}, ActionDelay, ...]
+    # the training reward adds this times the task's planning reward (agents.rewards; station: -|error|)
+    planning_reward_weight: float = 0.0
 
     def as_dict(self) -> dict[str, Any]:
         """The config as YAML writes it (what ``validate`` reads back)."""
@@ -137,6 +140,8 @@ class Experiment:
 
 
 REQUIRED = tuple(f.name for f in fields(Experiment) if f.default is MISSING and f.default_factory is MISSING)
+# the plain defaults (a resolved config written before a key existed holds its default)
+EXPERIMENT_DEFAULTS = {f.name: f.default for f in fields(Experiment) if f.default is not MISSING}
 
 
 class ConfigError(ValueError):
@@ -305,6 +310,14 @@ def _normalize(source: str, normalize: bool | dict) -> bool | dict:
     return {"norm_obs": True, "norm_reward": True} if normalize else False
 
 
+def _check_planning_reward_weight(source: str, top: dict[str, Any]) -> None:
+    weight = top.get("planning_reward_weight", 0.0)
+    if not (0.0 <= weight < float("inf")):
+        raise ConfigError(source, "planning_reward_weight", f"got {weight!r}", "a finite number >= 0")
+    if weight and top.get("vec_env", "native") != "native":
+        raise ConfigError(source, "planning_reward_weight", "needs the native VecEnv", "vec_env: native with it")
+
+
 # the keys validate checks on their own (their schema comes from the code each feeds)
 NESTED = {"env", "eval", "seeds", "normalize", "policy_kwargs", "hyperparams", "wrappers"}
 
@@ -329,6 +342,7 @@ def validate(raw: Any, source: str) -> Experiment:
     if top.get("policy", policy) != policy:
         raise ConfigError(source, "policy", f"{algo} takes {policy}, got {top['policy']!r}", policy)
     top.setdefault("policy", policy)
+    _check_planning_reward_weight(source, top)
     return Experiment(
         **{key: value for key, value in top.items() if key not in NESTED},
         env=env,

@@ -24,6 +24,7 @@ from .checkpoints import (
     write_text,
 )
 from .config import ACTIVATIONS, Experiment, algorithm_class, parse_schedule
+from .rewards import PlanningRewardBonus
 from .runs import MODEL_FILE, make_vec_env_from_config, save_config
 from .solve import STOP_FILE, describe, stop_callback
 
@@ -102,11 +103,14 @@ def build_model(config: Experiment, venv, seed: int, tensorboard_log: str | None
 
 
 def _environments(config: Experiment, run_dir: Path, seed: int, state: ResumeState | None):
-    """The training VecEnv (normalized as the config says, statistics restored from the state resumed)
-    and the evaluation VecEnv (frozen normalization)."""
+    """The training VecEnv (its reward with the planning bonus where the config asks, normalized as the
+    config says, statistics restored from the state resumed) and the evaluation VecEnv (frozen
+    normalization, the task's reward)."""
     from stable_baselines3.common.vec_env import VecNormalize
 
     venv = make_vec_env_from_config(config, config.n_envs, training_seed(seed, config.n_envs), str(run_dir / "monitor"))
+    if config.planning_reward_weight:  # above the monitor, whose returns stay the task's
+        venv = PlanningRewardBonus(venv, config.planning_reward_weight)
     eval_seed = training_seed(seed + 10_000, config.eval.episodes)  # its episodes side by side
     eval_env = make_vec_env_from_config(config, config.eval.episodes, eval_seed)
     normalize = config.normalize

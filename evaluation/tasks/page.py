@@ -13,7 +13,7 @@ import numpy as np
 import yaml
 
 from agents.checkpoints import checkpoint_at
-from agents.config import EnvConfig, load_config, parse_schedule
+from agents.config import EXPERIMENT_DEFAULTS, EnvConfig, load_config, parse_schedule
 from agents.runs import training_compute
 from evaluation.claims import Claim, above, below, cell, targets_table
 from evaluation.references.command import benchmark_ids
@@ -240,7 +240,8 @@ def observation_lines() -> list[str]:
     return ["## What the station policy needs to see", "", *lines] if lines else []
 
 
-TRAINING_LENGTH_RECORDS = ("*_longer.json", "*_decay.json")  # docs/variants/: learning curves from checkpoints
+# docs/variants/: learning curves from checkpoints, schedules and the entropy coefficient beside them
+TRAINING_LENGTH_RECORDS = ("*_longer.json", "*_decay.json", "*_entropy.json")
 
 
 def _held_variants(record: dict[str, Any]) -> str:
@@ -269,9 +270,31 @@ def training_length_lines() -> list[str]:
         "(`scripts/score_variants.py` takes `RUN/checkpoints/model_N_steps.zip`, scored with the checkpoint's own "
         "normalisation statistics), so a row is a point on the learning curve by the benchmark's score, beside the "
         "run committed before. A learning rate `lin_X` starts at X and falls linearly to 0 at the last step "
-        "(rl-zoo's notation). A checkpoint's training wall clock is blank: train_time.txt times a whole run.",
+        "(rl-zoo's notation); an `*_entropy.json` record sets `ent_coef` beside it, where a decayed rate let a "
+        "seed's exploration collapse. A checkpoint's training wall clock is blank: train_time.txt times a whole run.",
         "",
         *lines,
+    ]
+
+
+def training_reward_lines() -> list[str]:
+    """Training on the task's planning reward as well: the records docs/variants/*_reward.json (the committed
+    runs before, then the same config with ``planning_reward_weight``, seed for seed)."""
+    records = [line for path in sorted(VARIANTS.glob("*_reward.json"))
+               for line in (*variant_lines(path.name), _held_variants(json.loads(path.read_text())), "")]  # fmt: skip
+    if not records:
+        return []
+    return [
+        "## The training reward",
+        "",
+        "Station keeping's reward is 1 anywhere inside the band, so an agent trained on it alone is paid as much "
+        "for hovering at the band's edge as for holding the mark, and the current's ripple then carries it out "
+        "(its success fails by a few hundredths of L). `planning_reward_weight: w` trains on the reward plus w "
+        "times the task's planning reward, the dense aim MPPI plans on (here -|position_error|, the score's own "
+        "term; agents/rewards.py); the monitor, the evaluation and every score keep the task's reward. Each "
+        "record: the runs committed before, then the same config with the weight, seed for seed.",
+        "",
+        *records,
     ]
 
 
@@ -521,8 +544,12 @@ IGNORED_CHANGES = {"seeds", "checkpoint_freq", "checkpoint_keep"}  # none change
 def _resolved(config: dict[str, Any]) -> dict[str, Any]:
     """The config with its env as the keywords it makes (its id's registered ones, then the file's), so that
     ``SizeChangingSwimmer-v1`` with ``task: station`` and ``SizeChangingSwimmerStation-v1`` read alike."""
-    env = EnvConfig(**config["env"])
-    return {**config, "env": {"kwargs": env.env_kwargs, "max_episode_steps": env.max_episode_steps}}
+    env = EnvConfig(**config["env"])  # a key the config predates reads as its default
+    return {
+        **EXPERIMENT_DEFAULTS,
+        **config,
+        "env": {"kwargs": env.env_kwargs, "max_episode_steps": env.max_episode_steps},
+    }
 
 
 def config_changes(config: dict[str, Any], reference: dict[str, Any]) -> dict[str, list]:
@@ -730,6 +757,7 @@ def learning_lines(reports: list[Report]) -> list[str]:
         "",
         *variant_lines("*_sac.json"),
         *training_length_lines(),
+        *training_reward_lines(),
         *both_starts_lines(),
         *observation_lines(),
         *distilled_lines(),
