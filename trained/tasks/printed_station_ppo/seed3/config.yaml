@@ -40,3 +40,4 @@ checkpoint_freq: 500000
 checkpoint_keep: 2
 vec_env: native
 wrappers: []
+planning_reward_weight: 0.2
