@@ -113,6 +113,8 @@ def _environments(config: Experiment, run_dir: Path, seed: int, state: ResumeSta
         venv = PlanningRewardBonus(venv, config.planning_reward_weight)
     eval_seed = training_seed(seed + 10_000, config.eval.episodes)  # its episodes side by side
     eval_env = make_vec_env_from_config(config, config.eval.episodes, eval_seed)
+    if config.planning_reward_weight:  # weight 0: the task's reward, in a chain as deep as the training env's,
+        eval_env = PlanningRewardBonus(eval_env, 0.0)  # which SB3's sync_envs_normalization walks side by side
     normalize = config.normalize
     if normalize:
         if state is not None and state.vecnormalize is not None:

@@ -59,3 +59,20 @@ def test_the_config_key_is_checked():
         validate({**raw, "planning_reward_weight": -1}, "c.yaml")
     with pytest.raises(ConfigError, match="needs the native VecEnv"):
         validate({**raw, "planning_reward_weight": 0.1, "vec_env": "dummy"}, "c.yaml")
+
+
+def test_a_run_with_the_bonus_evaluates_periodically_on_the_task_reward(tmp_path):
+    from agents.config import load_config
+    from agents.training import train
+
+    config = load_config(
+        Path(__file__).parents[1] / "configs/tasks/printed_station_sac.yaml",
+        ["n_timesteps=64", "eval.freq=32", "eval.episodes=1", "hyperparams.learning_starts=16",
+         "planning_reward_weight=100", "env.kwargs.max_episode_steps=16"],
+    )  # fmt: skip
+    train(config, tmp_path / "run", 0, 64)
+    evaluations = np.load(tmp_path / "run" / "eval" / "evaluations.npz")
+    # SB3's periodic evaluation walks the training and evaluation chains side by side (it failed on the extra
+    # layer before the evaluation env had one too); its returns are its monitor's, the task's reward: in
+    # (0, 1] a step, so in (0, 16] for 16 steps, where the bonus (-100 |error| a step) would be far below 0
+    assert len(evaluations["results"]) == 2 and ((evaluations["results"] > 0) & (evaluations["results"] <= 16)).all()
