@@ -1,5 +1,6 @@
 # SAC on the station-keeping task (swimmer_env.tasks), printed model: python train.py --config configs/tasks/printed_station_sac.yaml
 # Searched: study consistent_station_sac-sac_task (docs/sweeps/), 6 trials on the current task at 400 k steps; its best trial (3) trained on the 3 seeds here was not applied: worst run 0.966 normalised against the config as given's 0.983 on references v10, success rates 0.31-0.94 against 0.88-0.94 (docs/variants/printed_station_sac_search.json)
+# Trained on the reward plus 0.03 x -|position_error| (planning_reward_weight, agents/rewards.py): its 3 seeds 0.993-0.997 normalised, success 0.9375 each, against 0.982-0.992 and 0.875-0.9375 on the task's reward alone, on references v11; at 0.1 success fell to 0-0.81, the vehicle held just outside the band (docs/variants/printed_station_sac_reward.json)
 algo: sac
 env:
   id: SizeChangingSwimmerStation-v0  # brings task: station
@@ -31,3 +32,4 @@ eval:
   episodes: 1
 checkpoint_freq: 500000
 vec_env: native
+planning_reward_weight: 0.03  # the task reward is flat inside the band: this pays for holding its middle (0.1 held SAC outside it)

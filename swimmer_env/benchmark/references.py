@@ -26,7 +26,7 @@ import numpy as np
 from ..tasks import get_task
 from .protocol import EVALUATION_SEEDS
 
-REFERENCES_VERSION = 11
+REFERENCES_VERSION = 12
 DATA = Path(__file__).resolve().parent / "data"
 
 
