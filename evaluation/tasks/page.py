@@ -254,13 +254,16 @@ def _held_variants(record: dict[str, Any]) -> str:
     return f"`configs/tasks/{name}.yaml` now trains as: {', '.join(held) or 'none of these runs'}."
 
 
+def _held_records(pattern: str) -> list[str]:
+    """Each record of docs/variants/ matching ``pattern``, then which of its runs its family's config trains as."""
+    return [line for path in sorted(VARIANTS.glob(pattern))
+            for line in (*variant_lines(path.name), _held_variants(json.loads(path.read_text())), "")]  # fmt: skip
+
+
 def training_length_lines() -> list[str]:
     """How long to train, and the learning rate's schedule: the records docs/variants/*_longer.json and
     *_decay.json, each a committed run beside longer or decayed runs and their checkpoints."""
-    lines = []
-    for pattern in TRAINING_LENGTH_RECORDS:
-        for path in sorted(VARIANTS.glob(pattern)):
-            lines += [*variant_lines(path.name), _held_variants(json.loads(path.read_text())), ""]
+    lines = [line for pattern in TRAINING_LENGTH_RECORDS for line in _held_records(pattern)]
     if not lines:
         return []
     return [
@@ -280,8 +283,7 @@ def training_length_lines() -> list[str]:
 def training_reward_lines() -> list[str]:
     """Training on the task's planning reward as well: the records docs/variants/*_reward.json (the committed
     runs before, then the same config with ``planning_reward_weight``, seed for seed)."""
-    records = [line for path in sorted(VARIANTS.glob("*_reward.json"))
-               for line in (*variant_lines(path.name), _held_variants(json.loads(path.read_text())), "")]  # fmt: skip
+    records = _held_records("*_reward.json")
     if not records:
         return []
     return [
@@ -289,7 +291,7 @@ def training_reward_lines() -> list[str]:
         "",
         "Station keeping's reward is 1 anywhere inside the band, so an agent trained on it alone is paid as much "
         "for hovering at the band's edge as for holding the mark, and the current's ripple then carries it out "
-        "(its success fails by a few hundredths of L). `planning_reward_weight: w` trains on the reward plus w "
+        "(the records below give each run's success rate). `planning_reward_weight: w` trains on the reward plus w "
         "times the task's planning reward, the dense aim MPPI plans on (here -|position_error|, the score's own "
         "term; agents/rewards.py); the monitor, the evaluation and every score keep the task's reward. Each "
         "record: the runs committed before, then the same config with the weight, seed for seed.",
