@@ -376,6 +376,32 @@ def test_a_detail_target_is_judged_on_the_worst_of_the_runs_values():
     assert value == 0.25 and claim.verdict == "not reproduced"
 
 
+def test_the_best_family_claim_and_the_moonshot_are_judged_on_the_worst_runs():
+    """Made-up reports on one id: the per-family rows judge each family within 0.05 of MPPI, the best-family
+    row takes the family whose worst run is highest, and the moonshot line names the family that misses it."""
+    from dataclasses import replace
+    from pathlib import Path
+
+    from evaluation.tasks.page import claims, moonshot_line
+    from swimmer_env.benchmark.report import Report
+
+    env_id = "SizeChangingSwimmerStation-v0"
+    folder = Path(__file__).resolve().parents[1] / "docs" / "leaderboard" / env_id
+    made_up = {"mppi": 0.90, "ppo": 0.86, "sac": 0.93, "dagger": 0.84}  # the worst run of each family
+    reports = []
+    for policy, worst in made_up.items():
+        committed = Report.read(folder / f"{policy}.json")
+        runs = [[worst + 0.01 * i] * 16 for i in range(len(committed.runs))]
+        reports.append(replace(committed, normalized_scores=runs, beats_best_known=0))
+    by_id = {c.id: (c, v) for c, v in claims(env_id, "rest", reports)}
+    best, margin = by_id["printed_station_best_vs_mppi"]
+    assert margin == pytest.approx(0.03) and best.verdict == "reproduced" and "SAC" in best.note
+    assert by_id["printed_station_ppo_vs_mppi"][0].verdict == "reproduced"  # -0.04: within 0.05
+    assert by_id["printed_station_dagger_vs_mppi"][0].verdict == "not reproduced"  # -0.06
+    line = moonshot_line(reports)
+    assert "held on 0 of 1" in line and "DAGGER -0.060 from MPPI" in line and "the best 0.930" in line
+
+
 def test_a_training_length_record_names_the_run_its_config_now_trains_as():
     """The page computes which of a record's runs the family's config holds (its changes against the record's
     reference), leaving out checkpoints of the same run."""

@@ -58,16 +58,25 @@ def claims(env_id: str, start: str, reports: list[Report]) -> list[tuple[Claim, 
     found = [(below(f"{_tag(env_id, start)}_best_known", f"{_who(env_id, start)}: (run, episode) pairs above the "
                     "best known", "0 (the best known is the best of them all)", above_best, 1.0), float(above_best))]  # fmt: skip
     named = {r.policy: r for r in reports}
-    for family in (named[n] for n in LEARNED if n in named):
+    families = [named[n] for n in LEARNED if n in named]
+    for family in families:
         found += _family_claims(env_id, start, family, named)
         if start == benchmark_id(env_id).start:  # compute per step does not depend on the start
             found += _compute_claim(env_id, family.policy)
+    if families and "mppi" in named:
+        best = max(families, key=worst_normalized)
+        margin = worst_normalized(best) - worst_normalized(named["mppi"])
+        found.append((above(f"{_tag(env_id, start)}_best_vs_mppi", f"{_who(env_id, start)}: the best learned family's "
+                            "normalised score - MPPI's", ">= 0", margin, -1e-12, note=f"the best: {best.policy.upper()}"),
+                      margin))  # fmt: skip
     return found
 
 
 # benchmarks/control_compute.py's record: each family's compute per control step, for one vehicle, on every task id
 COMPUTE_RECORD = Path(__file__).resolve().parents[2] / "docs" / "performance_log" / "control_compute.json"
 COMPUTE_SHARE = 1 / 20  # the target: a learned family at most 1/20 of MPPI's compute per control step
+MPPI_MARGIN = 0.05  # the target: each learned family's normalised score within this of MPPI's (the best at or above)
+MOONSHOT_MARGIN, MOONSHOT_BEST = 0.02, 0.95  # the moonshot: every family within 0.02 of MPPI, the best at 0.95 or more
 
 
 def compute_rows() -> dict[str, dict[str, Any]]:
@@ -156,6 +165,32 @@ def loss_sentence(loser: Report, winner: Report) -> str:
         text += (f"; success {a['success_rate']:.2f} against {b['success_rate']:.2f}, arrival after "
                  f"{a['arrival_periods']:.1f} periods against {b['arrival_periods']:.1f}")  # fmt: skip
     return text + "."
+
+
+def moonshot_line(reports: list[Report]) -> str:
+    """Where the issue's moonshot holds: every learned family within MOONSHOT_MARGIN of MPPI and the best at
+    MOONSHOT_BEST or more (worst runs, normalised), and by how much it misses elsewhere."""
+    held, missed = [], []
+    for env_id, start, ranked in _ranked(reports):
+        named = {r.policy: worst_normalized(r) for r in ranked}
+        learned = {n: v for n, v in named.items() if n in LEARNED}
+        if "mppi" not in named or not learned:
+            continue
+        gap, best = min(learned.values()) - named["mppi"], max(learned.values())
+        where = f"{env_id} {start}"
+        worst = min(learned, key=learned.get)
+        why = [f"{worst.upper()} {gap:+.3f} from MPPI"] if gap < -MOONSHOT_MARGIN else []
+        why += [f"the best {best:.3f}"] if best < MOONSHOT_BEST else []
+        if why:
+            missed.append(f"{where} ({', '.join(why)})")
+        else:
+            held.append(where)
+    return (
+        f"The moonshot (every learned family within {MOONSHOT_MARGIN} of MPPI, the best at {MOONSHOT_BEST} or "
+        f"more): held on {len(held)} of {len(held) + len(missed)} (task id, start)s"
+        + (f" ({', '.join(held)})" if held else "")
+        + (f"; missed on {'; '.join(missed)}." if missed else ".")
+    )
 
 
 def loss_lines(reports: list[Report]) -> list[str]:
@@ -403,8 +438,8 @@ def _family_claims(env_id: str, start: str, family: Report, named: dict[str, Rep
     out = []
     if "mppi" in named:
         margin = worst_normalized(family) - worst_normalized(named["mppi"])
-        out.append((above(f"{tag}_vs_mppi", f"{who}: learned normalised score - MPPI's", ">= 0", margin, -1e-12),
-                    margin))  # fmt: skip
+        out.append((above(f"{tag}_vs_mppi", f"{who}: learned normalised score - MPPI's", f">= -{MPPI_MARGIN:g}",
+                          margin, -MPPI_MARGIN - 1e-12), margin))  # fmt: skip
     for target in get_task(benchmark_id(env_id).task).targets:
         claim = _target_claim(target, family, named, env_id, start, tag, who)
         if claim is not None:
@@ -742,6 +777,8 @@ def learning_lines(reports: list[Report]) -> list[str]:
         f"{LOSS_MARGIN} or more below the winner's, and the task's own measures.",
         "",
         *loss_lines(reports),
+        "",
+        moonshot_line(reports),
         "",
         "## Letting SAC act at the bounds",
         "",
