@@ -198,6 +198,10 @@ class TrackTask(Task):
     plot = TaskPlot("u", "speed u (L omega_n)", "a tracked speed profile", reference="u_cmd")
     LEVELS = (0.2, 0.8)  # of the model's cosine speed
     SEGMENT_PERIODS = (4.0, 12.0)
+    # a segment's first periods, where the error is the answer to a switch (the start's acceleration included);
+    # after them the error is holding a speed (the shortest segment keeps 2 periods of it)
+    SWITCH_PERIODS = 2.0
+    score_detail_names = ("error_after_switch", "error_holding")
     MAX_SEGMENTS = 32  # enough for 128 periods at the shortest segments
 
     def __init__(self, num_swimmers: int, model: str, steps_per_period: int, dt: float) -> None:
@@ -242,6 +246,18 @@ class TrackTask(Task):
     def score(cls, records: dict[str, np.ndarray]) -> np.ndarray:
         """The tracking error: the mean of |u_step - u_cmd| over the episode."""
         return -records["reward_task"].mean(axis=0)
+
+    @classmethod
+    def score_details(cls, records: dict[str, np.ndarray]) -> dict[str, float]:
+        """The tracking error split by a segment's clock, each the mean of |u_step - u_cmd| over those steps of
+        every episode: in a segment's first SWITCH_PERIODS (answering a switch) and after them (holding)."""
+        error = -records["reward_task"]
+        command = np.concatenate([records["u_cmd"][:1], records["u_cmd"][:-1]])  # the info's u_cmd is the next step's
+        steps = np.arange(len(command))[:, None]
+        switched = np.vstack([np.ones_like(command[:1], bool), command[1:] != command[:-1]])
+        since = steps - np.maximum.accumulate(np.where(switched, steps, 0), axis=0)
+        answering = since < round(cls.SWITCH_PERIODS * DEFAULT_STEPS_PER_PERIOD)
+        return {"error_after_switch": float(error[answering].mean()), "error_holding": float(error[~answering].mean())}
 
     def copy_from(self, other: Task, src: np.ndarray, dst: np.ndarray, preview: bool = False) -> None:
         """The planner knows the command now, not when it will change: it plans for it held; with

@@ -63,6 +63,21 @@ def test_gymnasium_vector_env_runs_every_task():
         assert np.all(np.isfinite(reward)) and "reward_task" in info
 
 
+def test_track_error_splits_at_a_segments_first_periods():
+    """Made-up records of 10 periods with one switch after 6: the info's u_cmd is the next step's command, so the
+    step the new command first applies is one after the info shows it; the first 2 periods of each segment are
+    'after a switch', the rest 'holding'."""
+    from swimmer_env.models import DEFAULT_STEPS_PER_PERIOD as n
+
+    applied = np.r_[np.full(6 * n, 0.5), np.full(4 * n, 1.0)]  # the command each step's reward used
+    answering = np.r_[np.arange(6 * n) < 2 * n, np.arange(4 * n) < 2 * n]
+    error = np.where(answering, 0.3, 0.1)
+    records = {"reward_task": -error[:, None], "u_cmd": np.r_[applied[1:], applied[-1]][:, None]}
+    details = TrackTask.score_details(records)
+    assert details == pytest.approx({"error_after_switch": 0.3, "error_holding": 0.1})
+    assert TrackTask.score(records)[0] == pytest.approx(error.mean())
+
+
 def test_sprint_and_station_truncate_at_their_horizon():
     for task, horizon in (("sprint", 32), ("station", 512)):
         env = gym.make("SizeChangingSwimmer-v0", task=task)

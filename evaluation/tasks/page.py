@@ -22,7 +22,7 @@ from swimmer_env.benchmark.protocol import STUDY_SEED_BASE, benchmark_id
 from swimmer_env.benchmark.references import load_references, references_file
 from swimmer_env.core import STROKE_START
 from swimmer_env.models import get_model
-from swimmer_env.tasks import TASKS, TaskTarget, get_task
+from swimmer_env.tasks import TASKS, TaskTarget, TrackTask, get_task
 
 LEARNED = ("ppo", "sac", "dagger")  # the learned families' report names (their runs: the committed seeds)
 
@@ -161,10 +161,22 @@ def loss_sentence(loser: Report, winner: Report) -> str:
     text = (f"{loser.policy.upper()} ({bar - worst_normalized(loser):.3f} below): {cause} (runs {min(means):.3f}-"
             f"{max(means):.3f}); its worst run is {LOSS_MARGIN} or more below on {lost} of {len(mine)} episodes")  # fmt: skip
     a, b = loser.measures[loser.worst_run()], winner.measures[winner.worst_run()]
-    if "success_rate" in a:
-        text += (f"; success {a['success_rate']:.2f} against {b['success_rate']:.2f}, arrival after "
-                 f"{a['arrival_periods']:.1f} periods against {b['arrival_periods']:.1f}")  # fmt: skip
-    return text + "."
+    details = [
+        DETAIL_WORDS[n].format(a=a[n], b=b[n])
+        for n in benchmark_id(loser.env_id).task_class.score_detail_names
+        if n in a
+    ]
+    return text + "".join(f"; {words}" if i == 0 else f", {words}" for i, words in enumerate(details)) + "."
+
+
+# the task's further measures (Task.score_details) in a loss sentence: the loser's, then the winner's
+DETAIL_WORDS = {
+    "success_rate": "success {a:.2f} against {b:.2f}",
+    "arrival_periods": "arrival after {a:.1f} periods against {b:.1f}",
+    "error_after_switch": f"speed error in a segment's first {TrackTask.SWITCH_PERIODS:g} periods (answering a "
+    "switch) {a:.3f} against {b:.3f}",
+    "error_holding": "after them (holding the speed) {a:.3f} against {b:.3f}",
+}
 
 
 def moonshot_line(reports: list[Report]) -> str:
@@ -330,6 +342,27 @@ def training_reward_lines() -> list[str]:
         "times the task's planning reward, the dense aim MPPI plans on (here -|position_error|, the score's own "
         "term; agents/rewards.py); the monitor, the evaluation and every score keep the task's reward. Each "
         "record: the runs committed before, then the same config with the weight, seed for seed.",
+        "",
+        *records,
+    ]
+
+
+def discount_lines() -> list[str]:
+    """Where SAC trailed MPPI: the records docs/variants/*_discount.json (the committed runs, then the same config
+    with another discount, update ratio, network or reward scaling, seed for seed)."""
+    records = _held_records("*_discount.json")
+    if not records:
+        return []
+    return [
+        "## SAC's discount and update ratio",
+        "",
+        f"Where SAC lay more than {MPPI_MARGIN} below MPPI, its config trained again, seed for seed against the "
+        "committed runs (each row's changes in its second column): the discount (`gamma`, SAC's and the reward "
+        "normalisation's together), the update-to-data ratio (`gradient_steps` equal to `n_envs`: one gradient "
+        "step per transition collected), a wider network ([256, 256], SB3's default for SAC), the reward left "
+        "unnormalised, the learning rate decayed linearly, and on the sprint the discount and the update ratio "
+        "each with the two starts drawn at reset. A variant with fewer rows than seeds was stopped after the "
+        "seeds shown.",
         "",
         *records,
     ]
@@ -795,6 +828,7 @@ def learning_lines(reports: list[Report]) -> list[str]:
         f"at +-psi_max on each id below: {_mppi_bounds(reports, _variant_ids('*_sac.json'))}.",
         "",
         *variant_lines("*_sac.json"),
+        *discount_lines(),
         *training_length_lines(),
         *training_reward_lines(),
         *both_starts_lines(),

@@ -3,6 +3,7 @@ env:
   id: SizeChangingSwimmerSprint-v0
   kwargs:
     reward: speed
+    start: stroke_or_rest
 n_timesteps: 60000
 n_envs: 4
 seeds:
@@ -12,7 +13,7 @@ seeds:
 normalize:
   norm_obs: true
   norm_reward: true
-  gamma: 0.99
+  gamma: 0.998
 policy: MlpPolicy
 policy_kwargs:
   net_arch:
@@ -25,7 +26,7 @@ hyperparams:
   learning_starts: 2000
   batch_size: 256
   tau: 0.01
-  gamma: 0.99
+  gamma: 0.998
   train_freq: 1
   gradient_steps: 1
   ent_coef: 0.001
@@ -37,3 +38,4 @@ checkpoint_freq: 500000
 checkpoint_keep: 2
 vec_env: native
 wrappers: []
+planning_reward_weight: 0.0
