@@ -1,5 +1,7 @@
 # SAC on the track task (swimmer_env.tasks), printed model: python train.py --config configs/tasks/printed_track_sac.yaml
 # Tuned: study consistent_track_sac-sac_task (docs/sweeps/consistent_track_sac-sac_task/), best trial 7, on the consistent model; its values serve both models
+# Kept as tuned (issue 39): the discount, the update ratio, a wider network, ent_coef 0.001, an unnormalised reward and a
+# decayed rate, seed for seed, lifted no variant's worst seed to MPPI's less 0.05 (docs/variants/printed_track_sac_discount.json)
 algo: sac
 env:
   id: SizeChangingSwimmerTrack-v0  # brings task: track

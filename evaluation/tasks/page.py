@@ -360,7 +360,8 @@ def discount_lines() -> list[str]:
         "committed runs (each row's changes in its second column): the discount (`gamma`, SAC's and the reward "
         "normalisation's together), the update-to-data ratio (`gradient_steps` equal to `n_envs`: one gradient "
         "step per transition collected), a wider network ([256, 256], SB3's default for SAC), the reward left "
-        "unnormalised, the learning rate decayed linearly, and on the sprint the discount and the update ratio "
+        "unnormalised, the learning rate decayed linearly, the entropy coefficient fixed at the sprint's 0.001, "
+        "and on the sprint the discount and the update ratio "
         "each with the two starts drawn at reset. A variant with fewer rows than seeds was stopped after the "
         "seeds shown.",
         "",
