@@ -26,7 +26,7 @@ import numpy as np
 from ..tasks import get_task
 from .protocol import EVALUATION_SEEDS
 
-REFERENCES_VERSION = 12
+REFERENCES_VERSION = 13
 DATA = Path(__file__).resolve().parent / "data"
 
 

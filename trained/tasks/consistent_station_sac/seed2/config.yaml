@@ -33,7 +33,8 @@ eval:
   freq: 10000000
   episodes: 1
   stop_every: null
-checkpoint_freq: 100000
-checkpoint_keep: 5
+checkpoint_freq: 500000
+checkpoint_keep: 2
 vec_env: native
 wrappers: []
+planning_reward_weight: 0.03
