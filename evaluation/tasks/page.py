@@ -166,7 +166,7 @@ def loss_sentence(loser: Report, winner: Report) -> str:
         for n in benchmark_id(loser.env_id).task_class.score_detail_names
         if n in a
     ]
-    return text + "".join(f"; {words}" if i == 0 else f", {words}" for i, words in enumerate(details)) + "."
+    return text + (f"; {', '.join(details)}" if details else "") + "."
 
 
 # the task's further measures (Task.score_details) in a loss sentence: the loser's, then the winner's
@@ -180,7 +180,7 @@ DETAIL_WORDS = {
 
 
 def moonshot_line(reports: list[Report]) -> str:
-    """Where the issue's moonshot holds: every learned family within MOONSHOT_MARGIN of MPPI and the best at
+    """Where the moonshot target holds: every learned family within MOONSHOT_MARGIN of MPPI and the best at
     MOONSHOT_BEST or more (worst runs, normalised), and by how much it misses elsewhere."""
     held, missed = [], []
     for env_id, start, ranked in _ranked(reports):
