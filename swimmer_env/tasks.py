@@ -83,6 +83,8 @@ class Task:
     planning_horizon: ClassVar[int] = 16
     baselines: ClassVar[tuple[str, ...]] = ()
     score_detail_names: ClassVar[tuple[str, ...]] = ()  # the keys of score_details
+    # each one's words where two runs are compared ({a} the one's value, {b} the other's), as the pages print them
+    score_detail_words: ClassVar[dict[str, str]] = {}
     previews: ClassVar[bool] = False  # an episode holds something to know in advance (the hindsight bound's)
     starts: ClassVar[tuple[str, ...]] = ("rest",)  # the starts it is measured from, the first its ids' default
     # the task's revision: raised with every change to its dynamics, reward or score, so that a benchmark
@@ -202,6 +204,11 @@ class TrackTask(Task):
     # after them the error is holding a speed (the shortest segment keeps 2 periods of it)
     SWITCH_PERIODS = 2.0
     score_detail_names = ("error_after_switch", "error_holding")
+    score_detail_words: ClassVar[dict[str, str]] = {
+        "error_after_switch": f"speed error in a segment's first {SWITCH_PERIODS:g} periods (answering a switch) "
+        "{a:.3f} against {b:.3f}",
+        "error_holding": "after them (holding the speed) {a:.3f} against {b:.3f}",
+    }
     MAX_SEGMENTS = 32  # enough for 128 periods at the shortest segments
 
     def __init__(self, num_swimmers: int, model: str, steps_per_period: int, dt: float) -> None:
@@ -337,6 +344,10 @@ class StationTask(Task):
         TaskTarget("success", "learned success rate (worst seed)", "success_rate", 0.9, above=True, kind="detail"),
     )
     score_detail_names = ("success_rate", "arrival_periods")
+    score_detail_words: ClassVar[dict[str, str]] = {
+        "success_rate": "success {a:.2f} against {b:.2f}",
+        "arrival_periods": "arrival after {a:.1f} periods against {b:.1f}",
+    }
     MARK = (0.0, 3.0)  # L ahead of the start
     CURRENT_MEAN = (0.2, 0.4)  # of the model's cosine speed
     CURRENT_RIPPLE = 0.02  # of the cosine speed, per sinusoid

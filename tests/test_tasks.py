@@ -78,6 +78,15 @@ def test_track_error_splits_at_a_segments_first_periods():
     assert TrackTask.score(records)[0] == pytest.approx(error.mean())
 
 
+@pytest.mark.parametrize("task", TASK_NAMES)
+def test_every_further_measure_has_its_words(task):
+    """The pages compare two runs' further measures in the task's own words: one entry per measure, no other."""
+    from swimmer_env.tasks import get_task
+
+    cls = get_task(task)
+    assert set(cls.score_detail_words) == set(cls.score_detail_names)
+
+
 def test_sprint_and_station_truncate_at_their_horizon():
     for task, horizon in (("sprint", 32), ("station", 512)):
         env = gym.make("SizeChangingSwimmer-v0", task=task)

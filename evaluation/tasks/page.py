@@ -22,7 +22,7 @@ from swimmer_env.benchmark.protocol import STUDY_SEED_BASE, benchmark_id
 from swimmer_env.benchmark.references import load_references, references_file
 from swimmer_env.core import STROKE_START
 from swimmer_env.models import get_model
-from swimmer_env.tasks import TASKS, TaskTarget, TrackTask, get_task
+from swimmer_env.tasks import TASKS, TaskTarget, get_task
 
 LEARNED = ("ppo", "sac", "dagger")  # the learned families' report names (their runs: the committed seeds)
 
@@ -161,22 +161,9 @@ def loss_sentence(loser: Report, winner: Report) -> str:
     text = (f"{loser.policy.upper()} ({bar - worst_normalized(loser):.3f} below): {cause} (runs {min(means):.3f}-"
             f"{max(means):.3f}); its worst run is {LOSS_MARGIN} or more below on {lost} of {len(mine)} episodes")  # fmt: skip
     a, b = loser.measures[loser.worst_run()], winner.measures[winner.worst_run()]
-    details = [
-        DETAIL_WORDS[n].format(a=a[n], b=b[n])
-        for n in benchmark_id(loser.env_id).task_class.score_detail_names
-        if n in a
-    ]
+    task = benchmark_id(loser.env_id).task_class
+    details = [task.score_detail_words[n].format(a=a[n], b=b[n]) for n in task.score_detail_names if n in a]
     return text + (f"; {', '.join(details)}" if details else "") + "."
-
-
-# the task's further measures (Task.score_details) in a loss sentence: the loser's, then the winner's
-DETAIL_WORDS = {
-    "success_rate": "success {a:.2f} against {b:.2f}",
-    "arrival_periods": "arrival after {a:.1f} periods against {b:.1f}",
-    "error_after_switch": f"speed error in a segment's first {TrackTask.SWITCH_PERIODS:g} periods (answering a "
-    "switch) {a:.3f} against {b:.3f}",
-    "error_holding": "after them (holding the speed) {a:.3f} against {b:.3f}",
-}
 
 
 def moonshot_line(reports: list[Report]) -> str:
